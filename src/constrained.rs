@@ -1,0 +1,195 @@
+//! The constrained model (Chapter 3): u ≡ 0, separable modes V = R(r) Φn(φ*) with Bessel radial
+//! functions, frequencies from the shear balance at C4.
+
+use roots::{SimpleConvergency, find_root_brent};
+
+use crate::assembly::{assemble, normalise};
+use crate::error::{Result, VitreousError};
+use crate::geometry::{Eye, QuadratureOrder, Region};
+use crate::modal::{Dominant, ModalBasis, Mode};
+use crate::params::{Material, ModelKind};
+use crate::special::{ValueAndSlope, bessel_j, bessel_y};
+use crate::trial::{Component, Radial, Trial, damping, detached_bessel};
+
+/// ξn = sqrt(1 + 2(1 − ν1)/(1 − 2ν1) n²), the order of the attached region's Bessel function (Eq. 3.17).
+pub fn bessel_order(n: usize, nu1: f64) -> f64 {
+    (1.0 + 2.0 * (1.0 - nu1) / (1.0 - 2.0 * nu1) * (n * n) as f64).sqrt()
+}
+
+/// Radial wave numbers αk = ω sqrt(ρk/Gk) (Eq. 3.18).
+pub fn wave_numbers(material: &Material, omega: f64) -> (f64, f64) {
+    (omega * (material.rho1 / material.g1).sqrt(), omega * (material.rho2 / material.g2).sqrt())
+}
+
+/// Pieces of the frequency equation at one ω.
+struct Interface {
+    j: ValueAndSlope,
+    w: f64,
+    dw: f64,
+    alpha1: f64,
+    alpha2: f64,
+    j1_r0: f64,
+    y1_r0: f64,
+}
+
+fn interface(eye: &Eye, material: &Material, order: f64, omega: f64) -> Result<Interface> {
+    let (alpha1, alpha2) = wave_numbers(material, omega);
+    let rd = eye.detachment_radius;
+    let j1_r0 = bessel_j(1.0, alpha2 * eye.max_radius)?.value;
+    let y1_r0 = bessel_y(1.0, alpha2 * eye.max_radius)?.value;
+    let w = detached_bessel(alpha2, j1_r0, y1_r0, rd)?;
+    Ok(Interface { j: bessel_j(order, alpha1 * rd)?, w: w.value, dw: w.slope, alpha1, alpha2, j1_r0, y1_r0 })
+}
+
+/// Frequency function of Eq. (3.20) in pole-free form (MODEL.md §5): the shear balance
+/// G1 (V1′ − V1/r) = G2 (V2′ − V2/r) at Rd with V1 = V2 there and V2(R0) = 0:
+/// ```text
+/// F(ω) = G1 (α1 J_ξ′(α1 Rd) − J_ξ(α1 Rd)/Rd) W(Rd) − G2 J_ξ(α1 Rd) (W′(Rd) − W(Rd)/Rd)
+/// ```
+/// The printed (3.19) swaps Rd and R0 + d0; read as here, S makes V2(R0) = 0 and T makes V continuous.
+pub fn frequency_function(eye: &Eye, material: &Material, n: usize, omega: f64) -> Result<f64> {
+    let order = bessel_order(n, material.nu1);
+    let rd = eye.detachment_radius;
+    let i = interface(eye, material, order, omega)?;
+    Ok(material.g1 * (i.alpha1 * i.j.slope - i.j.value / rd) * i.w - material.g2 * i.j.value * (i.dw - i.w / rd))
+}
+
+/// The radial function of mode (n, ω) with unit amplitude in S1: a1 = 1, a2 from continuity at Rd
+/// (or, where W(Rd) is nearly zero, from the shear balance, which is equivalent at a root).
+pub fn radial_function(eye: &Eye, material: &Material, n: usize, omega: f64) -> Result<Radial> {
+    let order = bessel_order(n, material.nu1);
+    let rd = eye.detachment_radius;
+    let i = interface(eye, material, order, omega)?;
+    let shear_w = (i.dw - i.w / rd) / i.alpha2;
+    let a2 = if i.w.abs() >= shear_w.abs() {
+        i.j.value / i.w
+    } else {
+        material.g1 * (i.alpha1 * i.j.slope - i.j.value / rd) / (material.g2 * shear_w * i.alpha2)
+    };
+    Ok(Radial::Bessel { order, alpha1: i.alpha1, alpha2: i.alpha2, a1: 1.0, a2, j1_r0: i.j1_r0, y1_r0: i.y1_r0 })
+}
+
+/// Number of sign changes of the radial function on (0, R0): j − 1 for the j-th root (Sturm).
+pub fn radial_zero_count(eye: &Eye, radial: &Radial) -> Result<usize> {
+    let samples = 240;
+    let mut count = 0;
+    let mut last = 0.0_f64;
+    for k in 1..samples {
+        let r = eye.max_radius * k as f64 / samples as f64;
+        let value = radial.eval(eye, r, eye.region(r))?.value;
+        if value != 0.0 {
+            if last != 0.0 && value.signum() != last.signum() {
+                count += 1;
+            }
+            last = value;
+        }
+    }
+    Ok(count)
+}
+
+/// The lowest `count` roots ω_n1 < ω_n2 < … of F for circumferential order n.
+///
+/// Brackets sign changes on a grid finer than the expected root spacing, refines each with Brent's
+/// method, and accepts the set only if the j-th root's radial function has j − 1 interior zeros;
+/// otherwise the grid is halved (a pair of close roots hid in one step).
+pub fn frequencies(eye: &Eye, material: &Material, n: usize, count: usize) -> Result<Vec<f64>> {
+    let slowness = (material.rho1 / material.g1).sqrt().max((material.rho2 / material.g2).sqrt());
+    let mut step = std::f64::consts::PI / (eye.max_radius * slowness) / 16.0;
+    for _ in 0..8 {
+        let roots = scan_roots(eye, material, n, count, step)?;
+        let mut consistent = roots.len() == count;
+        if consistent {
+            for (j, &omega) in roots.iter().enumerate() {
+                if radial_zero_count(eye, &radial_function(eye, material, n, omega)?)? != j {
+                    consistent = false;
+                    break;
+                }
+            }
+        }
+        if consistent {
+            return Ok(roots);
+        }
+        step *= 0.5;
+    }
+    Err(VitreousError::NonConvergence(format!(
+        "frequency search for n = {n}: could not find {count} roots whose radial functions have 0, 1, 2, … interior zeros"
+    )))
+}
+
+fn scan_roots(eye: &Eye, material: &Material, n: usize, count: usize, step: f64) -> Result<Vec<f64>> {
+    let f = |omega: f64| frequency_function(eye, material, n, omega);
+    let mut roots = Vec::with_capacity(count);
+    let mut lo = step;
+    let mut f_lo = f(lo)?;
+    let limit = 4000.0 * step + 1000.0;
+    while roots.len() < count && lo < limit {
+        let hi = lo + step;
+        let f_hi = f(hi)?;
+        if f_lo == 0.0 {
+            roots.push(lo);
+        } else if f_lo.signum() != f_hi.signum() && f_hi != 0.0 {
+            let mut convergency = SimpleConvergency { eps: 1e-15, max_iter: 200 };
+            let root = find_root_brent(lo, hi, |w| f(w).unwrap_or(f64::NAN), &mut convergency)
+                .map_err(|e| VitreousError::NonConvergence(format!("Brent on F for n = {n}: {e:?}")))?;
+            roots.push(root);
+        }
+        lo = hi;
+        f_lo = f_hi;
+    }
+    Ok(roots)
+}
+
+/// The constrained model's modal basis (§3.2): modes (n, j), n = 1..=n_max, j = 1..=j_max,
+/// frequencies from Eq. (3.20), modal integrals (3.24) over the true areas with unit modal mass.
+/// k̃ = ω² m̃ (3.24b), split between the regions in proportion to their true-domain strain energies;
+/// c̃ = μ1 k̃1 + μ2 k̃2 (3.24c).
+pub fn constrained_basis(eye: &Eye, material: &Material, n_max: usize, j_max: usize, order: QuadratureOrder) -> Result<ModalBasis> {
+    let (trials, omegas) = constrained_trials(eye, material, n_max, j_max)?;
+    let mut trials = trials;
+    let mut matrices = assemble(eye, material, &trials, order)?;
+    normalise(&mut trials, &mut matrices);
+    let mut modes: Vec<Mode> = trials
+        .iter()
+        .enumerate()
+        .map(|(k, trial)| {
+            let omega = omegas[k];
+            let (e1, e2) = (matrices.stiffness_attached[(k, k)], matrices.stiffness_detached[(k, k)]);
+            let k_total = omega * omega;
+            let (k1, k2) = (k_total * e1 / (e1 + e2), k_total * e2 / (e1 + e2));
+            let c = damping(material, Region::Attached) * k1 + damping(material, Region::Detached) * k2;
+            let mut coefficients = vec![0.0; trials.len()];
+            coefficients[k] = 1.0;
+            Mode {
+                omega,
+                zeta: c / (2.0 * omega),
+                participation: matrices.load[k],
+                stiffness_attached: k1,
+                stiffness_detached: k2,
+                symmetric: trial.is_excited_family(),
+                dominant: Dominant { field: Component::Circumferential, n: trial.n, j: trial.j },
+                coefficients,
+            }
+        })
+        .collect();
+    modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
+    Ok(ModalBasis { model: ModelKind::Constrained, eye: *eye, material: *material, trials, modes })
+}
+
+/// The separable mode shapes as (unnormalised) trial functions, with their frequencies.
+pub fn constrained_trials(eye: &Eye, material: &Material, n_max: usize, j_max: usize) -> Result<(Vec<Trial>, Vec<f64>)> {
+    let mut trials = Vec::with_capacity(n_max * j_max);
+    let mut omegas = Vec::with_capacity(n_max * j_max);
+    for n in 1..=n_max {
+        for (j0, omega) in frequencies(eye, material, n, j_max)?.into_iter().enumerate() {
+            trials.push(Trial {
+                component: Component::Circumferential,
+                n,
+                j: j0 + 1,
+                radial: radial_function(eye, material, n, omega)?,
+                scale: 1.0,
+            });
+            omegas.push(omega);
+        }
+    }
+    Ok((trials, omegas))
+}

@@ -1,0 +1,39 @@
+//! Typed errors: every message states the broken rule and, where it belongs to one input, names it.
+
+use thiserror::Error;
+
+/// Everything that can go wrong, from bad input to a numerical method that did not converge.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum VitreousError {
+    /// An input outside its valid range (or not finite). `field` is the input's name.
+    #[error("{field}: {message}")]
+    InvalidInput { field: &'static str, message: String },
+    /// The saccade law gives a profile that is not admissible (e.g. the eye would run backwards).
+    #[error("saccade: {0}")]
+    InadmissibleSaccade(String),
+    /// A special function could not be evaluated to full accuracy.
+    #[error("Bessel function of order {order} at {argument}: {message}")]
+    SpecialFunction { order: f64, argument: f64, message: String },
+    /// A root search, eigen-solve or maximum search failed; the message says why.
+    #[error("{0}")]
+    NonConvergence(String),
+}
+
+impl VitreousError {
+    /// An [`VitreousError::InvalidInput`] for `field`.
+    pub fn invalid(field: &'static str, message: impl Into<String>) -> Self {
+        Self::InvalidInput { field, message: message.into() }
+    }
+
+    /// The input this error belongs to, if any.
+    pub fn field(&self) -> Option<&'static str> {
+        match self {
+            Self::InvalidInput { field, .. } => Some(field),
+            Self::InadmissibleSaccade(_) => Some("amplitude_deg"),
+            _ => None,
+        }
+    }
+}
+
+/// Result with [`VitreousError`].
+pub type Result<T> = std::result::Result<T, VitreousError>;

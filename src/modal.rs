@@ -1,0 +1,140 @@
+//! The modal basis both models produce, and the modal response to a saccade (Eqs. 3.22–3.28, 4.28–4.35).
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::geometry::{Eye, Region};
+use crate::oscillator::{CubicPulse, Oscillator, State};
+use crate::params::{Material, ModelKind};
+use crate::saccade::FrameMotion;
+use crate::trial::{Component, Trial, TrialValue};
+
+/// The trial function that dominates a mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Dominant {
+    pub field: Component,
+    pub n: usize,
+    pub j: usize,
+}
+
+/// One mode: unit modal mass m̃ = 1, so k̃ = ω² and ζ = c̃/(2ω).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mode {
+    /// ω, nondimensional.
+    pub omega: f64,
+    /// ζ = c̃/(2ω m̃), c̃ = μ1 k̃1 + μ2 k̃2 (Eqs. 3.24c, 3.27a).
+    pub zeta: f64,
+    /// P = ∫ρ f·U dA; the modal force is −P ü_o (Eqs. 3.24d, 4.30d).
+    pub participation: f64,
+    /// k̃1, the attached region's share of k̃ = ω².
+    pub stiffness_attached: f64,
+    /// k̃2.
+    pub stiffness_detached: f64,
+    /// Whether the mode belongs to the family the saccade excites (v even in φ).
+    pub symmetric: bool,
+    pub dominant: Dominant,
+    /// Coefficients over the basis's trial functions (normalised trials).
+    pub coefficients: Vec<f64>,
+}
+
+/// Modes and the trial functions their shapes are built from. Downstream code cannot tell which
+/// model made it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalBasis {
+    pub model: ModelKind,
+    pub eye: Eye,
+    pub material: Material,
+    pub trials: Vec<Trial>,
+    /// Ascending in ω.
+    pub modes: Vec<Mode>,
+}
+
+/// Displacement (u, v) of a shape and its derivatives at one point.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Displacement {
+    pub u: TrialValue,
+    pub v: TrialValue,
+}
+
+impl Displacement {
+    /// self + factor·other.
+    pub fn add_scaled(&mut self, other: &Self, factor: f64) {
+        self.u.add_scaled(&other.u, factor);
+        self.v.add_scaled(&other.v, factor);
+    }
+}
+
+impl ModalBasis {
+    /// Every trial at (r, φ*) on side `region`.
+    pub fn trial_values(&self, r: f64, mapped_angle: f64, region: Region) -> Result<Vec<TrialValue>> {
+        self.trials.iter().map(|t| t.eval(&self.eye, r, mapped_angle, region)).collect()
+    }
+
+    /// Every mode's displacement at (r, φ*) on side `region`.
+    pub fn mode_displacements(&self, r: f64, mapped_angle: f64, region: Region) -> Result<Vec<Displacement>> {
+        let values = self.trial_values(r, mapped_angle, region)?;
+        Ok(self
+            .modes
+            .iter()
+            .map(|mode| {
+                let mut d = Displacement::default();
+                for ((trial, value), &c) in self.trials.iter().zip(&values).zip(&mode.coefficients) {
+                    if c != 0.0 {
+                        match trial.component {
+                            Component::Radial => d.u.add_scaled(value, c),
+                            Component::Circumferential => d.v.add_scaled(value, c),
+                        }
+                    }
+                }
+                d
+            })
+            .collect())
+    }
+
+    /// The oscillator of each mode.
+    pub fn oscillators(&self) -> Vec<Oscillator> {
+        self.modes.iter().map(|m| Oscillator { omega: m.omega, zeta: m.zeta }).collect()
+    }
+}
+
+/// The modal response η(t) of a basis to one saccade.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalResponse {
+    pub frame: FrameMotion,
+    oscillators: Vec<Oscillator>,
+    pulses: Vec<CubicPulse>,
+}
+
+impl ModalResponse {
+    /// η̈ + 2ζω η̇ + ω² η = −P ü_o(t) for every mode (Eq. 3.23 with m̃ = 1).
+    pub fn new(basis: &ModalBasis, frame: FrameMotion) -> Self {
+        let pulses = basis
+            .modes
+            .iter()
+            .map(|m| CubicPulse {
+                coefficients: frame.acceleration.map(|q| -m.participation * q),
+                duration: frame.duration,
+            })
+            .collect();
+        Self { frame, oscillators: basis.oscillators(), pulses }
+    }
+
+    /// (η, η̇) of every mode at nondimensional time t.
+    pub fn states(&self, t: f64) -> Vec<State> {
+        self.oscillators.iter().zip(&self.pulses).map(|(o, p)| o.response(p, t)).collect()
+    }
+
+    /// Time after which every excited mode has decayed by e^{−decades·ln 10} from its state at ts.
+    pub fn settling_time(&self, decades: f64) -> f64 {
+        let slowest = self
+            .oscillators
+            .iter()
+            .zip(&self.pulses)
+            .filter(|(_, p)| p.coefficients.iter().any(|&c| c != 0.0))
+            .map(|(o, _)| o.slowest_decay_rate())
+            .fold(f64::INFINITY, f64::min);
+        let decay = if slowest.is_finite() && slowest > 0.0 { decades * std::f64::consts::LN_10 / slowest } else { 0.0 };
+        // An undamped or very lightly damped response never settles; cap the window at 20 durations.
+        self.frame.duration + decay.min(20.0 * self.frame.duration)
+    }
+}

@@ -1,0 +1,351 @@
+//! Inputs as a user gives them (dimensional), their validation, and the nondimensional
+//! parameters the solver works with (§2.2, §3.3.1). Dimensional ⇄ nondimensional conversion lives
+//! here and nowhere else.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Result, VitreousError};
+
+/// Reference shear modulus Ḡ_ref = 10 Pa: Nickerson et al.'s storage modulus (§3.3.1). Moduli are
+/// scaled by this fixed value, so the seed's parameter study G1 = G2 ∈ {0.5, 1, 2} keeps one time scale.
+pub const REFERENCE_SHEAR_MODULUS_PA: f64 = 10.0;
+/// Reference density ρ̄_ref = 1000 kg/m³ (water, §3.3.1).
+pub const REFERENCE_DENSITY_KG_M3: f64 = 1000.0;
+/// Default bond energy γ (J/m²). No measurement exists (§3.3.6); this value puts the constrained
+/// model's critical amplitude at δ = 0.136 at the seed's quoted 28.08°, with the seed's other
+/// defaults (see docs/MODEL.md, "Bond energy"). It is a calibration, not a measurement.
+pub const DEFAULT_BOND_ENERGY_J_M2: f64 = 1.0e-3;
+
+/// Which model produces the modal basis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelKind {
+    /// Chapter 3: u ≡ 0, closed-form separable modes.
+    #[default]
+    Constrained,
+    /// Chapter 4: Rayleigh–Ritz with u- and v-trials.
+    Full,
+    /// Rayleigh–Ritz with the v-trials only: the constrained model made consistent on the true domain.
+    Vonly,
+}
+
+impl ModelKind {
+    /// The name used in the CLI and JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Constrained => "constrained",
+            Self::Full => "full",
+            Self::Vonly => "vonly",
+        }
+    }
+}
+
+/// How derivatives and areas are measured for the Ritz models.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Metric {
+    /// The eye's true shape: chain rule through φ*(r, φ), dA = r dr dφ (the seed's statement).
+    #[default]
+    True,
+    /// φ* treated as the polar angle on the half-disk r ≤ R0 (the problem the separable modes solve exactly).
+    Mapped,
+}
+
+/// Constitutive law of the detached region S2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum DetachedLaw {
+    /// Eq. (2.5): shear stiffness only.
+    #[default]
+    Shear,
+    /// The plane-strain law (2.4) with G2, ν2 (a variant, not the seed's model).
+    Isotropic,
+}
+
+/// Number of trial functions in each family (Eqs. 4.24–4.27).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BasisSize {
+    /// Circumferential trials: n = 1..=v_n.
+    pub v_n: usize,
+    /// Circumferential trials: j = 1..=v_j.
+    pub v_j: usize,
+    /// Radial trials: n = 1..=u_n.
+    pub u_n: usize,
+    /// Radial trials: j = 1..=u_j.
+    pub u_j: usize,
+}
+
+impl Default for BasisSize {
+    /// The seed's basis (§4.1.1): v n ≤ 6, j ≤ 3; u n ≤ 6, j ≤ 4.
+    fn default() -> Self {
+        Self { v_n: 6, v_j: 3, u_n: 6, u_j: 4 }
+    }
+}
+
+/// Everything a user can set, in the units a user thinks in.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Inputs {
+    pub model: ModelKind,
+    /// Detachment size δ = (R0 − Rd)/R̄, nondimensional.
+    pub detachment: f64,
+    /// Saccade amplitude A (degrees).
+    pub amplitude_deg: f64,
+    /// Peak angular velocity Ωp (deg/s); `None` picks the minimum-jerk member (MODEL.md §3).
+    pub peak_velocity_deg_s: Option<f64>,
+    /// Eye radius R̄ (mm).
+    pub eye_radius_mm: f64,
+    /// Distance d̄0 from the eye centre to the posterior lens point O (mm).
+    pub lens_distance_mm: f64,
+    /// Shear modulus of the attached gel Ḡ1 (Pa).
+    pub shear_modulus_pa: f64,
+    /// Shear modulus of the detached region Ḡ2 (Pa).
+    pub detached_shear_modulus_pa: f64,
+    /// Density ρ̄1 = ρ̄2 (kg/m³).
+    pub density_kg_m3: f64,
+    /// Poisson ratio ν1 = ν2.
+    pub poisson: f64,
+    /// Damping μ1 = μ2 (nondimensional; viscous stress = μ × elastic law of the strain rate, Eq. 2.29).
+    pub damping: f64,
+    /// Bond energy γ (J/m²); the critical level is 2γ at a plus 2γ at b.
+    pub bond_energy_j_m2: f64,
+    /// Trial-function counts of the Ritz models.
+    pub basis: BasisSize,
+    pub metric: Metric,
+    pub detached_law: DetachedLaw,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self {
+            model: ModelKind::Constrained,
+            detachment: 0.236,
+            amplitude_deg: 20.0,
+            peak_velocity_deg_s: None,
+            eye_radius_mm: 11.0,
+            lens_distance_mm: 4.8,
+            shear_modulus_pa: 10.0,
+            detached_shear_modulus_pa: 10.0,
+            density_kg_m3: REFERENCE_DENSITY_KG_M3,
+            poisson: 0.49,
+            damping: 0.354,
+            bond_energy_j_m2: DEFAULT_BOND_ENERGY_J_M2,
+            basis: BasisSize::default(),
+            metric: Metric::True,
+            detached_law: DetachedLaw::Shear,
+        }
+    }
+}
+
+/// Nondimensional material parameters of the two regions (k = 1: attached S1, k = 2: detached S2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Material {
+    pub g1: f64,
+    pub g2: f64,
+    pub rho1: f64,
+    pub rho2: f64,
+    pub nu1: f64,
+    pub nu2: f64,
+    pub mu1: f64,
+    pub mu2: f64,
+    pub detached_law: DetachedLaw,
+}
+
+/// Scales between nondimensional and SI quantities (§2.2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Scales {
+    /// R̄ in metres.
+    pub length_m: f64,
+    /// Ḡ_ref in pascals.
+    pub modulus_pa: f64,
+    /// T0 = R̄ sqrt(ρ̄_ref/Ḡ_ref) in seconds, Eq. (2.1).
+    pub time_s: f64,
+    /// Ḡ_ref·R̄ in J/m² (energy release rate per unit depth).
+    pub energy_release_j_m2: f64,
+}
+
+impl Scales {
+    /// Scales for an eye of radius `eye_radius_mm`.
+    pub fn new(eye_radius_mm: f64) -> Self {
+        let length_m = eye_radius_mm * 1e-3;
+        Self {
+            length_m,
+            modulus_pa: REFERENCE_SHEAR_MODULUS_PA,
+            time_s: length_m * (REFERENCE_DENSITY_KG_M3 / REFERENCE_SHEAR_MODULUS_PA).sqrt(),
+            energy_release_j_m2: REFERENCE_SHEAR_MODULUS_PA * length_m,
+        }
+    }
+
+    /// Force per unit volume scale Ḡ_ref/R̄ (N/m³).
+    pub fn body_force_n_m3(&self) -> f64 {
+        self.modulus_pa / self.length_m
+    }
+}
+
+/// Validated, nondimensional problem definition (everything but the saccade amplitude).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Problem {
+    pub model: ModelKind,
+    /// d0 = d̄0/R̄.
+    pub lens_distance: f64,
+    pub detachment: f64,
+    pub material: Material,
+    pub scales: Scales,
+    pub basis: BasisSize,
+    pub metric: Metric,
+    /// Critical energy release rate 4γ (2γ at a + 2γ at b), nondimensional.
+    pub critical_energy_release: f64,
+}
+
+fn finite_in(field: &'static str, value: f64, low: f64, high: f64, unit: &str) -> Result<f64> {
+    if !value.is_finite() {
+        return Err(VitreousError::invalid(field, format!("must be a finite number (got {value})")));
+    }
+    if value < low || value > high {
+        return Err(VitreousError::invalid(
+            field,
+            format!("must lie between {low} and {high}{unit} (got {value}{unit})"),
+        ));
+    }
+    Ok(value)
+}
+
+/// Range of detachment sizes δ for which points a and b lie on the retina: 0 < δ < R0 − r_c (§2.1).
+/// A margin of 1e-3 keeps both regions non-degenerate.
+pub fn detachment_range(lens_distance: f64) -> (f64, f64) {
+    let r0 = 1.0 + lens_distance;
+    let rc = (1.0 - lens_distance * lens_distance).sqrt();
+    (1e-3, r0 - rc - 1e-3)
+}
+
+/// Validates the saccade amplitude (degrees). The seed's saccade law (2.7)–(2.8) is fitted on 10°–50°.
+pub fn validate_amplitude(amplitude_deg: f64) -> Result<f64> {
+    finite_in("amplitude_deg", amplitude_deg, 1.0, 90.0, "°")
+}
+
+impl Inputs {
+    /// Checks every input and returns the nondimensional problem, or the first broken rule.
+    pub fn problem(&self) -> Result<Problem> {
+        let eye_radius = finite_in("eye_radius_mm", self.eye_radius_mm, 1.0, 50.0, " mm")?;
+        let lens = finite_in("lens_distance_mm", self.lens_distance_mm, 0.0, f64::MAX, " mm")?;
+        let lens_distance = lens / eye_radius;
+        if !(0.05..=0.9).contains(&lens_distance) {
+            return Err(VitreousError::invalid(
+                "lens_distance_mm",
+                format!(
+                    "must lie between 5% and 90% of the eye radius (got {lens} mm for a {eye_radius} mm eye)"
+                ),
+            ));
+        }
+        let g1 = finite_in("shear_modulus_pa", self.shear_modulus_pa, 1e-3, 1e6, " Pa")?;
+        let g2 = finite_in("detached_shear_modulus_pa", self.detached_shear_modulus_pa, 1e-3, 1e6, " Pa")?;
+        let density = finite_in("density_kg_m3", self.density_kg_m3, 1.0, 1e5, " kg/m³")?;
+        if !self.poisson.is_finite() || self.poisson < 0.0 {
+            return Err(VitreousError::invalid("poisson", format!("must be a number ≥ 0 (got {})", self.poisson)));
+        }
+        if self.poisson >= 0.5 {
+            return Err(VitreousError::invalid(
+                "poisson",
+                format!(
+                    "must be below 0.5 (got {}); the plane-strain law (2.4) divides by 1 − 2ν, and ν = 0.5 is incompressible",
+                    self.poisson
+                ),
+            ));
+        }
+        let poisson = finite_in("poisson", self.poisson, 0.0, 0.499, "")?;
+        let damping = finite_in("damping", self.damping, 0.0, 10.0, "")?;
+        let bond = finite_in("bond_energy_j_m2", self.bond_energy_j_m2, 1e-12, 1e3, " J/m²")?;
+        let (low, high) = detachment_range(lens_distance);
+        if !self.detachment.is_finite() || self.detachment < low || self.detachment > high {
+            return Err(VitreousError::invalid(
+                "detachment",
+                format!(
+                    "must lie between {low:.3} and {high:.3} for this eye (0 < δ < R0 − r_c keeps points a and b on the retina); got {}",
+                    self.detachment
+                ),
+            ));
+        }
+        for (field, count) in [
+            ("basis.v_n", self.basis.v_n),
+            ("basis.v_j", self.basis.v_j),
+            ("basis.u_n", self.basis.u_n),
+            ("basis.u_j", self.basis.u_j),
+        ] {
+            if !(1..=16).contains(&count) {
+                return Err(VitreousError::invalid(field, format!("must be a whole number from 1 to 16 (got {count})")));
+            }
+        }
+        if let Some(peak) = self.peak_velocity_deg_s {
+            finite_in("peak_velocity_deg_s", peak, 1.0, 5000.0, " °/s")?;
+        }
+        validate_amplitude(self.amplitude_deg)?;
+        let scales = Scales::new(eye_radius);
+        let rho = density / REFERENCE_DENSITY_KG_M3;
+        Ok(Problem {
+            model: self.model,
+            lens_distance,
+            detachment: self.detachment,
+            material: Material {
+                g1: g1 / REFERENCE_SHEAR_MODULUS_PA,
+                g2: g2 / REFERENCE_SHEAR_MODULUS_PA,
+                rho1: rho,
+                rho2: rho,
+                nu1: poisson,
+                nu2: poisson,
+                mu1: damping,
+                mu2: damping,
+                detached_law: self.detached_law,
+            },
+            scales,
+            basis: self.basis,
+            metric: self.metric,
+            critical_energy_release: 4.0 * bond / scales.energy_release_j_m2,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_seeds() {
+        let p = Inputs::default().problem().unwrap();
+        assert!((p.lens_distance - 4.8 / 11.0).abs() < 1e-15);
+        assert_eq!(p.material.g1, 1.0);
+        assert_eq!(p.material.rho1, 1.0);
+        assert!((p.scales.time_s - 0.11).abs() < 1e-12);
+    }
+
+    #[test]
+    fn every_bad_input_names_its_field() {
+        let cases: Vec<(Inputs, &str)> = vec![
+            (Inputs { poisson: 0.5, ..Default::default() }, "poisson"),
+            (Inputs { poisson: f64::NAN, ..Default::default() }, "poisson"),
+            (Inputs { shear_modulus_pa: 0.0, ..Default::default() }, "shear_modulus_pa"),
+            (Inputs { shear_modulus_pa: -3.0, ..Default::default() }, "shear_modulus_pa"),
+            (Inputs { detachment: 0.0, ..Default::default() }, "detachment"),
+            (Inputs { detachment: 0.6, ..Default::default() }, "detachment"),
+            (Inputs { detachment: f64::INFINITY, ..Default::default() }, "detachment"),
+            (Inputs { amplitude_deg: 0.5, ..Default::default() }, "amplitude_deg"),
+            (Inputs { amplitude_deg: 95.0, ..Default::default() }, "amplitude_deg"),
+            (Inputs { eye_radius_mm: f64::NAN, ..Default::default() }, "eye_radius_mm"),
+            (Inputs { lens_distance_mm: 10.5, ..Default::default() }, "lens_distance_mm"),
+            (Inputs { damping: -0.1, ..Default::default() }, "damping"),
+            (Inputs { bond_energy_j_m2: 0.0, ..Default::default() }, "bond_energy_j_m2"),
+            (Inputs { density_kg_m3: 0.0, ..Default::default() }, "density_kg_m3"),
+            (Inputs { basis: BasisSize { v_n: 0, ..Default::default() }, ..Default::default() }, "basis.v_n"),
+        ];
+        for (inputs, field) in cases {
+            let err = inputs.problem().unwrap_err();
+            assert_eq!(err.field(), Some(field), "{err}");
+            assert!(err.to_string().starts_with(field), "{err}");
+        }
+    }
+
+    #[test]
+    fn poisson_message_explains_the_rule() {
+        let err = Inputs { poisson: 0.5, ..Default::default() }.problem().unwrap_err();
+        assert!(err.to_string().contains("below 0.5"), "{err}");
+    }
+}

@@ -1,0 +1,230 @@
+//! The saccade (§2.4): a quintic angle profile ψ(t) over [0, ts], held at A afterwards (Eq. 2.9).
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+use crate::error::{Result, VitreousError};
+use crate::params::validate_amplitude;
+
+/// Saccade duration ts = 0.0025 A + 0.025 s, A in degrees (Eq. 2.7).
+pub fn duration_s(amplitude_deg: f64) -> f64 {
+    0.0025 * amplitude_deg + 0.025
+}
+
+/// Fraction of the duration at which the velocity peaks, tp/ts = 0.5 − 0.005 A (Eq. 2.8).
+pub fn peak_fraction(amplitude_deg: f64) -> f64 {
+    0.5 - 0.005 * amplitude_deg
+}
+
+/// ψ(t) = c2 t² + c3 t³ + c4 t⁴ + c5 t⁵ on [0, ts] (degrees, seconds), Eqs. (2.9)–(2.10).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Saccade {
+    pub amplitude_deg: f64,
+    pub duration_s: f64,
+    pub peak_time_s: f64,
+    /// [c0, …, c5] in degrees and seconds (c0 = c1 = 0 by 2.10a, 2.10c).
+    pub coefficients: [f64; 6],
+}
+
+/// Coefficients a2..a5 of ψ/A as a polynomial in τ = t/ts.
+type Shape = [f64; 4];
+
+/// The three conditions every member shares — ψ(ts) = A, ψ′(ts) = 0, ψ″(tp) = 0 (2.10b, d, f) —
+/// as rows over (a2, a3, a4, a5).
+fn shared_conditions(tau_p: f64) -> [[f64; 4]; 3] {
+    [
+        [1.0, 1.0, 1.0, 1.0],
+        [2.0, 3.0, 4.0, 5.0],
+        [2.0, 6.0 * tau_p, 12.0 * tau_p.powi(2), 20.0 * tau_p.powi(3)],
+    ]
+}
+
+/// ∫₀¹ (d³(ψ/A)/dτ³)² dτ as the quadratic form over (a2..a5): ψ‴ = Σ k(k−1)(k−2) a_k τ^{k−3}.
+pub fn jerk_form() -> [[f64; 4]; 4] {
+    let mut q = [[0.0; 4]; 4];
+    for (i, k) in (2..=5).enumerate() {
+        for (j, l) in (2..=5).enumerate() {
+            let ck = (k * (k - 1) * (k - 2)) as f64;
+            let cl = (l * (l - 1) * (l - 2)) as f64;
+            if ck != 0.0 && cl != 0.0 {
+                q[i][j] = ck * cl / ((k + l - 5) as f64);
+            }
+        }
+    }
+    q
+}
+
+/// The member of the family that minimises ∫ψ‴² (asymmetric minimum jerk, MODEL.md §3): the KKT system
+/// [2Q Cᵀ; C 0][a; λ] = [0; d].
+fn minimum_jerk_shape(tau_p: f64) -> Result<Shape> {
+    let q = jerk_form();
+    let c = shared_conditions(tau_p);
+    let mut kkt = DMatrix::<f64>::zeros(7, 7);
+    let mut rhs = DVector::<f64>::zeros(7);
+    for i in 0..4 {
+        for j in 0..4 {
+            kkt[(i, j)] = 2.0 * q[i][j];
+        }
+    }
+    for (row, cond) in c.iter().enumerate() {
+        for j in 0..4 {
+            kkt[(4 + row, j)] = cond[j];
+            kkt[(j, 4 + row)] = cond[j];
+        }
+    }
+    rhs[4] = 1.0;
+    let solution = kkt
+        .lu()
+        .solve(&rhs)
+        .ok_or_else(|| VitreousError::InadmissibleSaccade("the minimum-jerk system is singular".into()))?;
+    Ok([solution[0], solution[1], solution[2], solution[3]])
+}
+
+/// The member with ψ′(tp) = Ωp (Eq. 2.10e); `peak` is Ωp·ts/A.
+fn peak_velocity_shape(tau_p: f64, peak: f64) -> Result<Shape> {
+    let c = shared_conditions(tau_p);
+    let mut m = DMatrix::<f64>::zeros(4, 4);
+    for (row, cond) in c.iter().enumerate() {
+        for j in 0..4 {
+            m[(row, j)] = cond[j];
+        }
+    }
+    for (j, k) in (2..=5).enumerate() {
+        m[(3, j)] = k as f64 * tau_p.powi(k - 1);
+    }
+    let rhs = DVector::from_vec(vec![1.0, 0.0, 0.0, peak]);
+    let solution = m
+        .lu()
+        .solve(&rhs)
+        .ok_or_else(|| VitreousError::InadmissibleSaccade("the peak-velocity conditions are singular".into()))?;
+    Ok([solution[0], solution[1], solution[2], solution[3]])
+}
+
+impl Saccade {
+    /// The saccade of amplitude `amplitude_deg`; `peak_velocity_deg_s` = None picks minimum jerk.
+    /// Errors when the amplitude is out of range or the profile's velocity changes sign.
+    pub fn new(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>) -> Result<Self> {
+        let amplitude_deg = validate_amplitude(amplitude_deg)?;
+        let ts = duration_s(amplitude_deg);
+        let tau_p = peak_fraction(amplitude_deg);
+        if !(tau_p > 0.0 && tau_p < 1.0) {
+            return Err(VitreousError::InadmissibleSaccade(format!(
+                "the time-to-peak law (2.8) gives tp/ts = {tau_p:.3} for A = {amplitude_deg}°, outside (0, 1)"
+            )));
+        }
+        let shape = match peak_velocity_deg_s {
+            None => minimum_jerk_shape(tau_p)?,
+            Some(peak) => peak_velocity_shape(tau_p, peak * ts / amplitude_deg)?,
+        };
+        let mut coefficients = [0.0; 6];
+        for (j, k) in (2..=5).enumerate() {
+            coefficients[k] = amplitude_deg * shape[j] / ts.powi(k as i32);
+        }
+        let saccade = Self { amplitude_deg, duration_s: ts, peak_time_s: tau_p * ts, coefficients };
+        saccade.check_monotone()?;
+        Ok(saccade)
+    }
+
+    fn check_monotone(&self) -> Result<()> {
+        let samples = 4000;
+        let scale = self.amplitude_deg / self.duration_s;
+        for i in 1..samples {
+            let t = self.duration_s * i as f64 / samples as f64;
+            let velocity = self.velocity_deg_s(t);
+            if velocity < -1e-12 * scale {
+                return Err(VitreousError::InadmissibleSaccade(format!(
+                    "the eye would run backwards ({velocity:.3} °/s at t = {:.4} s); choose a peak velocity closer to the minimum-jerk value {:.1} °/s",
+                    t,
+                    Saccade::new(self.amplitude_deg, None).map(|s| s.peak_velocity_deg_s()).unwrap_or(f64::NAN)
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    fn derivative(&self, t_s: f64, order: usize) -> f64 {
+        if t_s <= 0.0 || t_s >= self.duration_s {
+            return if order == 0 && t_s >= self.duration_s { self.amplitude_deg } else { 0.0 };
+        }
+        (order..6)
+            .map(|k| {
+                let falling: f64 = (0..order).map(|i| (k - i) as f64).product();
+                falling * self.coefficients[k] * t_s.powi((k - order) as i32)
+            })
+            .sum()
+    }
+
+    /// ψ(t) in degrees (A after ts).
+    pub fn angle_deg(&self, t_s: f64) -> f64 {
+        self.derivative(t_s, 0)
+    }
+
+    /// ψ′(t) in °/s.
+    pub fn velocity_deg_s(&self, t_s: f64) -> f64 {
+        self.derivative(t_s, 1)
+    }
+
+    /// ψ″(t) in °/s².
+    pub fn acceleration_deg_s2(&self, t_s: f64) -> f64 {
+        self.derivative(t_s, 2)
+    }
+
+    /// Ωp = ψ′(tp).
+    pub fn peak_velocity_deg_s(&self) -> f64 {
+        self.velocity_deg_s(self.peak_time_s)
+    }
+
+    /// The motion of O in nondimensional time for time scale `time_scale_s` (T0) and lens distance d0.
+    pub fn frame_motion(&self, time_scale_s: f64, lens_distance: f64) -> FrameMotion {
+        let to_rad = std::f64::consts::PI / 180.0;
+        let mut acceleration = [0.0; 4];
+        let mut velocity = [0.0; 5];
+        for k in 2..6 {
+            let c = lens_distance * to_rad * self.coefficients[k] * time_scale_s.powi(k as i32);
+            acceleration[k - 2] = (k * (k - 1)) as f64 * c;
+            velocity[k - 1] = k as f64 * c;
+        }
+        FrameMotion { duration: self.duration_s / time_scale_s, acceleration, velocity }
+    }
+}
+
+/// Motion of the frame point O, u_o = d0 ψ (ψ in radians), in nondimensional time (Eq. 2.12).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameMotion {
+    /// ts / T0.
+    pub duration: f64,
+    /// ü_o(t) = Σ q_k t^k on [0, ts], zero afterwards.
+    pub acceleration: [f64; 4],
+    /// u̇_o(t) = Σ p_k t^k on [0, ts], zero afterwards.
+    pub velocity: [f64; 5],
+}
+
+fn polynomial(coefficients: &[f64], t: f64) -> f64 {
+    coefficients.iter().rev().fold(0.0, |acc, &c| acc * t + c)
+}
+
+impl FrameMotion {
+    /// ü_o(t).
+    pub fn acceleration_at(&self, t: f64) -> f64 {
+        if t < 0.0 || t > self.duration { 0.0 } else { polynomial(&self.acceleration, t) }
+    }
+
+    /// u̇_o(t).
+    pub fn velocity_at(&self, t: f64) -> f64 {
+        if t < 0.0 || t > self.duration { 0.0 } else { polynomial(&self.velocity, t) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn symmetric_case_is_the_classic_minimum_jerk() {
+        let shape = minimum_jerk_shape(0.5).unwrap();
+        let classic = [0.0, 10.0, -15.0, 6.0];
+        for (a, b) in shape.iter().zip(classic) {
+            assert!((a - b).abs() < 1e-11, "{shape:?}");
+        }
+    }
+}

@@ -1,0 +1,212 @@
+//! Trial functions w(r, φ) = R(r) Φn(φ*) and their derivatives on the true domain (Eqs. 4.24–4.27).
+//!
+//! With φ* = s(r) φ (Eq. 3.13):
+//! ```text
+//! w_φ  = s R Φ′
+//! w_r  = R′ Φ + (s′/s) φ* R Φ′
+//! w_rφ = s′ R Φ′ + s R′ Φ′ + (s′/s) φ* s R Φ″
+//! ```
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::geometry::{AngleScale, Eye, Region};
+use crate::params::Material;
+use crate::special::{bessel_j, bessel_y};
+
+/// Displacement component a trial function describes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Component {
+    /// u: radial displacement.
+    #[serde(rename = "u")]
+    Radial,
+    /// v: circumferential displacement.
+    #[serde(rename = "v")]
+    Circumferential,
+}
+
+/// Φn(φ*): cos nφ* for odd n, sin nφ* for even n (Eq. 3.16). Both vanish at φ* = ±π/2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Angular {
+    pub n: usize,
+}
+
+impl Angular {
+    /// (Φ, Φ′, Φ″) at φ*.
+    pub fn eval(&self, mapped_angle: f64) -> (f64, f64, f64) {
+        let n = self.n as f64;
+        let (sin, cos) = (n * mapped_angle).sin_cos();
+        if self.n % 2 == 1 { (cos, -n * sin, -n * n * cos) } else { (sin, n * cos, -n * n * sin) }
+    }
+
+    /// Whether Φn is even in φ* (odd n).
+    pub fn is_even(&self) -> bool {
+        self.n % 2 == 1
+    }
+}
+
+/// Radial part of a trial function, piecewise over S1 and S2.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Radial {
+    /// The constrained mode's radial function (Eqs. 3.16, 3.19 as read in MODEL.md §5):
+    /// a1 J_ξ(α1 r) in S1 and a2 W(r) in S2, W(r) = J1(α2 r) Y1(α2 R0) − Y1(α2 r) J1(α2 R0).
+    Bessel { order: f64, alpha1: f64, alpha2: f64, a1: f64, a2: f64, j1_r0: f64, y1_r0: f64 },
+    /// sin(jπ r/Rd) in S1 and sin(jπ (r − R0)/(R0 − Rd)) in S2, one coefficient for both (Eqs. 4.26–4.27).
+    Sine { j: usize },
+}
+
+/// Value and slope of a radial function.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RadialValue {
+    pub value: f64,
+    pub slope: f64,
+}
+
+/// W(r) and W′(r) for the detached region (pole-free form of 3.16b with S = J1(α2R0)/Y1(α2R0)).
+pub fn detached_bessel(alpha2: f64, j1_r0: f64, y1_r0: f64, r: f64) -> Result<RadialValue> {
+    let j = bessel_j(1.0, alpha2 * r)?;
+    let y = bessel_y(1.0, alpha2 * r)?;
+    Ok(RadialValue {
+        value: j.value * y1_r0 - y.value * j1_r0,
+        slope: alpha2 * (j.slope * y1_r0 - y.slope * j1_r0),
+    })
+}
+
+impl Radial {
+    /// R and R′ at r on the side `region` of C4 (both sides matter only at r = Rd).
+    pub fn eval(&self, eye: &Eye, r: f64, region: Region) -> Result<RadialValue> {
+        match *self {
+            Radial::Bessel { order, alpha1, alpha2, a1, a2, j1_r0, y1_r0 } => match region {
+                Region::Attached => {
+                    let j = bessel_j(order, alpha1 * r)?;
+                    Ok(RadialValue { value: a1 * j.value, slope: a1 * alpha1 * j.slope })
+                }
+                Region::Detached => {
+                    let w = detached_bessel(alpha2, j1_r0, y1_r0, r)?;
+                    Ok(RadialValue { value: a2 * w.value, slope: a2 * w.slope })
+                }
+            },
+            Radial::Sine { j } => {
+                let (k, x) = match region {
+                    Region::Attached => {
+                        let k = j as f64 * std::f64::consts::PI / eye.detachment_radius;
+                        (k, k * r)
+                    }
+                    Region::Detached => {
+                        let k = j as f64 * std::f64::consts::PI / (eye.max_radius - eye.detachment_radius);
+                        (k, k * (r - eye.max_radius))
+                    }
+                };
+                Ok(RadialValue { value: x.sin(), slope: k * x.cos() })
+            }
+        }
+    }
+}
+
+/// A trial function and the derivatives the energies, stresses and constraint force need.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TrialValue {
+    pub value: f64,
+    pub d_r: f64,
+    pub d_phi: f64,
+    pub d_r_phi: f64,
+}
+
+impl TrialValue {
+    /// Combines radial and angular parts through the chain rule (module docs).
+    pub fn combine(radial: RadialValue, angular: (f64, f64, f64), scale: AngleScale, mapped_angle: f64) -> Self {
+        let (phi, dphi, ddphi) = angular;
+        let AngleScale { s, ds_dr } = scale;
+        let ratio = ds_dr / s * mapped_angle;
+        Self {
+            value: radial.value * phi,
+            d_r: radial.slope * phi + ratio * radial.value * dphi,
+            d_phi: s * radial.value * dphi,
+            d_r_phi: ds_dr * radial.value * dphi + s * radial.slope * dphi + ratio * s * radial.value * ddphi,
+        }
+    }
+
+    /// This value times `factor`.
+    pub fn scaled(self, factor: f64) -> Self {
+        Self {
+            value: self.value * factor,
+            d_r: self.d_r * factor,
+            d_phi: self.d_phi * factor,
+            d_r_phi: self.d_r_phi * factor,
+        }
+    }
+
+    /// self + factor·other.
+    pub fn add_scaled(&mut self, other: &Self, factor: f64) {
+        self.value += factor * other.value;
+        self.d_r += factor * other.d_r;
+        self.d_phi += factor * other.d_phi;
+        self.d_r_phi += factor * other.d_r_phi;
+    }
+}
+
+/// One trial function of the Ritz basis (or one constrained mode shape).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trial {
+    pub component: Component,
+    pub n: usize,
+    pub j: usize,
+    pub radial: Radial,
+    /// Normalisation factor (unit mass ∫ρ w² dA = 1).
+    pub scale: f64,
+}
+
+impl Trial {
+    /// The normalised trial at (r, φ*) on side `region`.
+    pub fn eval(&self, eye: &Eye, r: f64, mapped_angle: f64, region: Region) -> Result<TrialValue> {
+        let radial = self.radial.eval(eye, r, region)?;
+        Ok(TrialValue::combine(radial, Angular { n: self.n }.eval(mapped_angle), eye.angle_scale(r), mapped_angle)
+            .scaled(self.scale))
+    }
+
+    /// Whether the trial belongs to the family the saccade excites: v even in φ (odd n) with u odd in φ (even n).
+    pub fn is_excited_family(&self) -> bool {
+        let even = Angular { n: self.n }.is_even();
+        match self.component {
+            Component::Circumferential => even,
+            Component::Radial => !even,
+        }
+    }
+}
+
+/// Strains of a displacement (u, v) at radius r: (ε_rr, ε_φφ, γ = 2ε_rφ) (Eq. 2.2).
+pub fn strains(r: f64, u: &TrialValue, v: &TrialValue) -> [f64; 3] {
+    [u.d_r, (v.d_phi + u.value) / r, u.d_phi / r + v.d_r - v.value / r]
+}
+
+/// Elastic stresses (σ_rr, σ_φφ, σ_rφ) of strains (ε_rr, ε_φφ, γ) in `region` (Eqs. 2.4, 2.5).
+pub fn elastic_stress(material: &Material, region: Region, strain: [f64; 3]) -> [f64; 3] {
+    let [err, epp, gamma] = strain;
+    let (g, nu, normal) = match region {
+        Region::Attached => (material.g1, material.nu1, true),
+        Region::Detached => (material.g2, material.nu2, material.detached_law == crate::params::DetachedLaw::Isotropic),
+    };
+    if normal {
+        let c = 2.0 * g / (1.0 - 2.0 * nu);
+        [c * ((1.0 - nu) * err + nu * epp), c * ((1.0 - nu) * epp + nu * err), g * gamma]
+    } else {
+        [0.0, 0.0, g * gamma]
+    }
+}
+
+/// Damping proportionality μ of `region` (Eq. 2.29).
+pub fn damping(material: &Material, region: Region) -> f64 {
+    match region {
+        Region::Attached => material.mu1,
+        Region::Detached => material.mu2,
+    }
+}
+
+/// Density of `region`.
+pub fn density(material: &Material, region: Region) -> f64 {
+    match region {
+        Region::Attached => material.rho1,
+        Region::Detached => material.rho2,
+    }
+}
