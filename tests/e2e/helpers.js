@@ -1,0 +1,77 @@
+// Shared set-up for the page tests: Debian's Chromium through playwright-core, a page that
+// records console errors and uncaught exceptions, and screenshots under target/e2e-screenshots/.
+import { chromium } from 'playwright-core';
+import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+
+export const BASE = process.env.E2E_BASE_URL || 'http://127.0.0.1:8000/';
+export const SHOTS = process.env.E2E_SCREENSHOTS || path.resolve('target/e2e-screenshots');
+mkdirSync(SHOTS, { recursive: true });
+
+const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--no-first-run', '--disable-sync'];
+
+/** A browser in a fresh temporary profile; close() removes the profile. */
+export async function launch() {
+  const dir = mkdtempSync(path.join(tmpdir(), 'vitreous-e2e-'));
+  const context = await chromium.launchPersistentContext(dir, {
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    args: ARGS,
+    viewport: { width: 1400, height: 1000 },
+    deviceScaleFactor: 1,
+    acceptDownloads: true,
+  });
+  return {
+    context,
+    async close() { await context.close(); rmSync(dir, { recursive: true, force: true }); },
+  };
+}
+
+/** Open the page with a query string; resolves once the first result is drawn. */
+export async function openPage(browser, query = '', { waitReady = true } = {}) {
+  const page = await browser.context.newPage();
+  const problems = [];
+  page.on('console', msg => { if (msg.type() === 'error') problems.push('console.error: ' + msg.text()); });
+  page.on('pageerror', err => problems.push('pageerror: ' + err.message));
+  page.on('requestfailed', req => problems.push('requestfailed: ' + req.url() + ' ' + (req.failure() || {}).errorText));
+  const t0 = Date.now();
+  await page.goto(BASE + (query ? '?' + query.replace(/^\?/, '') : ''));
+  if (waitReady) await page.waitForFunction(() => window.__app && window.__app.ready === true, null, { timeout: 60000 });
+  return { page, problems, wallMs: Date.now() - t0 };
+}
+
+export const shot = (page, name, opts = {}) => page.screenshot({ path: path.join(SHOTS, name + '.png'), ...opts });
+
+/** Pixel statistics of a canvas inside `selector` (all of its canvases' union is not taken: the first). */
+export async function canvasStats(page, selector) {
+  return page.$eval(selector, c => {
+    const ctx = c.getContext('2d');
+    const { data } = ctx.getImageData(0, 0, c.width, c.height);
+    const colours = new Set();
+    let dark = 0, coloured = 0, opaque = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const r = data[i], g = data[i + 1], b = data[i + 2], a = data[i + 3];
+      if (a < 200) continue;
+      opaque++;
+      if (r < 60 && g < 60 && b < 60) dark++;
+      if (Math.max(r, g, b) - Math.min(r, g, b) > 40) { coloured++; colours.add((r >> 3) << 10 | (g >> 3) << 5 | (b >> 3)); }
+    }
+    let h = 0;
+    for (let i = 0; i < data.length; i += 97) h = (h * 31 + data[i]) >>> 0;
+    return { width: c.width, height: c.height, opaque, dark, coloured, distinctColours: colours.size, hash: h };
+  });
+}
+
+/** Set an <input>'s value as a person typing would, firing input/change. */
+export async function setValue(page, selector, value) {
+  await page.fill(selector, String(value));
+  await page.$eval(selector, el => el.dispatchEvent(new Event('change', { bubbles: true })));
+}
+
+export async function waitUpdate(page, previousCount) {
+  await page.waitForFunction(n => window.__app.perf.count > n, previousCount, { timeout: 30000 });
+  // let the frame with the new drawing land
+  await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
+}

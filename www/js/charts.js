@@ -1,0 +1,219 @@
+// Line charts on uPlot (vendored in www/vendor/uplot): axes, ticks, legends with hover
+// read-out, zoom by dragging (double-click resets) and PNG/CSV/JSON export.
+import uPlot from '../vendor/uplot/uPlot.esm.js';
+import { compose, toCsv, toJson, download, downloadCanvas } from './export.js';
+
+// Okabe–Ito palette (colour-blind safe), yellow left out (invisible on white).
+export const PALETTE = ['#0072B2', '#E69F00', '#009E73', '#D55E00', '#CC79A7', '#56B4E9', '#000000', '#8C6D1F'];
+export const DASHES = [[], [8, 4], [2, 3], [10, 3, 2, 3]];
+
+export const theme = { big: false };
+const fontPx = () => (theme.big ? 18 : 13);
+const lineScale = () => (theme.big ? 1.6 : 1);
+
+export function fmt(x, digits = 4) {
+  if (x === null || x === undefined || Number.isNaN(x)) return '–';
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  if (a >= 1e5 || a < 1e-3) return x.toExponential(digits - 1);
+  return String(Number(x.toPrecision(digits)));
+}
+
+/** An SI prefix so that |value| displays in [1, 1000). */
+export function siPrefix(value) {
+  const a = Math.abs(value);
+  const table = [[1e-12, 'p'], [1e-9, 'n'], [1e-6, 'µ'], [1e-3, 'm'], [1, ''], [1e3, 'k'], [1e6, 'M']];
+  if (!(a > 0) || !Number.isFinite(a)) return { factor: 1, prefix: '' };
+  let best = table[4];
+  for (const t of table) if (a >= t[0] * 0.9999) best = t;
+  return { factor: 1 / best[0], prefix: best[1] };
+}
+
+const nullify = arr => Array.from(arr, x => (x === null || x === undefined || Number.isNaN(x) ? null : x));
+
+export class LineChart {
+  /**
+   * el: container; cfg: {title, xLabel, yLabel, y2Label, height, overlay(u, chart), yRange, xRange, filename}
+   */
+  constructor(el, cfg) {
+    this.el = el;
+    this.cfg = cfg;
+    this.u = null;
+    this.spec = null;
+    this.sig = '';
+    this.ro = new ResizeObserver(() => this.resize());
+    this.ro.observe(el);
+  }
+
+  height() {
+    const h = this.cfg.height || 260;
+    return theme.big ? Math.round(h * 1.3) : h;
+  }
+
+  resize() {
+    if (!this.u) return;
+    const w = Math.max(200, this.el.clientWidth);
+    if (Math.abs(w - this.u.width) > 1 || this.u.height !== this.height()) this.u.setSize({ width: w, height: this.height() });
+  }
+
+  /** spec: {x: Array, series: [{label, color, dash, width, scale, points, values}], xLabel?, yLabel?, meta} */
+  update(spec) {
+    this.spec = spec;
+    const sig = JSON.stringify([spec.series.map(s => [s.label, s.color, s.dash, s.width, s.scale, !!s.points]),
+      spec.xLabel, spec.yLabel, spec.y2Label, theme.big]);
+    const data = [Array.from(spec.x), ...spec.series.map(s => nullify(s.values))];
+    if (this.u && sig === this.sig) {
+      this.u.setData(data);
+      return;
+    }
+    this.sig = sig;
+    if (this.u) this.u.destroy();
+    this.el.textContent = '';
+    this.u = new uPlot(this.options(spec), data, this.el);
+  }
+
+  redraw() { if (this.u) this.u.redraw(false, false); }
+
+  options(spec) {
+    const f = fontPx(), ls = lineScale();
+    const font = `${f}px system-ui, sans-serif`;
+    const labelFont = `bold ${f}px system-ui, sans-serif`;
+    const axis = (label, extra = {}) => ({
+      label, font, labelFont, stroke: '#222', labelSize: f + 10,
+      grid: { stroke: '#e3e3e3', width: 1 }, ticks: { stroke: '#999', width: 1, size: 6 },
+      size: (u, values) => {
+        if (!values) return 50;
+        const longest = Math.max(...values.map(v => String(v).length));
+        return Math.max(40, longest * f * 0.62 + 16);
+      },
+      ...extra,
+    });
+    const cfg = this.cfg;
+    const scales = { x: { time: false } };
+    if (cfg.xRange) scales.x.range = cfg.xRange;
+    scales.y = cfg.yRange ? { range: cfg.yRange } : {};
+    const axes = [axis(spec.xLabel || cfg.xLabel, { size: f * 2 + 20 }), axis(spec.yLabel || cfg.yLabel)];
+    if (spec.y2Label || cfg.y2Label) {
+      scales.y2 = cfg.y2Range ? { range: cfg.y2Range } : {};
+      axes.push(axis(spec.y2Label || cfg.y2Label, { scale: 'y2', side: 1, grid: { show: false } }));
+    }
+    return {
+      width: Math.max(200, this.el.clientWidth),
+      height: this.height(),
+      scales,
+      axes,
+      series: [
+        { label: spec.xLabel || cfg.xLabel, value: (u, v) => fmt(v) },
+        ...spec.series.map(s => ({
+          label: s.label,
+          stroke: s.color,
+          width: (s.width || 2) * ls,
+          dash: s.dash && s.dash.length ? s.dash.map(d => d * ls) : undefined,
+          scale: s.scale || 'y',
+          points: s.points ? { show: true, size: (s.pointSize || 7) * ls, fill: s.color, stroke: s.color } : { show: false },
+          spanGaps: false,
+          value: (u, v) => fmt(v),
+        })),
+      ],
+      legend: { live: true },
+      cursor: { drag: { x: true, y: false, setScale: true }, points: { size: 8 * ls } },
+      hooks: {
+        drawClear: [u => { if (cfg.underlay) cfg.underlay(u, this); }],
+        draw: [u => { if (cfg.overlay) cfg.overlay(u, this); }],
+      },
+    };
+  }
+
+  // ---- export ----
+  pngCanvas() {
+    const s = this.spec;
+    return compose({
+      title: this.cfg.title,
+      subtitle: this.cfg.subtitle ? this.cfg.subtitle() : '',
+      rows: [[this.u.ctx.canvas]],
+      legend: s.series.map(x => ({ label: x.label, color: x.color, dash: x.dash })),
+    });
+  }
+  exportPng() { if (this.u) downloadCanvas(this.cfg.filename + '.png', this.pngCanvas()); }
+  exportCsv() {
+    if (!this.spec) return;
+    const s = this.spec;
+    const cols = [{ name: s.xLabel || this.cfg.xLabel, values: Array.from(s.x) },
+      ...s.series.map(x => ({ name: x.label, values: Array.from(x.values) }))];
+    download(this.cfg.filename + '.csv', toCsv(cols, this.cfg.subtitle ? this.cfg.subtitle() : ''), 'text/csv');
+  }
+  exportJson() {
+    if (!this.spec) return;
+    const s = this.spec;
+    const obj = {
+      title: this.cfg.title,
+      context: this.cfg.subtitle ? this.cfg.subtitle() : '',
+      x: { label: s.xLabel || this.cfg.xLabel, values: s.x },
+      series: s.series.map(x => ({ label: x.label, values: x.values })),
+      ...(s.meta ? { meta: s.meta } : {}),
+    };
+    download(this.cfg.filename + '.json', toJson(obj), 'application/json');
+  }
+}
+
+// ---- overlay drawing helpers (canvas px; call inside a draw hook) ----
+export function vline(u, x, { color = '#000', dash = [6, 4], width = 1.5, label } = {}) {
+  if (x === null || x === undefined || !Number.isFinite(x)) return;
+  const cx = u.valToPos(x, 'x', true);
+  const { left, top, width: w, height: h } = u.bbox;
+  if (cx < left - 1 || cx > left + w + 1) return;
+  const ctx = u.ctx;
+  ctx.save();
+  ctx.strokeStyle = color; ctx.lineWidth = width * devicePixelRatio * lineScale();
+  ctx.setLineDash(dash.map(d => d * devicePixelRatio));
+  ctx.beginPath(); ctx.moveTo(cx, top); ctx.lineTo(cx, top + h); ctx.stroke();
+  if (label) {
+    ctx.setLineDash([]);
+    ctx.fillStyle = color;
+    ctx.font = `${fontPx() * devicePixelRatio}px system-ui, sans-serif`;
+    const tw = ctx.measureText(label).width;
+    const tx = cx + 4 * devicePixelRatio + tw > left + w ? cx - 4 * devicePixelRatio - tw : cx + 4 * devicePixelRatio;
+    ctx.fillText(label, tx, top + (fontPx() + 2) * devicePixelRatio);
+  }
+  ctx.restore();
+}
+
+export function marker(u, x, y, { color = '#000', fill = true, size = 8, scale = 'y', label } = {}) {
+  if (![x, y].every(Number.isFinite)) return;
+  const cx = u.valToPos(x, 'x', true), cy = u.valToPos(y, scale, true);
+  const ctx = u.ctx, d = devicePixelRatio * lineScale();
+  ctx.save();
+  ctx.beginPath(); ctx.arc(cx, cy, size * d, 0, 2 * Math.PI);
+  ctx.lineWidth = 2.5 * d; ctx.strokeStyle = color;
+  if (fill) { ctx.fillStyle = color; ctx.fill(); } else { ctx.fillStyle = '#fff'; ctx.fill(); }
+  ctx.stroke();
+  if (label) {
+    ctx.fillStyle = '#111';
+    ctx.font = `bold ${fontPx() * devicePixelRatio}px system-ui, sans-serif`;
+    ctx.fillText(label, cx + (size + 4) * d, cy - (size + 2) * d);
+  }
+  ctx.restore();
+}
+
+export function arrow(u, x0, y0, x1, y1, { color = '#000', width = 2.5, scale = 'y', dash = [] } = {}) {
+  const ax = u.valToPos(x0, 'x', true), ay = u.valToPos(y0, scale, true);
+  const bx = u.valToPos(x1, 'x', true), by = u.valToPos(y1, scale, true);
+  const d = devicePixelRatio * lineScale();
+  const ctx = u.ctx;
+  const len = Math.hypot(bx - ax, by - ay);
+  if (!(len > 2)) return;
+  const ux = (bx - ax) / len, uy = (by - ay) / len, hl = Math.min(14 * d, len * 0.6);
+  ctx.save();
+  ctx.strokeStyle = color; ctx.fillStyle = color; ctx.lineWidth = width * d;
+  ctx.setLineDash(dash.map(q => q * d));
+  ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx - ux * hl * 0.8, by - uy * hl * 0.8); ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.beginPath();
+  ctx.moveTo(bx, by);
+  ctx.lineTo(bx - ux * hl - uy * hl * 0.45, by - uy * hl + ux * hl * 0.45);
+  ctx.lineTo(bx - ux * hl + uy * hl * 0.45, by - uy * hl - ux * hl * 0.45);
+  ctx.closePath(); ctx.fill();
+  ctx.restore();
+}
+
+export { uPlot };

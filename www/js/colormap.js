@@ -1,0 +1,59 @@
+// Colour maps for the eye heat map and its colour bar.
+// Diverging: ColorBrewer RdBu (11 classes, colour-blind safe), blue = negative, white = 0, red = positive.
+// Sequential: viridis (perceptually uniform, colour-blind safe) for non-negative quantities (magnitude).
+
+const RDBU = ['#053061', '#2166ac', '#4393c3', '#92c5de', '#d1e5f0', '#f7f7f7',
+  '#fddbc7', '#f4a582', '#d6604d', '#b2182b', '#67001f'];
+const VIRIDIS = ['#440154', '#482878', '#3e4989', '#31688e', '#26828e', '#1f9e89',
+  '#35b779', '#6ece58', '#b5de2b', '#fde725'];
+
+function hex(h) {
+  return [parseInt(h.slice(1, 3), 16), parseInt(h.slice(3, 5), 16), parseInt(h.slice(5, 7), 16)];
+}
+
+function buildLut(stops, n = 256) {
+  const rgb = stops.map(hex);
+  const lut = new Uint8ClampedArray(n * 3);
+  for (let i = 0; i < n; i++) {
+    const f = (i / (n - 1)) * (rgb.length - 1);
+    const k = Math.min(rgb.length - 2, Math.floor(f));
+    const w = f - k;
+    for (let c = 0; c < 3; c++) lut[i * 3 + c] = Math.round(rgb[k][c] * (1 - w) + rgb[k + 1][c] * w);
+  }
+  return lut;
+}
+
+export const MAPS = {
+  diverging: { name: 'RdBu (diverging, centred on 0)', lut: buildLut(RDBU) },
+  sequential: { name: 'viridis (sequential)', lut: buildLut(VIRIDIS) },
+};
+
+/** A colour scale: value -> LUT index; `lo`/`hi` are the ends of the bar. */
+export function makeScale(kind, min, max) {
+  let lo, hi;
+  if (kind === 'diverging') {
+    const m = Math.max(Math.abs(min), Math.abs(max)) || 1;
+    lo = -m; hi = m;
+  } else {
+    lo = Math.min(0, min); hi = max > lo ? max : lo + 1;
+  }
+  const lut = MAPS[kind].lut;
+  const n = lut.length / 3;
+  return {
+    kind, lo, hi, lut,
+    index(v) {
+      let f = (v - lo) / (hi - lo);
+      if (!(f >= 0)) f = 0; else if (f > 1) f = 1;
+      return Math.round(f * (n - 1));
+    },
+    css(v) {
+      const i = this.index(v) * 3;
+      return `rgb(${lut[i]},${lut[i + 1]},${lut[i + 2]})`;
+    },
+  };
+}
+
+/** Which map a quantity uses. */
+export function mapKindFor(quantity) {
+  return quantity === 'magnitude' ? 'sequential' : 'diverging';
+}
