@@ -1,1 +1,180 @@
-//! placeholder
+//! Detachment (§2.5, §3.3.6, §4.2.5): the energy release rate G(t) at the detachment points, its
+//! maximum over a saccade, the critical amplitude, the threshold path and the progression.
+
+use serde::Serialize;
+
+use crate::error::{Result, VitreousError};
+use crate::geometry::{Region, gauss_legendre};
+use crate::modal::{Displacement, ModalBasis};
+use crate::oscillator::State;
+use crate::saccade::FrameMotion;
+use crate::trial::{damping, density, elastic_stress, strains};
+
+/// σ·ε = σ_rr ε_rr + σ_φφ ε_φφ + σ_rφ γ.
+fn contract(stress: [f64; 3], strain: [f64; 3]) -> f64 {
+    stress[0] * strain[0] + stress[1] * strain[1] + stress[2] * strain[2]
+}
+
+/// Σ_m weights_m · shapes_m.
+fn superpose(shapes: &[Displacement], weights: impl Iterator<Item = f64>) -> Displacement {
+    let mut total = Displacement::default();
+    for (shape, w) in shapes.iter().zip(weights) {
+        total.add_scaled(shape, w);
+    }
+    total
+}
+
+/// The mode shapes where G is evaluated, precomputed once per basis.
+#[derive(Debug, Clone)]
+pub struct EnergyReleaseProbe {
+    /// Per-mode shapes at [a, b], each [S1 side, S2 side] of C4 at the retina.
+    points: [[Vec<Displacement>; 2]; 2],
+    /// Quadrature on C4 (S1 side): (weight incl. ds = Rd dφ, per-mode shapes).
+    interface: Vec<(f64, Vec<Displacement>)>,
+    radius: f64,
+    tangent_projection: f64,
+}
+
+/// G at one instant, split into its parts (nondimensional).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EnergyRelease {
+    /// Bracketed terms of (2.38) at a.
+    pub at_a: f64,
+    /// Bracketed terms of (2.38) at b.
+    pub at_b: f64,
+    /// [e_t·(−e_r)] ∫_C4 σ_rr ∂u1/∂r ds.
+    pub interface: f64,
+    pub total: f64,
+}
+
+impl EnergyReleaseProbe {
+    /// Shapes at a = (Rd, φw(Rd)) and b = (Rd, −φw(Rd)) on both sides, and on C4.
+    pub fn new(basis: &ModalBasis) -> Result<Self> {
+        let eye = &basis.eye;
+        let rd = eye.detachment_radius;
+        let at = |mapped: f64| -> Result<[Vec<Displacement>; 2]> {
+            Ok([
+                basis.mode_displacements(rd, mapped, Region::Attached)?,
+                basis.mode_displacements(rd, mapped, Region::Detached)?,
+            ])
+        };
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        let points = [at(half_pi)?, at(-half_pi)?];
+        let s = eye.angle_scale(rd).s;
+        let interface = gauss_legendre(48, -half_pi, half_pi)
+            .into_iter()
+            .map(|(mapped, w)| Ok((w * rd / s, basis.mode_displacements(rd, mapped, Region::Attached)?)))
+            .collect::<Result<_>>()?;
+        Ok(Self { points, interface, radius: rd, tangent_projection: eye.wall_tangent_projection() })
+    }
+
+    /// G(t) in its general form (2.38)/(3.11)/(4.15): at a and b,
+    /// ½[σ1·ε1 − σ2·ε2] − ρ1/2 |u̇1 + u̇o f|² + ρ2/2 |u̇2 + u̇o f|² (the σnt ∂u^(t)/∂s terms vanish:
+    /// u^(t) = 0 along the attached wall, σnt = 0 on the detached one), plus
+    /// [e_t·(−e_r)]_a ∫_C4 σ_rr^(T;1) ∂u1/∂r ds. Stresses are total: elastic law of ε + μ ε̇.
+    pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame: &FrameMotion, t: f64) -> EnergyRelease {
+        let m = &basis.material;
+        let eye = &basis.eye;
+        let r = self.radius;
+        let frame_velocity = frame.velocity_at(t);
+        let eta = || states.iter().map(|s| s.displacement);
+        let eta_dot = || states.iter().map(|s| s.velocity);
+        let mut at = [0.0; 2];
+        for (k, sides) in self.points.iter().enumerate() {
+            let phi = if k == 0 { eye.detachment_point_angle() } else { -eye.detachment_point_angle() };
+            let f = eye.loading_direction(r, phi);
+            let mut value = 0.0;
+            for (side, region, sign) in [(0, Region::Attached, 1.0), (1, Region::Detached, -1.0)] {
+                let d = superpose(&sides[side], eta());
+                let rate = superpose(&sides[side], eta_dot());
+                let strain = strains(r, &d.u, &d.v);
+                let strain_rate = strains(r, &rate.u, &rate.v);
+                let mu = damping(m, region);
+                let total = [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]);
+                let stress = elastic_stress(m, region, total);
+                let rho = density(m, region);
+                let kinetic = (rate.u.value + frame_velocity * f.0).powi(2) + (rate.v.value + frame_velocity * f.1).powi(2);
+                value += sign * (0.5 * contract(stress, strain) - 0.5 * rho * kinetic);
+            }
+            at[k] = value;
+        }
+        let mu1 = damping(m, Region::Attached);
+        let mut integral = 0.0;
+        for (w, shapes) in &self.interface {
+            let d = superpose(shapes, eta());
+            let rate = superpose(shapes, eta_dot());
+            let strain = strains(r, &d.u, &d.v);
+            let strain_rate = strains(r, &rate.u, &rate.v);
+            let stress = elastic_stress(m, Region::Attached, [0, 1, 2].map(|i| strain[i] + mu1 * strain_rate[i]));
+            integral += w * stress[0] * d.u.d_r;
+        }
+        let interface = self.tangent_projection * integral;
+        EnergyRelease { at_a: at[0], at_b: at[1], interface, total: at[0] + at[1] + interface }
+    }
+
+    /// The seed's reduced form (3.30)/(4.36), valid for ρ1 = ρ2, G1 = G2, μ1 = μ2:
+    /// Σ_{a,b} G1(1 − ν1)/(1 − 2ν1) (1/r²)(v_φ + μ1 v̇_φ) v_φ + [e_t·(−e_r)] ∫_C4 σ_rr ∂u1/∂r ds.
+    pub fn evaluate_reduced(&self, basis: &ModalBasis, states: &[State], frame: &FrameMotion, t: f64) -> f64 {
+        let m = &basis.material;
+        let r = self.radius;
+        let coefficient = m.g1 * (1.0 - m.nu1) / (1.0 - 2.0 * m.nu1);
+        let mut total = self.evaluate(basis, states, frame, t).interface;
+        for sides in &self.points {
+            let d = superpose(&sides[0], states.iter().map(|s| s.displacement));
+            let rate = superpose(&sides[0], states.iter().map(|s| s.velocity));
+            total += coefficient * (d.v.d_phi + m.mu1 * rate.v.d_phi) * d.v.d_phi / (r * r);
+        }
+        total
+    }
+}
+
+/// A sampled curve G(t) and its refined maximum.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EnergyReleaseCurve {
+    /// Nondimensional times.
+    pub time: Vec<f64>,
+    /// Nondimensional G.
+    pub g: Vec<f64>,
+    pub g_max: f64,
+    pub time_of_max: f64,
+}
+
+/// Samples G on [0, t_end] and refines the maximum by golden-section search around the best sample.
+pub fn energy_release_curve(
+    basis: &ModalBasis,
+    probe: &EnergyReleaseProbe,
+    response: &crate::modal::ModalResponse,
+    samples: usize,
+) -> Result<EnergyReleaseCurve> {
+    let t_end = response.settling_time(6.0);
+    let g_at = |t: f64| probe.evaluate(basis, &response.states(t), &response.frame, t).total;
+    let samples = samples.max(16);
+    let time: Vec<f64> = (0..samples).map(|k| t_end * k as f64 / (samples - 1) as f64).collect();
+    let g: Vec<f64> = time.iter().map(|&t| g_at(t)).collect();
+    if g.iter().any(|v| !v.is_finite()) {
+        return Err(VitreousError::NonConvergence("the energy release rate is not finite".into()));
+    }
+    let best = (0..samples).max_by(|&a, &b| g[a].total_cmp(&g[b])).unwrap_or(0);
+    let (mut lo, mut hi) = (time[best.saturating_sub(1)], time[(best + 1).min(samples - 1)]);
+    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut x1, mut x2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+    let (mut f1, mut f2) = (g_at(x1), g_at(x2));
+    for _ in 0..60 {
+        if f1 > f2 {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - ratio * (hi - lo);
+            f1 = g_at(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + ratio * (hi - lo);
+            f2 = g_at(x2);
+        }
+    }
+    let (t_refined, g_refined) = if f1 > f2 { (x1, f1) } else { (x2, f2) };
+    let (time_of_max, g_max) = if g_refined >= g[best] { (t_refined, g_refined) } else { (time[best], g[best]) };
+    Ok(EnergyReleaseCurve { time, g, g_max, time_of_max })
+}

@@ -1,1 +1,183 @@
-//! placeholder
+//! Displacement, stress and constraint-force fields on a polar grid that follows the eye's own
+//! outline (§3.3.5, §4.2.4): node (i, k) at r_i = R0·i/(nr − 1), φ*_k = −π/2 + π k/(nphi − 1).
+//! Mode shapes are evaluated once per grid; a new time only recombines them.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Result, VitreousError};
+use crate::geometry::{Eye, Region};
+use crate::modal::{Displacement, ModalBasis};
+use crate::oscillator::State;
+use crate::params::ModelKind;
+use crate::trial::{damping, density, elastic_stress, strains};
+
+/// A field quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    /// Circumferential displacement v.
+    V,
+    /// Radial displacement u.
+    U,
+    /// |(u, v)|.
+    Magnitude,
+    /// Total σ_φφ (elastic + viscous, without the IOP).
+    SigmaPhiphi,
+    /// Total σ_rr.
+    SigmaRr,
+    /// Total σ_rφ.
+    SigmaRphi,
+    /// Constraint body force λ of the constrained model (Eq. 3.9).
+    Lambda,
+}
+
+impl Quantity {
+    /// Every quantity, in display order.
+    pub const ALL: [Quantity; 7] = [Self::V, Self::U, Self::Magnitude, Self::SigmaPhiphi, Self::SigmaRr, Self::SigmaRphi, Self::Lambda];
+
+    /// Parses the CLI/JS name.
+    pub fn parse(name: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|q| q.name() == name)
+            .ok_or_else(|| VitreousError::invalid("quantity", format!("unknown field '{name}'; use one of v, u, magnitude, sigma_phiphi, sigma_rr, sigma_rphi, lambda")))
+    }
+
+    /// The CLI/JS name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::V => "v",
+            Self::U => "u",
+            Self::Magnitude => "magnitude",
+            Self::SigmaPhiphi => "sigma_phiphi",
+            Self::SigmaRr => "sigma_rr",
+            Self::SigmaRphi => "sigma_rphi",
+            Self::Lambda => "lambda",
+        }
+    }
+
+    /// Kind of unit: displacement, stress or body force.
+    pub fn kind(self) -> QuantityKind {
+        match self {
+            Self::V | Self::U | Self::Magnitude => QuantityKind::Displacement,
+            Self::Lambda => QuantityKind::BodyForce,
+            _ => QuantityKind::Stress,
+        }
+    }
+}
+
+/// What a quantity measures (for units).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum QuantityKind {
+    Displacement,
+    Stress,
+    BodyForce,
+}
+
+/// One grid node and every mode's shape there.
+#[derive(Debug, Clone)]
+struct Node {
+    r: f64,
+    phi: f64,
+    region: Region,
+    shapes: Vec<Displacement>,
+}
+
+/// The polar grid with the mode shapes evaluated on it.
+#[derive(Debug, Clone)]
+pub struct FieldGrid {
+    pub radial_nodes: usize,
+    pub angular_nodes: usize,
+    nodes: Vec<Node>,
+}
+
+impl FieldGrid {
+    /// Grid of `radial_nodes` × `angular_nodes` (each 2..=512). The centre and the posterior pole
+    /// are evaluated a hair inside the domain (the mapped angle is singular exactly there).
+    pub fn new(basis: &ModalBasis, radial_nodes: usize, angular_nodes: usize) -> Result<Self> {
+        for (field, n) in [("nr", radial_nodes), ("nphi", angular_nodes)] {
+            if !(2..=512).contains(&n) {
+                return Err(VitreousError::invalid(field, format!("grid size must be from 2 to 512 (got {n})")));
+            }
+        }
+        let eye: &Eye = &basis.eye;
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        let angles: Vec<f64> = (0..angular_nodes).map(|k| -half_pi + std::f64::consts::PI * k as f64 / (angular_nodes - 1) as f64).collect();
+        let mut nodes = Vec::with_capacity(radial_nodes * angular_nodes);
+        for i in 0..radial_nodes {
+            let r = (eye.max_radius * i as f64 / (radial_nodes - 1) as f64).clamp(1e-6 * eye.max_radius, eye.max_radius * (1.0 - 1e-6));
+            let region = eye.region(r);
+            let scale = eye.angle_scale(r).s;
+            for (angle, shapes) in angles.iter().zip(basis.ring_displacements(r, &angles, region)?) {
+                nodes.push(Node { r, phi: angle / scale, region, shapes });
+            }
+        }
+        Ok(Self { radial_nodes, angular_nodes, nodes })
+    }
+
+    /// Node positions (x, y), nondimensional, x towards the posterior pole.
+    pub fn positions(&self) -> Vec<(f64, f64)> {
+        self.nodes.iter().map(|n| Eye::position(n.r, n.phi)).collect()
+    }
+
+    /// `quantity` at every node for modal states `states` (η, η̇) and frame acceleration `frame_acceleration`
+    /// (nondimensional), with the displacement components (u, v) at every node for arrows.
+    pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame_acceleration: f64, quantity: Quantity) -> Result<FieldValues> {
+        if quantity == Quantity::Lambda && basis.model != ModelKind::Constrained {
+            return Err(VitreousError::invalid("quantity", "the constraint force λ exists only in the constrained model (the full model has no constraint)"));
+        }
+        let m = &basis.material;
+        let mut values = Vec::with_capacity(self.nodes.len());
+        let mut displacement = Vec::with_capacity(self.nodes.len());
+        for node in &self.nodes {
+            let mut d = Displacement::default();
+            let mut rate = Displacement::default();
+            for (shape, s) in node.shapes.iter().zip(states) {
+                d.add_scaled(shape, s.displacement);
+                rate.add_scaled(shape, s.velocity);
+            }
+            let mu = damping(m, node.region);
+            let r = node.r;
+            let stress = || {
+                let strain = strains(r, &d.u, &d.v);
+                let strain_rate = strains(r, &rate.u, &rate.v);
+                elastic_stress(m, node.region, [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]))
+            };
+            let value = match quantity {
+                Quantity::V => d.v.value,
+                Quantity::U => d.u.value,
+                Quantity::Magnitude => d.u.value.hypot(d.v.value),
+                Quantity::SigmaRr => stress()[0],
+                Quantity::SigmaPhiphi => stress()[1],
+                Quantity::SigmaRphi => stress()[2],
+                Quantity::Lambda => constraint_force(basis, node.region, r, node.phi, &d, &rate, frame_acceleration),
+            };
+            values.push(value);
+            displacement.push((d.u.value, d.v.value));
+        }
+        Ok(FieldValues { values, displacement })
+    }
+}
+
+/// λ = k^(1,2)(v + μ v̇) + ρ f_r ü_o, the force per unit volume that keeps u ≡ 0 (Eq. 3.9a). In S1
+/// k^(1,2) w = G1/(1 − 2ν1) (1/r)[(3 − 4ν1) w_φ/r − w_rφ]; in S2 the consistent reading of (3.9b)
+/// from (2.26b), k2^(1,2) w = −(G2/r)[w_rφ − w_φ/r] (the printed 1/r² prefactor is dimensionally off).
+fn constraint_force(basis: &ModalBasis, region: Region, r: f64, phi: f64, d: &Displacement, rate: &Displacement, frame_acceleration: f64) -> f64 {
+    let m = &basis.material;
+    let mu = damping(m, region);
+    let v_phi = d.v.d_phi + mu * rate.v.d_phi;
+    let v_rphi = d.v.d_r_phi + mu * rate.v.d_r_phi;
+    let k12 = match region {
+        Region::Attached => m.g1 / (1.0 - 2.0 * m.nu1) / r * ((3.0 - 4.0 * m.nu1) * v_phi / r - v_rphi),
+        Region::Detached => -m.g2 / r * (v_rphi - v_phi / r),
+    };
+    let (f_r, _) = basis.eye.loading_direction(r, phi);
+    k12 + density(m, region) * f_r * frame_acceleration
+}
+
+/// A field at every node (nondimensional) and the displacement (u, v) there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldValues {
+    pub values: Vec<f64>,
+    pub displacement: Vec<(f64, f64)>,
+}

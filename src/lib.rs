@@ -31,6 +31,7 @@ pub mod modal;
 pub mod oscillator;
 pub mod params;
 pub mod saccade;
+pub mod solver;
 pub mod special;
 pub mod trial;
 

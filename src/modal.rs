@@ -7,7 +7,7 @@ use crate::geometry::{Eye, Region};
 use crate::oscillator::{CubicPulse, Oscillator, State};
 use crate::params::{Material, ModelKind};
 use crate::saccade::FrameMotion;
-use crate::trial::{Component, Trial, TrialValue};
+use crate::trial::{Angular, Component, Trial, TrialValue};
 
 /// The trial function that dominates a mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -65,28 +65,40 @@ impl Displacement {
 }
 
 impl ModalBasis {
-    /// Every trial at (r, φ*) on side `region`.
-    pub fn trial_values(&self, r: f64, mapped_angle: f64, region: Region) -> Result<Vec<TrialValue>> {
-        self.trials.iter().map(|t| t.eval(&self.eye, r, mapped_angle, region)).collect()
-    }
-
     /// Every mode's displacement at (r, φ*) on side `region`.
     pub fn mode_displacements(&self, r: f64, mapped_angle: f64, region: Region) -> Result<Vec<Displacement>> {
-        let values = self.trial_values(r, mapped_angle, region)?;
-        Ok(self
-            .modes
+        Ok(self.ring_displacements(r, &[mapped_angle], region)?.remove(0))
+    }
+
+    /// Every mode's displacement at radius r for each mapped angle (radial parts evaluated once):
+    /// result[angle][mode].
+    pub fn ring_displacements(&self, r: f64, mapped_angles: &[f64], region: Region) -> Result<Vec<Vec<Displacement>>> {
+        let scale = self.eye.angle_scale(r);
+        let radial: Vec<_> = self.trials.iter().map(|t| t.radial.eval(&self.eye, r, region)).collect::<Result<_>>()?;
+        Ok(mapped_angles
             .iter()
-            .map(|mode| {
-                let mut d = Displacement::default();
-                for ((trial, value), &c) in self.trials.iter().zip(&values).zip(&mode.coefficients) {
-                    if c != 0.0 {
-                        match trial.component {
-                            Component::Radial => d.u.add_scaled(value, c),
-                            Component::Circumferential => d.v.add_scaled(value, c),
+            .map(|&angle| {
+                let values: Vec<TrialValue> = self
+                    .trials
+                    .iter()
+                    .zip(&radial)
+                    .map(|(t, &rv)| TrialValue::combine(rv, Angular { n: t.n }.eval(angle), scale, angle).scaled(t.scale))
+                    .collect();
+                self.modes
+                    .iter()
+                    .map(|mode| {
+                        let mut d = Displacement::default();
+                        for ((trial, value), &c) in self.trials.iter().zip(&values).zip(&mode.coefficients) {
+                            if c != 0.0 {
+                                match trial.component {
+                                    Component::Radial => d.u.add_scaled(value, c),
+                                    Component::Circumferential => d.v.add_scaled(value, c),
+                                }
+                            }
                         }
-                    }
-                }
-                d
+                        d
+                    })
+                    .collect()
             })
             .collect())
     }

@@ -1,0 +1,190 @@
+//! One façade for the CLI and the wasm API: a validated problem with its cached modal basis, and
+//! the sweeps over detachment size (threshold path, progression).
+
+use serde::Serialize;
+
+use crate::constrained::constrained_basis;
+use crate::detachment::{EnergyReleaseCurve, EnergyReleaseProbe, energy_release_curve};
+use crate::error::{Result, VitreousError};
+use crate::full::ritz_basis;
+use crate::geometry::{Eye, QuadratureOrder};
+use crate::modal::{ModalBasis, ModalResponse};
+use crate::params::{DetachedLaw, Inputs, ModelKind, Problem, detachment_range};
+use crate::saccade::Saccade;
+
+/// Samples of G(t) per curve (the maximum is refined beyond the samples).
+pub const CURVE_SAMPLES: usize = 400;
+/// Amplitude window in which critical amplitudes are sought: the saccade law's range (§2.4).
+pub const CRITICAL_AMPLITUDE_RANGE_DEG: (f64, f64) = (10.0, 50.0);
+
+/// A problem and its modal basis (which depends only on the inputs other than the amplitude).
+#[derive(Debug, Clone)]
+pub struct Solver {
+    pub inputs: Inputs,
+    pub problem: Problem,
+    pub basis: ModalBasis,
+    probe: EnergyReleaseProbe,
+}
+
+/// The modal basis of a validated problem, by model.
+pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
+    let eye = Eye::new(problem.lens_distance, problem.detachment, problem.metric)?;
+    let order = QuadratureOrder::default();
+    match problem.model {
+        ModelKind::Constrained => {
+            if problem.material.detached_law != DetachedLaw::Shear {
+                return Err(VitreousError::invalid(
+                    "detached_law",
+                    "the constrained model's closed-form modes assume the shear-only law (2.5) in S2; use the full or v-only model for the isotropic variant",
+                ));
+            }
+            constrained_basis(&eye, &problem.material, problem.basis.v_n, problem.basis.v_j, order)
+        }
+        ModelKind::Full | ModelKind::Vonly => ritz_basis(&eye, &problem.material, problem.basis, problem.model, order),
+    }
+}
+
+impl Solver {
+    /// Validates `inputs` and computes the modal basis.
+    pub fn new(inputs: &Inputs) -> Result<Self> {
+        let problem = inputs.problem()?;
+        let basis = modal_basis(&problem)?;
+        let probe = EnergyReleaseProbe::new(&basis)?;
+        Ok(Self { inputs: inputs.clone(), problem, basis, probe })
+    }
+
+    /// The saccade of amplitude `amplitude_deg` (with the inputs' peak velocity, if any).
+    pub fn saccade(&self, amplitude_deg: f64) -> Result<Saccade> {
+        Saccade::new(amplitude_deg, self.inputs.peak_velocity_deg_s)
+    }
+
+    /// Modal response to the saccade of amplitude `amplitude_deg`.
+    pub fn response(&self, amplitude_deg: f64) -> Result<ModalResponse> {
+        let saccade = self.saccade(amplitude_deg)?;
+        Ok(ModalResponse::new(&self.basis, saccade.frame_motion(self.problem.scales.time_s, self.problem.lens_distance)))
+    }
+
+    /// G(t) (nondimensional) over the saccade and the decay after it.
+    pub fn energy_release(&self, amplitude_deg: f64) -> Result<EnergyReleaseCurve> {
+        let response = self.response(amplitude_deg)?;
+        energy_release_curve(&self.basis, &self.probe, &response, CURVE_SAMPLES)
+    }
+
+    /// G_max(A) − 4γ.
+    fn excess(&self, amplitude_deg: f64) -> Result<f64> {
+        Ok(self.energy_release(amplitude_deg)?.g_max - self.problem.critical_energy_release)
+    }
+
+    /// A_cr: the amplitude at which G_max = 4γ, searched in [10°, 50°]; None when G_max stays on one
+    /// side of 4γ over the whole window ("none in range", never extrapolated). `table` holds already
+    /// computed (A, G_max) pairs used to bracket the crossing.
+    pub fn critical_amplitude(&self, table: &[(f64, f64)]) -> Result<Option<f64>> {
+        let (low, high) = CRITICAL_AMPLITUDE_RANGE_DEG;
+        let level = self.problem.critical_energy_release;
+        let mut points: Vec<(f64, f64)> = table.iter().filter(|(a, _)| (low..=high).contains(a)).map(|&(a, g)| (a, g - level)).collect();
+        for end in [low, high] {
+            if !points.iter().any(|(a, _)| (*a - end).abs() < 1e-12) {
+                points.push((end, self.excess(end)?));
+            }
+        }
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let Some(pair) = points.windows(2).find(|w| w[0].1 < 0.0 && w[1].1 >= 0.0) else {
+            return Ok(None);
+        };
+        let (mut a, mut fa, mut b) = (pair[0].0, pair[0].1, pair[1].0);
+        // Bisection: G_max is smooth in A but each evaluation is a full curve; 40 halvings reach 1e-10°.
+        for _ in 0..40 {
+            let mid = 0.5 * (a + b);
+            let fm = self.excess(mid)?;
+            if (fm < 0.0) == (fa < 0.0) {
+                a = mid;
+                fa = fm;
+            } else {
+                b = mid;
+            }
+            if b - a < 1e-9 {
+                break;
+            }
+        }
+        Ok(Some(0.5 * (a + b)))
+    }
+}
+
+/// One detachment size of the threshold path.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThresholdRow {
+    pub detachment: f64,
+    /// G_max per amplitude (nondimensional).
+    pub g_max: Vec<f64>,
+    pub critical_amplitude_deg: Option<f64>,
+    /// Natural frequencies (nondimensional) of this configuration's basis.
+    pub omega: Vec<f64>,
+}
+
+/// G_max over `amplitudes_deg` and A_cr at detachment size `detachment`.
+pub fn threshold_row(inputs: &Inputs, detachment: f64, amplitudes_deg: &[f64]) -> Result<ThresholdRow> {
+    let solver = Solver::new(&Inputs { detachment, ..inputs.clone() })?;
+    let g_max = amplitudes_deg.iter().map(|&a| Ok(solver.energy_release(a)?.g_max)).collect::<Result<Vec<_>>>()?;
+    let table: Vec<(f64, f64)> = amplitudes_deg.iter().copied().zip(g_max.iter().copied()).collect();
+    Ok(ThresholdRow {
+        detachment,
+        g_max,
+        critical_amplitude_deg: solver.critical_amplitude(&table)?,
+        omega: solver.basis.modes.iter().map(|m| m.omega).collect(),
+    })
+}
+
+/// Stability of growth along the threshold path: "unstable" where A_cr falls with δ (the next step
+/// needs less than the current saccade: growth runs away), "stable" where it rises, "none" where
+/// A_cr is not in range. Central differences inside, one-sided at the ends.
+pub fn threshold_stability(detachments: &[f64], critical: &[Option<f64>]) -> Vec<&'static str> {
+    let n = detachments.len();
+    (0..n)
+        .map(|k| {
+            let (lo, hi) = (k.saturating_sub(1), (k + 1).min(n.saturating_sub(1)));
+            match (critical.get(lo).copied().flatten(), critical.get(hi).copied().flatten(), critical[k]) {
+                (Some(a), Some(b), Some(_)) if hi > lo => {
+                    let slope = (b - a) / (detachments[hi] - detachments[lo]);
+                    if slope < 0.0 { "unstable" } else { "stable" }
+                }
+                _ => "none",
+            }
+        })
+        .collect()
+}
+
+/// Where a detachment grown by one saccade stops.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Progression {
+    /// δ visited, starting at the initial size.
+    pub detachment: Vec<f64>,
+    pub stopped_at: f64,
+    /// "no growth" (G_max < 4γ at the start), "arrest" (G_max falls below 4γ), "vitreous base".
+    pub reason: &'static str,
+}
+
+/// Steps δ forward by `step` from `inputs.detachment` while G_max(A, δ) ≥ 4γ (§3.3.6).
+pub fn progression(inputs: &Inputs, step: f64) -> Result<Progression> {
+    let problem = inputs.problem()?;
+    let (_, max) = detachment_range(problem.lens_distance);
+    let mut delta = inputs.detachment;
+    let mut path = vec![delta];
+    let grows = |d: f64| -> Result<bool> {
+        let solver = Solver::new(&Inputs { detachment: d, ..inputs.clone() })?;
+        Ok(solver.energy_release(inputs.amplitude_deg)?.g_max >= solver.problem.critical_energy_release)
+    };
+    if !grows(delta)? {
+        return Ok(Progression { detachment: path, stopped_at: delta, reason: "no growth" });
+    }
+    loop {
+        let next = (delta + step).min(max);
+        if next <= delta {
+            return Ok(Progression { detachment: path, stopped_at: delta, reason: "vitreous base" });
+        }
+        path.push(next);
+        if !grows(next)? {
+            return Ok(Progression { detachment: path, stopped_at: next, reason: "arrest" });
+        }
+        delta = next;
+    }
+}
