@@ -165,6 +165,7 @@ pub fn constrained_basis(eye: &Eye, material: &Material, n_max: usize, j_max: us
                 participation: matrices.load[k],
                 stiffness_attached: k1,
                 stiffness_detached: k2,
+                rayleigh_quotient: e1 + e2,
                 symmetric: trial.is_excited_family(),
                 dominant: Dominant { field: Component::Circumferential, n: trial.n, j: trial.j },
                 coefficients,

@@ -101,6 +101,7 @@ pub fn ritz_modes(trials: &[Trial], matrices: &Matrices, material: &Material) ->
                 participation: c.dot(&matrices.load),
                 stiffness_attached: k1,
                 stiffness_detached: k2,
+                rayleigh_quotient: lambda,
                 symmetric: t.is_excited_family(),
                 dominant: Dominant { field: t.component, n: t.n, j: t.j },
                 coefficients: c.iter().copied().collect(),

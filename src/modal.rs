@@ -30,6 +30,9 @@ pub struct Mode {
     pub stiffness_attached: f64,
     /// k̃2.
     pub stiffness_detached: f64,
+    /// Rayleigh quotient (U + U)/(T at unit ω) of the shape on the true domain. Equals ω² for Ritz
+    /// modes; exceeds it for the separable constrained modes, which are exact only on the mapped domain.
+    pub rayleigh_quotient: f64,
     /// Whether the mode belongs to the family the saccade excites (v even in φ).
     pub symmetric: bool,
     pub dominant: Dominant,

@@ -14,7 +14,7 @@ pub const REFERENCE_DENSITY_KG_M3: f64 = 1000.0;
 /// Default bond energy γ (J/m²). No measurement exists (§3.3.6); this value puts the constrained
 /// model's critical amplitude at δ = 0.136 at the seed's quoted 28.08°, with the seed's other
 /// defaults (see docs/MODEL.md, "Bond energy"). It is a calibration, not a measurement.
-pub const DEFAULT_BOND_ENERGY_J_M2: f64 = 1.0e-3;
+pub const DEFAULT_BOND_ENERGY_J_M2: f64 = 3.087e-3;
 
 /// Which model produces the modal basis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]

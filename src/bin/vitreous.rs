@@ -228,7 +228,7 @@ fn modes_json(solver: &Solver) -> Value {
             json!({
                 "n": m.dominant.n, "j": m.dominant.j, "omega": m.omega, "zeta": m.zeta,
                 "frequency_hz": m.omega / (2.0 * std::f64::consts::PI * solver.problem.scales.time_s),
-                "modal_mass": 1.0, "participation": m.participation, "symmetric": m.symmetric,
+                "modal_mass": 1.0, "participation": m.participation, "rayleigh_quotient_true_domain": m.rayleigh_quotient, "symmetric": m.symmetric,
                 "dominant": m.dominant,
                 "coefficients": m.coefficients.iter().map(|c| c / largest).collect::<Vec<_>>(),
             })
