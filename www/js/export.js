@@ -12,8 +12,14 @@ export function download(filename, blobOrText, type = 'text/plain') {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+// Synchronous (toDataURL rather than toBlob) so the download stays inside the click's user
+// gesture: browsers hold back later downloads once one arrives without a gesture.
 export function downloadCanvas(filename, canvas) {
-  canvas.toBlob(b => { if (b) download(filename, b); }, 'image/png');
+  const b64 = canvas.toDataURL('image/png').split(',')[1];
+  const bin = atob(b64);
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  download(filename, new Blob([bytes], { type: 'image/png' }));
 }
 
 function csvCell(x) {

@@ -1,0 +1,293 @@
+// End-to-end tests of the page (www/) against the real WebAssembly solver in www/pkg.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage, shot, canvasStats, setValue, waitUpdate } from './helpers.js';
+
+let browser;
+before(async () => { browser = await launch(); });
+after(async () => { if (browser) await browser.close(); });
+
+const SMALL_SWEEP = 'n=5';
+const eyeCanvas = '#eye-views .eye-view:nth-child(1) .eye-plot canvas';
+const energyData = page => page.evaluate(() => Array.from(window.__app.charts.energy.u.data[1]));
+const perfCount = page => page.evaluate(() => window.__app.perf.count);
+const noProblems = (problems, what) => assert.deepEqual(problems, [], `${what}: console errors / exceptions / failed requests`);
+
+test('the page loads with no console error', async () => {
+  const { page, problems, wallMs } = await openPage(browser, SMALL_SWEEP);
+  const perf = await page.evaluate(() => ({ ...window.__app.perf, updates: undefined }));
+  console.log(`# load: ready ${perf.loadMs.toFixed(0)} ms after navigation start (wasm init ${perf.wasmInitMs.toFixed(0)} ms, first solver ${perf.lastSolverMs.toFixed(0)} ms, first update ${perf.firstUpdateMs.toFixed(0)} ms); wall ${wallMs} ms`);
+  assert.equal(await page.$eval('#banner', b => b.hidden), true, 'no error banner');
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  await page.waitForTimeout(400);
+  await shot(page, '01-load-full', { fullPage: true });
+  await shot(page, '01-load-viewport');
+  noProblems(problems, 'load');
+  assert.deepEqual(await page.evaluate(() => window.__app.errors), []);
+  await page.close();
+});
+
+test('the field canvas shows the eye outline and a non-uniform field', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  const st = await canvasStats(page, eyeCanvas);
+  // the outline and labels are dark; the heat map covers many distinct colours
+  assert.ok(st.dark > 500, `dark outline pixels: ${st.dark}`);
+  assert.ok(st.distinctColours > 30, `distinct heat-map colours: ${st.distinctColours}`);
+  const f = await page.evaluate(() => {
+    const v = window.__app.eyeViews[0];
+    let lo = Infinity, hi = -Infinity, n = 0;
+    for (const x of v.raster.values) if (x === x) { n++; lo = Math.min(lo, x); hi = Math.max(hi, x); }
+    return { lo, hi, n, min: v.c.field.min, max: v.c.field.max, outline: v.c.geometry.outline.x_mm.length };
+  });
+  assert.ok(f.n > 10000, `raster pixels inside the eye: ${f.n}`);
+  assert.ok(f.hi > f.lo, `field is not uniform: ${f.lo}…${f.hi}`);
+  assert.ok(f.max > f.min);
+  assert.ok(f.outline > 10, 'geometry outline has points');
+  // hover read-out shows the value under the cursor
+  const box = await (await page.$(eyeCanvas)).boundingBox();
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
+  const txt = await page.$eval('#eye-views .readout', e => e.textContent);
+  assert.match(txt, /x = .* mm, y = .* mm/);
+  await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/02-eye-section.png` });
+  noProblems(problems, 'field');
+  await page.close();
+});
+
+test('changing the amplitude changes the energy-release plot without recomputing modes', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  const before = await energyData(page);
+  const px0 = await canvasStats(page, '#plot-energy canvas');
+  const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
+  const times = [];
+  for (const A of [40, 25, 45]) {
+    const n = await perfCount(page);
+    await setValue(page, '#amp', A);
+    await waitUpdate(page, n);
+    times.push(await page.evaluate(() => window.__app.perf.last));
+  }
+  const after = await energyData(page);
+  assert.notDeepEqual(after, before, 'energy release data changed');
+  const px1 = await canvasStats(page, '#plot-energy canvas');
+  assert.notEqual(px1.hash, px0.hash, 'energy release pixels changed');
+  assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'no new Solver for an amplitude change');
+  for (const t of times) assert.equal(t.level, 2, 'amplitude-level update');
+  console.log(`# redraw after amplitude change: ${times.map(t => t.ms.toFixed(1)).join(', ')} ms`);
+  // the range slider moves too, and the time slider redraws at the cheapest level
+  assert.equal(await page.$eval('#amp-range', e => e.value), '45');
+  const n = await perfCount(page);
+  await page.$eval('#time-range', e => { e.value = '300'; e.dispatchEvent(new Event('input', { bubbles: true })); });
+  await waitUpdate(page, n);
+  const tl = await page.evaluate(() => window.__app.perf.last);
+  assert.equal(tl.level, 1);
+  console.log(`# redraw after time change: ${tl.ms.toFixed(1)} ms`);
+  await shot(page, '03-amplitude-45', { fullPage: true });
+  noProblems(problems, 'amplitude');
+  await page.close();
+});
+
+test('switching the model changes the field', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&t=40');
+  const fieldOf = () => page.evaluate(() => Array.from(window.__app.eyeViews[0].c.field.values));
+  const c0 = await fieldOf();
+  const h0 = (await canvasStats(page, eyeCanvas)).hash;
+  let n = await perfCount(page);
+  await page.check('input[name=model][value=full]');
+  await waitUpdate(page, n);
+  const c1 = await fieldOf();
+  assert.notDeepEqual(c1, c0, 'field values differ between constrained and full');
+  assert.notEqual((await canvasStats(page, eyeCanvas)).hash, h0, 'heat map pixels differ');
+  await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/04-eye-full-model.png` });
+  n = await perfCount(page);
+  await page.check('input[name=model][value=both]');
+  await waitUpdate(page, n);
+  assert.equal(await page.$$eval('#eye-views .eye-view', els => els.length), 2, 'two eye sections side by side');
+  const titles = await page.$$eval('#eye-views .eye-title', els => els.map(e => e.textContent));
+  assert.match(titles[0], /Constrained/); assert.match(titles[1], /Full/);
+  await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/05-eye-both-models.png` });
+  // a mode shape through the mode selector
+  n = await perfCount(page);
+  await page.selectOption('#show', '0');
+  await waitUpdate(page, n);
+  assert.match(await page.$eval('#eye-views .eye-title', e => e.textContent), /mode 1/);
+  await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/06-mode-shape.png` });
+  noProblems(problems, 'model');
+  await page.close();
+});
+
+test('an invalid value shows its message next to the field and no exception', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  const before = await energyData(page);
+  let n = await perfCount(page);
+  await setValue(page, '#amp', 500);
+  await page.waitForFunction(() => document.getElementById('err-amplitude_deg').textContent.length > 0, null, { timeout: 10000 });
+  const msg = await page.$eval('#err-amplitude_deg', e => e.textContent);
+  console.log(`# amplitude 500 → "${msg}"`);
+  assert.equal(await page.$eval('#amp', e => e.getAttribute('aria-invalid')), 'true');
+  assert.deepEqual(await energyData(page), before, 'the last good result stays');
+  assert.equal(await page.evaluate(() => window.__app.perf.count), n, 'no new result drawn');
+  await shot(page, '07-invalid-amplitude');
+  // text that is not a number
+  await setValue(page, '#amp', '');
+  await page.waitForFunction(() => /number/i.test(document.getElementById('err-amplitude_deg').textContent), null, { timeout: 10000 });
+  // back to a valid value clears the message
+  n = await perfCount(page);
+  await setValue(page, '#amp', 30);
+  await waitUpdate(page, n);
+  assert.equal(await page.$eval('#err-amplitude_deg', e => e.textContent), '');
+  // an advanced parameter out of range: its message sits next to it
+  await page.click('#advanced summary');
+  await setValue(page, '#adv-poisson', 0.7);
+  await page.waitForFunction(() => document.getElementById('err-poisson').textContent.length > 0, null, { timeout: 10000 });
+  console.log(`# poisson 0.7 → "${await page.$eval('#err-poisson', e => e.textContent)}"`);
+  await (await page.$('#advanced')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/08-invalid-advanced.png` });
+  // a detachment outside the geometry's range
+  await setValue(page, '#adv-poisson', 0.49);
+  await setValue(page, '#delta', 0.95);
+  await page.waitForFunction(() => document.getElementById('err-detachment').textContent.length > 0, null, { timeout: 10000 });
+  console.log(`# detachment 0.95 → "${await page.$eval('#err-detachment', e => e.textContent)}"`);
+  noProblems(problems, 'invalid input');
+  assert.deepEqual(await page.evaluate(() => window.__app.errors), []);
+  await page.close();
+});
+
+test('the threshold path appears and the progress bar completes', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=35');
+  await page.waitForFunction(() => {
+    const p = document.getElementById('sweep-progress');
+    return p.max === 5 && p.value === p.max && document.body.dataset.sweep === 'done';
+  }, null, { timeout: 120000 });
+  const ms = await page.evaluate(() => window.__app.perf.sweepMs);
+  console.log(`# sweep 5 δ × 9 amplitudes: ${ms.toFixed(0)} ms`);
+  const th = await page.evaluate(() => {
+    const u = window.__app.charts.threshold.u;
+    return { x: Array.from(u.data[0]), ys: u.data.slice(1).map(a => Array.from(a)), labels: u.series.slice(1).map(s => s.label) };
+  });
+  assert.equal(th.x.length, 5, 'one point per δ');
+  const finite = th.ys.flat().filter(y => y !== null && Number.isFinite(y));
+  assert.ok(finite.length > 0, 'some δ has a critical amplitude in 10°–50°');
+  assert.ok(th.labels.some(l => /stable|unstable/.test(l)), 'stability is shown');
+  const freq = await page.evaluate(() => window.__app.charts.freq.u.data[0].length);
+  assert.equal(freq, 5, 'frequencies against δ from the same sweep');
+  await page.waitForFunction(() => /Predicted progression/.test(document.getElementById('progression-text').textContent), null, { timeout: 60000 });
+  await (await page.$('#card-threshold')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/09-threshold-path.png` });
+  await (await page.$('#card-gmax')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/10-gmax.png` });
+  await (await page.$('#card-freq')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/11-frequencies.png` });
+  noProblems(problems, 'sweep');
+  await page.close();
+});
+
+test('a running sweep can be cancelled and the page stays responsive', async () => {
+  const { page, problems } = await openPage(browser, 'n=200');
+  await page.waitForFunction(() => document.body.dataset.sweep === 'running' && document.getElementById('sweep-progress').value >= 1, null, { timeout: 60000 });
+  // the main thread answers while the worker computes
+  const t0 = Date.now();
+  await page.evaluate(() => 1);
+  assert.ok(Date.now() - t0 < 1000, 'main thread responsive during the sweep');
+  await page.click('#sweep-cancel');
+  await page.waitForFunction(() => document.body.dataset.sweep === 'cancelled', null, { timeout: 5000 });
+  assert.match(await page.$eval('#sweep-status', e => e.textContent), /cancelled/);
+  const v0 = await page.$eval('#sweep-progress', e => e.value);
+  await page.waitForTimeout(700);
+  assert.equal(await page.$eval('#sweep-progress', e => e.value), v0, 'no progress after cancel');
+  noProblems(problems, 'cancel');
+  await page.close();
+});
+
+test('a shared URL restores the same inputs', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  let n = await perfCount(page);
+  await page.check('input[name=model][value=full]');
+  await waitUpdate(page, n);
+  for (const [sel, val] of [['#amp', 33], ['#delta', 0.3]]) {
+    n = await perfCount(page);
+    await setValue(page, sel, val);
+    await waitUpdate(page, n);
+  }
+  await page.click('#advanced summary');
+  n = await perfCount(page);
+  await setValue(page, '#adv-shear_modulus_pa', 12);
+  await waitUpdate(page, n);
+  await page.selectOption('#quantity', 'sigma_rphi');
+  await page.check('#arrows');
+  await page.$eval('#time-range', e => { e.value = '250'; e.dispatchEvent(new Event('input', { bubbles: true })); });
+  await page.waitForTimeout(500);
+  const url = page.url();
+  console.log(`# shared URL: ${url}`);
+  const read = p => p.evaluate(() => ({
+    model: document.querySelector('input[name=model]:checked').value,
+    amp: document.getElementById('amp').value, delta: document.getElementById('delta').value,
+    g1: document.getElementById('adv-shear_modulus_pa').value, q: document.getElementById('quantity').value,
+    arrows: document.getElementById('arrows').checked, time: document.getElementById('time').value,
+    inputs: window.__app.state.inputs,
+  }));
+  const a = await read(page);
+  const second = await openPage(browser, url.split('?')[1]);
+  const b = await read(second.page);
+  assert.deepEqual(b, a);
+  assert.equal(a.model, 'full'); assert.equal(a.amp, '33'); assert.equal(a.delta, '0.3'); assert.equal(a.g1, '12');
+  await shot(second.page, '12-restored-from-url', { fullPage: true });
+  noProblems(problems, 'share (first page)');
+  noProblems(second.problems, 'share (restored page)');
+  await second.page.close();
+  await page.close();
+});
+
+test('every plot exports PNG, CSV and JSON', async () => {
+  const { readFileSync } = await import('node:fs');
+  // Chromium holds back a tab's downloads after about ten in a row, so each card gets a fresh tab.
+  let names = null;
+  for (const card of ['eye', 'saccade', 'modal', 'energy', 'freq', 'gmax', 'threshold']) {
+    const { page, problems } = await openPage(browser, SMALL_SWEEP);
+    await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+    if (!names) {
+      names = await page.$$eval('[data-export]', els => els.map(e => e.dataset.export));
+      assert.equal(names.length, 21, `export buttons: ${names.length}`);
+    }
+    for (const kind of ['png', 'csv', 'json']) {
+      const name = `${card}:${kind}`;
+      const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.click(`[data-export="${name}"]`)])
+        .catch(e => { throw new Error(`${name}: ${e.message}`); });
+      const buf = readFileSync(await dl.path());
+      if (kind === 'png') assert.equal(buf.subarray(1, 4).toString(), 'PNG', `${name} is a PNG`);
+      else if (kind === 'json') assert.ok(JSON.parse(buf.toString()), `${name} parses`);
+      else assert.ok(buf.toString().split('\n').filter(l => l && !l.startsWith('#')).length > 2, `${name} has rows`);
+      assert.ok(buf.length > 100, `${name} not empty`);
+    }
+    noProblems(problems, 'export ' + card);
+    await page.close();
+  }
+});
+
+test('controls are labelled and keyboard operable; large-text mode', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  const unlabelled = await page.$$eval('#controls input, #controls select, #views select', els => els.filter(el => {
+    if (el.getAttribute('aria-label')) return false;
+    if (el.id && document.querySelector(`label[for="${el.id}"]`)) return false;
+    if (el.closest('label')) return false;
+    return true;
+  }).map(el => el.id || el.outerHTML));
+  assert.deepEqual(unlabelled, [], 'every control has a label');
+  // keyboard: focus the amplitude slider and press the arrow key
+  const a0 = await page.$eval('#amp', e => Number(e.value));
+  const n = await perfCount(page);
+  await page.focus('#amp-range');
+  await page.keyboard.press('ArrowRight');
+  await waitUpdate(page, n);
+  assert.equal(await page.$eval('#amp', e => Number(e.value)), a0 + 0.5);
+  // keyboard probe on the eye section
+  await page.focus('#eye-views .eye-plot');
+  await page.keyboard.press('ArrowRight');
+  assert.match(await page.$eval('#eye-views .readout', e => e.textContent), /mm.*=/);
+  await page.check('#big');
+  await page.waitForTimeout(600);
+  assert.equal(await page.evaluate(() => document.body.classList.contains('big')), true);
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await page.waitForTimeout(600);
+  await shot(page, '13-projector-mode');
+  await page.setViewportSize({ width: 1366, height: 768 });
+  await page.uncheck('#big');
+  await page.waitForTimeout(600);
+  await shot(page, '14-laptop-1366');
+  noProblems(problems, 'a11y');
+  await page.close();
+});
