@@ -13,6 +13,9 @@
 //! | underdamped| a < 0, \|a\| τ² ≥ 1   | cos, sin of ω sqrt(1 − ζ²) τ                       |
 //! | overdamped | a > 0, a τ² ≥ 1       | the two real exponentials, slow rate −ω/(ζ + z)    |
 //!
+//! While (2ζ + 1)ωt ≤ 4 inside the pulse, the Taylor series of η at t = 0 replaces the sum of
+//! particular and homogeneous parts, which cancel there.
+//!
 //! (The seed's ω_d = sqrt(1 − ζ²) and z = sqrt(ζ − 1) are typos for ω sqrt(1 − ζ²) and sqrt(ζ² − 1).)
 
 /// One mode's oscillator: natural frequency ω > 0 and damping ratio ζ ≥ 0 (unit modal mass).
@@ -113,10 +116,35 @@ impl Oscillator {
             }
         };
         if t <= pulse.duration {
-            inside(t)
+            if (2.0 * self.zeta + 1.0) * self.omega * t <= 4.0 { self.taylor(&pulse.coefficients, t) } else { inside(t) }
         } else {
             self.free(inside(pulse.duration), t - pulse.duration)
         }
+    }
+
+    /// η(t), η̇(t) from rest by the Taylor series at t = 0, used while (2ζ + 1)ωt ≤ 4, where the
+    /// particular and homogeneous parts nearly cancel: (k+2)(k+1)a_{k+2} = q_k − 2ζω(k+1)a_{k+1} − ω²a_k.
+    fn taylor(&self, q: &[f64; 4], t: f64) -> State {
+        let (c, w2) = (2.0 * self.zeta * self.omega, self.omega * self.omega);
+        let (mut a0, mut a1) = (0.0, 0.0);
+        let (mut displacement, mut velocity) = (0.0, 0.0);
+        let mut power = 1.0; // t^k
+        for k in 0..160 {
+            let forcing = if k < 4 { q[k] } else { 0.0 };
+            let kf = k as f64;
+            let a2 = (forcing - c * (kf + 1.0) * a1 - w2 * a0) / ((kf + 2.0) * (kf + 1.0));
+            // a_{k+2} t^{k+2} into η, (k+2) a_{k+2} t^{k+1} into η̇.
+            let term = a2 * power * t * t;
+            displacement += term;
+            velocity += (kf + 2.0) * a2 * power * t;
+            if k > 6 && term.abs() <= 1e-18 * displacement.abs() {
+                break;
+            }
+            a0 = a1;
+            a1 = a2;
+            power *= t;
+        }
+        State { displacement, velocity }
     }
 
     /// Slowest decay rate of the free response (1/time): ζω when underdamped, ω/(ζ + sqrt(ζ² − 1)) otherwise.

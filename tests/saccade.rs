@@ -1,0 +1,66 @@
+//! The saccade (§2.4): the six conditions (2.10), minimum-jerk optimality, monotone profiles.
+
+use vitreous::saccade::{Saccade, duration_s, jerk_form, peak_fraction};
+
+fn jerk(shape: &[f64; 4]) -> f64 {
+    let q = jerk_form();
+    (0..4).flat_map(|i| (0..4).map(move |j| (i, j))).map(|(i, j)| shape[i] * q[i][j] * shape[j]).sum()
+}
+
+fn shape_of(s: &Saccade) -> [f64; 4] {
+    [2, 3, 4, 5].map(|k| s.coefficients[k] * s.duration_s.powi(k as i32) / s.amplitude_deg)
+}
+
+#[test]
+fn all_six_conditions_hold() {
+    for a in [10.0, 20.0, 35.0, 50.0] {
+        let s = Saccade::new(a, None).unwrap();
+        let ts = s.duration_s;
+        let tp = s.peak_time_s;
+        let scale = [a, a / ts, a / ts / ts];
+        let poly = |t: f64, order: usize| -> f64 {
+            (order..6).map(|k| (0..order).map(|i| (k - i) as f64).product::<f64>() * s.coefficients[k] * t.powi((k - order) as i32)).sum()
+        };
+        assert!(poly(0.0, 0).abs() <= 1e-12 * scale[0]);
+        assert!(poly(0.0, 1).abs() <= 1e-12 * scale[1]);
+        assert!((poly(ts, 0) - a).abs() <= 1e-12 * scale[0], "ψ(ts) = {}", poly(ts, 0));
+        assert!(poly(ts, 1).abs() <= 1e-12 * scale[1], "ψ′(ts) = {}", poly(ts, 1));
+        assert!(poly(tp, 2).abs() <= 1e-12 * scale[2], "ψ″(tp) = {}", poly(tp, 2));
+        assert!((ts - duration_s(a)).abs() < 1e-15 && (tp / ts - peak_fraction(a)).abs() < 1e-12);
+        // (2.10e) with a given peak velocity: the family member through it.
+        let with_peak = Saccade::new(a, Some(s.peak_velocity_deg_s() * 1.02)).unwrap();
+        assert!((with_peak.peak_velocity_deg_s() - 1.02 * s.peak_velocity_deg_s()).abs() <= 1e-12 * scale[1]);
+    }
+}
+
+#[test]
+fn minimum_jerk_member_beats_every_admissible_perturbation() {
+    for a in [10.0, 30.0, 50.0] {
+        let s = Saccade::new(a, None).unwrap();
+        let best = jerk(&shape_of(&s));
+        for factor in [0.99, 0.999, 1.001, 1.01] {
+            let other = Saccade::new(a, Some(s.peak_velocity_deg_s() * factor)).unwrap();
+            assert!(jerk(&shape_of(&other)) > best, "A = {a}, factor {factor}");
+        }
+    }
+}
+
+#[test]
+fn velocity_never_negative_over_the_seeds_range() {
+    for a in (10..=50).map(f64::from) {
+        let s = Saccade::new(a, None).unwrap();
+        for k in 0..=2000 {
+            let t = s.duration_s * k as f64 / 2000.0;
+            assert!(s.velocity_deg_s(t) >= -1e-9, "A = {a}, t = {t}");
+        }
+        assert_eq!(s.angle_deg(10.0), a);
+    }
+}
+
+#[test]
+fn backwards_running_profiles_are_rejected_with_a_reason() {
+    let err = Saccade::new(20.0, Some(2000.0)).unwrap_err();
+    assert!(err.to_string().contains("backwards"), "{err}");
+    assert!(Saccade::new(0.2, None).is_err());
+    assert!(Saccade::new(f64::NAN, None).is_err());
+}
