@@ -220,11 +220,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn symmetric_case_is_the_classic_minimum_jerk() {
+    fn symmetric_case_beats_the_classic_profile() {
+        // With ψ″(0) free (only 2.10a–d, f bind), the family's minimum-jerk member at tp = ts/2 is
+        // 2.5τ² − 2.5τ⁴ + τ⁵ (∫ψ‴² = 120 A²/ts⁵), not the classic 10τ³ − 15τ⁴ + 6τ⁵ (720), which is
+        // admissible but has zero initial acceleration imposed. (Derived by hand and with numpy.)
         let shape = minimum_jerk_shape(0.5).unwrap();
-        let classic = [0.0, 10.0, -15.0, 6.0];
-        for (a, b) in shape.iter().zip(classic) {
-            assert!((a - b).abs() < 1e-11, "{shape:?}");
+        for (a, b) in shape.iter().zip([2.5, 0.0, -2.5, 1.0]) {
+            assert!((a - b).abs() < 1e-12, "{shape:?}");
         }
+        let q = jerk_form();
+        let jerk = |x: [f64; 4]| -> f64 { (0..4).flat_map(|i| (0..4).map(move |j| (i, j))).map(|(i, j)| x[i] * q[i][j] * x[j]).sum() };
+        assert!((jerk(shape) - 120.0).abs() < 1e-9);
+        assert!((jerk([0.0, 10.0, -15.0, 6.0]) - 720.0).abs() < 1e-9);
     }
 }

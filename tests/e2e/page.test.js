@@ -223,7 +223,7 @@ test('a shared URL restores the same inputs', async () => {
   const a = await read(page);
   const second = await openPage(browser, url.split('?')[1]);
   const b = await read(second.page);
-  assert.deepEqual(b, a);
+  assert.deepEqual(b, a, `restored view differs; problems: ${JSON.stringify([problems, second.problems])}`);
   assert.equal(a.model, 'full'); assert.equal(a.amp, '33'); assert.equal(a.delta, '0.3'); assert.equal(a.g1, '12');
   await shot(second.page, '12-restored-from-url', { fullPage: true });
   noProblems(problems, 'share (first page)');

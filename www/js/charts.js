@@ -41,7 +41,8 @@ export class LineChart {
     this.u = null;
     this.spec = null;
     this.sig = '';
-    this.ro = new ResizeObserver(() => this.resize());
+    // resize on the next frame: resizing inside the observer's callback would re-trigger it
+    this.ro = new ResizeObserver(() => { if (!this.rf) this.rf = requestAnimationFrame(() => { this.rf = 0; this.resize(); }); });
     this.ro.observe(el);
   }
 

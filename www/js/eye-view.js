@@ -39,7 +39,7 @@ export class EyeView {
     el.append(this.titleEl, row, this.readout, this.note);
     this.plotEl.addEventListener('keydown', e => this.onKey(e));
     this.plotEl.addEventListener('blur', () => { this.probe = null; if (this.u) this.u.redraw(false, false); });
-    this.ro = new ResizeObserver(() => this.layout());
+    this.ro = new ResizeObserver(() => { if (!this.rf) this.rf = requestAnimationFrame(() => { this.rf = 0; this.layout(); }); });
     this.ro.observe(el);
   }
 
@@ -361,7 +361,7 @@ export class EyeView {
       scales: { x: { time: false, auto: false, range: [0, 1] }, y: { auto: false, range: [this.scale.lo, this.scale.hi] } },
       axes: [
         { show: false },
-        { scale: 'y', side: 1, font, labelFont, labelSize: f + 8, size: s.barW - 36, grid: { show: false }, stroke: '#222', label: this.barLabel() },
+        { scale: 'y', side: 1, font, labelFont, labelSize: f + 8, size: s.barW - 10 - (theme.big ? 30 : 24) - (f + 8), grid: { show: false }, stroke: '#222', label: this.barLabel() },
       ],
       series: [{}],
       legend: { show: false },

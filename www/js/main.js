@@ -47,7 +47,7 @@ const state = {
   arrows: false, hold: false, big: false, explain: true, sweepN: 30, modalModel: null,
 };
 const parseErrors = new Map();  // field -> message (text that is not a number)
-const cur = { ok: false, models: [], solvers: [], geometry: null, modes: [], results: [], fields: [], heldLimits: null };
+const cur = { ok: false, inputs: null, models: [], solvers: [], geometry: null, modes: [], results: [], fields: [], heldLimits: null };
 const solverCache = new Map();  // key -> Solver (insertion order = LRU)
 
 // ---------------------------------------------------------------- helpers
@@ -55,7 +55,7 @@ const clone = o => JSON.parse(JSON.stringify(o));
 const getPath = (o, p) => p.split('.').reduce((a, k) => (a == null ? a : a[k]), o);
 function setPath(o, p, val) { const ks = p.split('.'); let a = o; for (const k of ks.slice(0, -1)) a = a[k] = a[k] || {}; a[ks.at(-1)] = val; }
 const models = () => (state.model === 'both' ? ['constrained', 'full'] : [state.model]);
-const inputsFor = m => ({ ...clone(state.inputs), model: m });
+const inputsFor = (m, base = state.inputs) => ({ ...clone(base), model: m });
 function solverKey(inp) { const c = clone(inp); delete c.amplitude_deg; return JSON.stringify(c); }
 const ms = s => s * 1000;
 const fmtMs = s => `${(s * 1000).toFixed(1)} ms`;
@@ -177,7 +177,7 @@ function syncControls() {
   $('big').checked = state.big;
   $('explain').checked = state.explain;
   $('sweep-n').value = state.sweepN;
-  document.body.classList.toggle('big', state.big);
+  document.body.classList.toggle('big', state.big); document.documentElement.classList.toggle('big', state.big);
   document.body.classList.toggle('no-explain', !state.explain);
   theme.big = state.big;
   if (ADV.some(a => getPath(state.inputs, a.key) !== getPath(defaults, a.key))) $('advanced').open = true;
@@ -222,7 +222,7 @@ function wireControls() {
   $('hold').addEventListener('change', e => { state.hold = e.target.checked; cur.heldLimits = null; schedule(LEVEL.TIME); });
   $('big').addEventListener('change', e => {
     state.big = e.target.checked; theme.big = state.big;
-    document.body.classList.toggle('big', state.big);
+    document.body.classList.toggle('big', state.big); document.documentElement.classList.toggle('big', state.big);
     schedule(LEVEL.AMPLITUDE); drawSweepCharts();
   });
   $('explain').addEventListener('change', e => { state.explain = e.target.checked; document.body.classList.toggle('no-explain', !state.explain); writeUrl(); });
@@ -346,6 +346,7 @@ function update(level) {
       return;
     }
     cur.ok = true;
+    cur.inputs = clone(state.inputs);
     drawSaccade(); drawModal(); drawEnergy(); drawSummary();
     drawSweepCharts();
     scheduleProgression();
@@ -431,7 +432,7 @@ function tick(ts) {
 
 // ---------------------------------------------------------------- charts
 const subtitle = () => {
-  const i = state.inputs;
+  const i = cur.inputs;
   return `${cur.models.map(m => MODEL_NAME[m]).join(' & ')} model; A = ${i.amplitude_deg}°, δ = ${i.detachment}; R̄ = ${i.eye_radius_mm} mm, d̄₀ = ${i.lens_distance_mm} mm, Ḡ₁ = ${i.shear_modulus_pa} Pa, Ḡ₂ = ${i.detached_shear_modulus_pa} Pa, ρ̄ = ${i.density_kg_m3} kg/m³, ν = ${i.poisson}, μ = ${i.damping}, γ = ${i.bond_energy_j_m2} J/m²`;
 };
 const charts = {};
@@ -468,24 +469,24 @@ function makeCharts() {
     title: 'Natural frequencies against δ', filename: 'frequencies-vs-delta', subtitle,
     xLabel: 'δ', yLabel: 'f (Hz)', height: 280,
     overlay: u => {
-      vline(u, state.inputs.detachment, { color: '#000', label: 'now' });
-      cur.modes.forEach((m, i) => { for (let k = 0; k < Math.min(m.count, 8); k++) marker(u, state.inputs.detachment, m.frequency_hz[k], { color: MODEL_COLOR[cur.models[i]], size: 4 }); });
+      vline(u, cur.inputs.detachment, { color: '#000', label: 'now' });
+      cur.modes.forEach((m, i) => { for (let k = 0; k < Math.min(m.count, 8); k++) marker(u, cur.inputs.detachment, m.frequency_hz[k], { color: MODEL_COLOR[cur.models[i]], size: 4 }); });
     },
   });
   charts.gmax = new LineChart($('plot-gmax'), {
     title: 'Peak energy release rate against δ', filename: 'gmax-vs-delta', subtitle,
     xLabel: 'δ', yLabel: 'G max', height: 280,
     overlay: u => {
-      vline(u, state.inputs.detachment, { color: '#000', label: 'now' });
+      vline(u, cur.inputs.detachment, { color: '#000', label: 'now' });
       const pf = energyPrefix();
-      cur.results.forEach((r, i) => marker(u, state.inputs.detachment, r.energy.g_max_j_m2 * pf.factor,
-        { color: MODEL_COLOR[cur.models[i]], size: 6, fill: r.energy.propagates, label: i === 0 ? `${state.inputs.amplitude_deg}°` : '' }));
+      cur.results.forEach((r, i) => marker(u, cur.inputs.detachment, r.energy.g_max_j_m2 * pf.factor,
+        { color: MODEL_COLOR[cur.models[i]], size: 6, fill: r.energy.propagates, label: i === 0 ? `${cur.inputs.amplitude_deg}°` : '' }));
     },
   });
   charts.threshold = new LineChart($('plot-threshold'), {
     title: 'Threshold path: critical saccade amplitude against detachment size', filename: 'threshold-path', subtitle,
     xLabel: 'δ (detachment size)', yLabel: 'A_cr (°)', height: 330,
-    yRange: (u, lo, hi) => [0, Math.max(55, (state.inputs.amplitude_deg || 0) + 5, Number.isFinite(hi) ? hi + 3 : 0)],
+    yRange: (u, lo, hi) => [0, Math.max(55, (cur.inputs.amplitude_deg || 0) + 5, Number.isFinite(hi) ? hi + 3 : 0)],
     overlay: u => drawThresholdOverlay(u),
     underlay: u => drawGrowthRegion(u),
   });
@@ -560,7 +561,7 @@ function drawEnergy() {
 
 function drawSummary() {
   const pf = energyPrefix();
-  const i = state.inputs;
+  const i = cur.inputs;
   const parts = cur.models.map((m, k) => {
     const r = cur.results[k], md = cur.modes[k], e = r.energy;
     const acr = sweepAcrAt(m, i.detachment);
@@ -588,7 +589,7 @@ function drawEye() {
   box.classList.toggle('two', n > 1);
   while (eyeViews.length < n) { const d = document.createElement('div'); box.append(d); eyeViews.push(new EyeView(d, {})); }
   while (eyeViews.length > n) { const e = eyeViews.pop(); e.ro.disconnect(); e.el.remove(); }
-  const A = state.inputs.amplitude_deg, t = currentTime(), q = state.quantity;
+  const A = cur.inputs.amplitude_deg, t = currentTime(), q = state.quantity;
   const fields = cur.solvers.map((s, i) => {
     try {
       app.stats.fieldCalls++;
@@ -622,11 +623,11 @@ function drawEye() {
 // ---------------------------------------------------------------- sweeps (worker)
 const sweep = { key: null, worker: null, id: 0, detachments: [], rows: {}, stability: {}, models: [], done: 0, total: 0, running: false, errors: [] };
 let sweepTimer = 0;
-function sweepBase() {
-  const c = clone(state.inputs); delete c.amplitude_deg; delete c.detachment;
+function sweepBase(inp = cur.inputs) {
+  const c = clone(inp); delete c.amplitude_deg; delete c.detachment;
   return c;
 }
-function sweepKey() { return JSON.stringify([sweepBase(), models(), state.sweepN]); }
+function sweepKey() { return JSON.stringify([sweepBase(), cur.models, state.sweepN]); }
 function scheduleSweep() {
   if (!cur.ok || parseErrors.size) return;
   const k = sweepKey();
@@ -642,13 +643,14 @@ function startSweep() {
   sweep.pendingKey = null;
   if (sweep.worker) { sweep.worker.terminate(); sweep.worker = null; }
   let range;
-  try { range = v.detachmentRange(inputsFor(models()[0])); }
+  if (!cur.ok) return;
+  try { range = v.detachmentRange(inputsFor(cur.models[0], cur.inputs)); }
   catch (e) { $('sweep-status').textContent = 'Cannot sweep: ' + e.message; return; }
   const ds = linspace(range.min, range.max, state.sweepN).map(x => Math.round(x * 1e6) / 1e6);
   sweep.key = sweepKey();
   sweep.id++;
   sweep.detachments = ds;
-  sweep.models = models();
+  sweep.models = cur.models.slice();
   sweep.rows = Object.fromEntries(sweep.models.map(m => [m, new Array(ds.length).fill(null)]));
   sweep.stability = {};
   sweep.progression = {};
@@ -694,7 +696,7 @@ function startSweep() {
   };
   w.onerror = e => { $('sweep-status').textContent = 'Sweep worker failed: ' + (e.message || 'could not load'); sweep.running = false; $('sweep-cancel').disabled = true; };
   document.body.dataset.sweep = 'running';
-  w.postMessage({ type: 'sweep', id, jobs: sweep.models.map(m => ({ model: m, inputs: inputsFor(m) })), detachments: ds, amplitudes: AMPS });
+  w.postMessage({ type: 'sweep', id, jobs: sweep.models.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })), detachments: ds, amplitudes: AMPS });
 }
 
 function cancelSweep(why) {
@@ -748,7 +750,7 @@ function drawSweepCharts() {
       });
     });
     if (!idx.length) {
-      charts.freq.update({ x: [state.inputs.detachment], series: cur.modes[0] ? Array.from(cur.modes[0].frequency_hz.slice(0, 8), (f, k) => ({ label: `f${k + 1}`, color: PALETTE[k % PALETTE.length], values: [f], points: true })) : [] });
+      charts.freq.update({ x: [cur.inputs.detachment], series: cur.modes[0] ? Array.from(cur.modes[0].frequency_hz.slice(0, 8), (f, k) => ({ label: `f${k + 1}`, color: PALETTE[k % PALETTE.length], values: [f], points: true })) : [] });
     } else charts.freq.update({ x: X, series });
   }
   // G max against δ
@@ -759,8 +761,8 @@ function drawSweepCharts() {
       values: idx.map(i => (sweep.rows[m][i] ? sweep.rows[m][i].g_max_j_m2[a] * pf.factor : NaN)),
     })));
     const crit = cur.results[0].energy.critical_j_m2 * pf.factor;
-    series.push({ label: `critical 4γ (${pf.unit})`, color: '#000', dash: [6, 4], width: 1.5, values: (idx.length ? X : [state.inputs.detachment]).map(() => crit) });
-    charts.gmax.update({ x: idx.length ? X : [state.inputs.detachment], yLabel: `G max (${pf.unit})`, series });
+    series.push({ label: `critical 4γ (${pf.unit})`, color: '#000', dash: [6, 4], width: 1.5, values: (idx.length ? X : [cur.inputs.detachment]).map(() => crit) });
+    charts.gmax.update({ x: idx.length ? X : [cur.inputs.detachment], yLabel: `G max (${pf.unit})`, series });
   }
   // threshold path
   {
@@ -779,7 +781,7 @@ function drawSweepCharts() {
       series.push({ label: `${name}A_cr unstable (A_cr falls with δ)`, color: mi ? '#CC79A7' : '#D55E00', width: 3.5, dash: [9, 5], values: part('unstable'), points: true, pointSize: 5 });
     });
     charts.threshold.update({
-      x: idx.length ? X : [state.inputs.detachment], series: idx.length ? series : [{ label: 'A_cr (sweep pending)', color: '#777', values: [NaN] }],
+      x: idx.length ? X : [cur.inputs.detachment], series: idx.length ? series : [{ label: 'A_cr (sweep pending)', color: '#777', values: [NaN] }],
       meta: { amplitudes_deg: AMPS, stability: sweep.stability, progression: sweep.progression, detachments: X },
     });
   }
@@ -821,7 +823,7 @@ function drawGrowthRegion(u) {
 }
 
 function drawThresholdOverlay(u) {
-  const d = state.inputs.detachment, A = state.inputs.amplitude_deg;
+  const d = cur.inputs.detachment, A = cur.inputs.amplitude_deg;
   // predicted progression
   (sweep.models.length ? sweep.models : cur.models).forEach((m, i) => {
     const p = progression.results[m];
@@ -840,7 +842,7 @@ function drawThresholdOverlay(u) {
 
 // ---------------------------------------------------------------- progression (worker)
 const progression = { worker: null, busy: false, id: 0, results: {}, timer: 0 };
-function progressionKey() { return JSON.stringify([sweepBase(), models(), state.inputs.detachment, state.inputs.amplitude_deg]); }
+function progressionKey() { return JSON.stringify([sweepBase(), cur.models, cur.inputs.detachment, cur.inputs.amplitude_deg]); }
 function scheduleProgression() {
   clearTimeout(progression.timer);
   progression.timer = setTimeout(runProgression, 250);
@@ -854,7 +856,7 @@ function runProgression() {
   const id = ++progression.id;
   progression.busy = true;
   $('progression-text').textContent = 'Predicting the progression from the current state…';
-  const ms_ = models();
+  const ms_ = cur.models.slice();
   progression.worker.onmessage = ev => {
     const msg = ev.data;
     if (msg.id !== id) return;
@@ -867,11 +869,11 @@ function runProgression() {
     }
   };
   progression.worker.onerror = e => { progression.busy = false; $('progression-text').textContent = 'Progression worker failed: ' + (e.message || 'could not load'); };
-  progression.worker.postMessage({ type: 'progression', id, jobs: ms_.map(m => ({ model: m, inputs: inputsFor(m) })) });
+  progression.worker.postMessage({ type: 'progression', id, jobs: ms_.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })) });
 }
 function progressionText(ms_, key, err) {
   if (err) { $('progression-text').textContent = 'Progression: ' + err; return; }
-  const i = state.inputs;
+  const i = cur.inputs;
   const parts = ms_.map(m => {
     const p = progression.results[m];
     if (!p || p.key !== key) return '';
@@ -889,7 +891,7 @@ function doExport(what, kind) {
   if (what === 'eye') {
     const q = state.quantity;
     const when = state.show === 'response' ? `t = ${fmtMs(currentTime())}` : `mode ${state.show + 1}`;
-    exportEyeViews(eyeViews, { title: `Eye section: ${QUANT[q].name}, ${when}`, subtitle: subtitle(), filename: `eye-${q}`, kind, extra: { inputs: state.inputs, time_s: currentTime(), show: state.show } });
+    exportEyeViews(eyeViews, { title: `Eye section: ${QUANT[q].name}, ${when}`, subtitle: subtitle(), filename: `eye-${q}`, kind, extra: { inputs: cur.inputs, time_s: currentTime(), show: state.show } });
     return;
   }
   const c = charts[what];
