@@ -41,7 +41,7 @@ fn interface(eye: &Eye, material: &Material, order: f64, omega: f64) -> Result<I
     Ok(Interface { j: bessel_j(order, alpha1 * rd)?, w: w.value, dw: w.slope, alpha1, alpha2, j1_r0, y1_r0 })
 }
 
-/// Frequency function of Eq. (3.20) in pole-free form (MODEL.md §5): the shear balance
+/// Frequency function of Eq. (3.20) in pole-free form (MODEL.md §5), scaled to [−1, 1]: the shear balance
 /// G1 (V1′ − V1/r) = G2 (V2′ − V2/r) at Rd with V1 = V2 there and V2(R0) = 0:
 /// ```text
 /// F(ω) = G1 (α1 J_ξ′(α1 Rd) − J_ξ(α1 Rd)/Rd) W(Rd) − G2 J_ξ(α1 Rd) (W′(Rd) − W(Rd)/Rd)
@@ -51,7 +51,12 @@ pub fn frequency_function(eye: &Eye, material: &Material, n: usize, omega: f64) 
     let order = bessel_order(n, material.nu1);
     let rd = eye.detachment_radius;
     let i = interface(eye, material, order, omega)?;
-    Ok(material.g1 * (i.alpha1 * i.j.slope - i.j.value / rd) * i.w - material.g2 * i.j.value * (i.dw - i.w / rd))
+    let attached = material.g1 * (i.alpha1 * i.j.slope - i.j.value / rd) * i.w;
+    let detached = material.g2 * i.j.value * (i.dw - i.w / rd);
+    // Divided by a positive scale (roots and signs unchanged): raw values span many orders of
+    // magnitude with ξ, and Brent's |F| tolerance needs F of order one.
+    let scale = attached.abs() + detached.abs();
+    Ok(if scale > 0.0 { (attached - detached) / scale } else { 0.0 })
 }
 
 /// The radial function of mode (n, ω) with unit amplitude in S1: a1 = 1, a2 from continuity at Rd
@@ -128,7 +133,7 @@ fn scan_roots(eye: &Eye, material: &Material, n: usize, count: usize, step: f64)
         if f_lo == 0.0 {
             roots.push(lo);
         } else if f_lo.signum() != f_hi.signum() && f_hi != 0.0 {
-            let mut convergency = SimpleConvergency { eps: 1e-15, max_iter: 200 };
+            let mut convergency = SimpleConvergency { eps: 1e-15 * hi, max_iter: 200 };
             let root = find_root_brent(lo, hi, |w| f(w).unwrap_or(f64::NAN), &mut convergency)
                 .map_err(|e| VitreousError::NonConvergence(format!("Brent on F for n = {n}: {e:?}")))?;
             roots.push(root);

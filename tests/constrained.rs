@@ -1,0 +1,129 @@
+//! The constrained model (Chapter 3): frequency-equation roots, their radial zero counts, no missed
+//! roots, the fall of ω11 with δ, zero force on antisymmetric modes, and the mapped-domain identity.
+
+use vitreous::constrained::{constrained_basis, frequencies, frequency_function, radial_function};
+use vitreous::full::ritz_basis;
+use vitreous::geometry::{Eye, QuadratureOrder};
+use vitreous::params::{BasisSize, Inputs, Metric, ModelKind};
+
+fn setup(delta: f64, metric: Metric) -> (Eye, vitreous::params::Material) {
+    let p = Inputs { detachment: delta, ..Default::default() }.problem().unwrap();
+    (Eye::new(p.lens_distance, delta, metric).unwrap(), p.material)
+}
+
+const DELTAS: [f64; 5] = [0.036, 0.136, 0.236, 0.336, 0.436];
+
+#[test]
+fn roots_are_sign_changes_of_the_frequency_function() {
+    for delta in DELTAS {
+        let (eye, m) = setup(delta, Metric::True);
+        for n in 1..=6 {
+            for omega in frequencies(&eye, &m, n, 3).unwrap() {
+                // A sign change within ±1e-12 ω, and |F| small against its values 1e-4 ω away.
+                let f = |w: f64| frequency_function(&eye, &m, n, w).unwrap();
+                let h = 1e-12 * omega;
+                assert!(f(omega - h) * f(omega + h) <= 0.0, "δ {delta} n {n}: no sign change at {omega}");
+                let nearby = 0.5 * (f(omega * (1.0 - 1e-4)).abs() + f(omega * (1.0 + 1e-4)).abs());
+                assert!(f(omega).abs() <= 1e-8 * nearby, "δ {delta} n {n}: F({omega}) = {:e} vs {nearby:e}", f(omega));
+            }
+        }
+    }
+}
+
+#[test]
+fn jth_radial_function_has_j_minus_one_interior_zeros() {
+    for delta in DELTAS {
+        let (eye, m) = setup(delta, Metric::True);
+        for n in 1..=6 {
+            for (j, omega) in frequencies(&eye, &m, n, 3).unwrap().into_iter().enumerate() {
+                let radial = radial_function(&eye, &m, n, omega).unwrap();
+                // Fine independent sampling (the solver's own check uses 240 points).
+                let mut signs = Vec::new();
+                for k in 1..4000 {
+                    let r = eye.max_radius * k as f64 / 4000.0;
+                    let v = radial.eval(&eye, r, eye.region(r)).unwrap().value;
+                    if v.abs() > 1e-200 { signs.push(v.signum()); }
+                }
+                let zeros = signs.windows(2).filter(|w| w[0] != w[1]).count();
+                assert_eq!(zeros, j, "δ {delta} n {n} j {}", j + 1);
+            }
+        }
+    }
+}
+
+#[test]
+fn no_root_is_missed_where_orders_crowd_together() {
+    // At δ = 0.436 the j = 1 frequencies of n = 3..6 lie within 7 % of each other and n = 4, 5 swap;
+    // a brute-force scan with a tiny step must find exactly the same roots below the third.
+    let (eye, m) = setup(0.436, Metric::True);
+    for n in 1..=6 {
+        let found = frequencies(&eye, &m, n, 3).unwrap();
+        let step = 2e-3;
+        let mut brute = Vec::new();
+        let mut w = step;
+        let mut f0 = frequency_function(&eye, &m, n, w).unwrap();
+        while w < found[2] + 0.5 {
+            let f1 = frequency_function(&eye, &m, n, w + step).unwrap();
+            if f0 * f1 < 0.0 { brute.push(w + 0.5 * step); }
+            w += step;
+            f0 = f1;
+        }
+        assert_eq!(brute.len(), 3, "n {n}: brute force found {brute:?}, solver {found:?}");
+        for (a, b) in brute.iter().zip(&found) {
+            assert!((a - b).abs() <= step, "n {n}: {a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn lowest_frequency_falls_as_the_detachment_grows() {
+    let mut last = f64::INFINITY;
+    for k in 0..=24 {
+        let delta = 0.02 + 0.02 * k as f64;
+        let (eye, m) = setup(delta, Metric::True);
+        let w = frequencies(&eye, &m, 1, 1).unwrap()[0];
+        assert!(w < last, "ω11 rose at δ = {delta}: {w} after {last}");
+        last = w;
+    }
+}
+
+#[test]
+fn antisymmetric_modes_get_no_force() {
+    for delta in DELTAS {
+        let (eye, m) = setup(delta, Metric::True);
+        let basis = constrained_basis(&eye, &m, 6, 3, QuadratureOrder::default()).unwrap();
+        let largest = basis.modes.iter().filter(|md| md.symmetric).map(|md| md.participation.abs()).fold(0.0, f64::max);
+        for mode in basis.modes.iter().filter(|md| !md.symmetric) {
+            assert!(mode.participation.abs() <= 1e-12 * largest, "δ {delta}: {:?}", mode.dominant);
+        }
+        assert!(largest > 0.5);
+    }
+}
+
+#[test]
+fn separable_modes_are_exact_on_the_mapped_domain() {
+    // With φ* taken as the polar angle, the v-only Ritz problem over the constrained modes must be
+    // diagonal with eigenvalues ω² from the frequency equation: this checks the frequency equation,
+    // the radial functions and the assembly against each other.
+    for delta in [0.136, 0.336] {
+        let (eye, m) = setup(delta, Metric::Mapped);
+        let basis = BasisSize { v_n: 4, v_j: 3, ..Default::default() };
+        let ritz = ritz_basis(&eye, &m, basis, ModelKind::Vonly, QuadratureOrder::default()).unwrap();
+        let exact = constrained_basis(&eye, &m, 4, 3, QuadratureOrder::default()).unwrap();
+        assert_eq!(ritz.modes.len(), exact.modes.len());
+        for (a, b) in ritz.modes.iter().zip(&exact.modes) {
+            assert!((a.omega - b.omega).abs() <= 1e-9 * b.omega, "δ {delta}: Ritz {} vs exact {} ({:?})", a.omega, b.omega, b.dominant);
+            assert!((b.rayleigh_quotient - b.omega * b.omega).abs() <= 1e-9 * b.rayleigh_quotient);
+        }
+    }
+}
+
+#[test]
+fn separable_modes_have_rayleigh_quotients_above_omega_squared_on_the_true_domain() {
+    let (eye, m) = setup(0.236, Metric::True);
+    let basis = constrained_basis(&eye, &m, 6, 3, QuadratureOrder::default()).unwrap();
+    for mode in &basis.modes {
+        assert!(mode.rayleigh_quotient > mode.omega * mode.omega, "{:?}", mode.dominant);
+        assert!((mode.stiffness_attached + mode.stiffness_detached - mode.omega.powi(2)).abs() < 1e-9 * mode.omega.powi(2));
+    }
+}
