@@ -27,6 +27,10 @@ const ADV = [
   { key: 'basis.v_j', url: 'vj', label: 'Basis: v functions in r (v_j)', unit: 'count', int: true },
   { key: 'basis.u_n', url: 'un', label: 'Basis: u functions in φ (u_n)', unit: 'count', int: true },
   { key: 'basis.u_j', url: 'uj', label: 'Basis: u functions in r (u_j)', unit: 'count', int: true },
+  // Shown only when v.defaultInputs() has them (not in docs/API.md, but in the solver's Inputs):
+  { key: 'peak_velocity_deg_s', url: 'vp', label: 'Peak saccade velocity Ω̄p (blank: the minimum-jerk saccade)', unit: '°/s', optional: true },
+  { key: 'metric', url: 'metric', label: 'Ritz metric', unit: '', choices: [['true', 'true eye shape'], ['mapped', 'mapped half-disk']] },
+  { key: 'detached_law', url: 'law', label: 'Law of the detached region S2', unit: '', choices: [['shear', 'shear only (Eq. 2.5)'], ['isotropic', 'plane-strain isotropic']] },
 ];
 const AMPS = [10, 15, 20, 25, 30, 35, 40, 45, 50];
 const MODEL_NAME = { constrained: 'Constrained', full: 'Full', vonly: 'v-only Ritz' };
@@ -98,7 +102,13 @@ function readUrl() {
   const set = (path, val) => { if (val !== undefined) setPath(state.inputs, path, val); };
   set('amplitude_deg', num('A'));
   set('detachment', num('delta'));
-  for (const a of ADV) set(a.key, num(a.url));
+  for (const a of advList()) {
+    if (!p.has(a.url)) continue;
+    const raw = p.get(a.url);
+    if (a.choices) { if (a.choices.some(c => c[0] === raw)) setPath(state.inputs, a.key, raw); }
+    else if (a.optional && raw === 'auto') setPath(state.inputs, a.key, null);
+    else set(a.key, num(a.url));
+  }
   const t = num('t'); if (t !== undefined && Number.isFinite(t)) state.t = t / 1000;
   const q = p.get('q'); if (q && QUANT[q]) state.quantity = q;
   const show = p.get('show'); if (show && /^mode\d+$/.test(show)) state.show = Number(show.slice(4)) - 1;
@@ -121,9 +131,9 @@ function writeUrl() {
     p.set('q', state.quantity);
     if (state.show !== 'response') p.set('show', 'mode' + (state.show + 1));
     if (state.arrows) p.set('arrows', '1');
-    for (const a of ADV) {
+    for (const a of advList()) {
       const x = getPath(state.inputs, a.key), d = getPath(defaults, a.key);
-      if (x !== d) p.set(a.url, String(x));
+      if (x !== d) p.set(a.url, x === null ? 'auto' : String(x));
     }
     if (state.sweepN !== 30) p.set('n', String(state.sweepN));
     if (state.big) p.set('big', '1');
@@ -135,19 +145,33 @@ function writeUrl() {
 }
 
 // ---------------------------------------------------------------- controls
+// the advanced inputs this solver has (optional extras only when its defaults carry them)
+const advList = () => ADV.filter(a => getPath(defaults, a.key) !== undefined);
+const advId = a => 'adv-' + a.key.replace('.', '-');
+
 function buildAdvanced() {
   const box = $('adv-fields');
   box.textContent = '';
-  for (const a of ADV) {
-    const id = 'adv-' + a.key.replace('.', '-');
+  for (const a of advList()) {
+    const id = advId(a);
     const d = getPath(defaults, a.key);
     const div = document.createElement('div');
     div.className = 'adv';
-    div.innerHTML = `<label for="${id}"></label><input type="number" id="${id}" step="${a.int ? 1 : 'any'}" data-field="${a.key}" aria-describedby="def-${id} err-${a.key}"><span class="def" id="def-${id}"></span><span class="err" id="err-${a.key}" role="alert"></span>`;
+    const control = a.choices
+      ? `<select id="${id}" data-field="${a.key}" aria-describedby="def-${id} err-${a.key}">${a.choices.map(c => `<option value="${c[0]}">${c[1]}</option>`).join('')}</select>`
+      : `<input type="number" id="${id}" step="${a.int ? 1 : 'any'}" data-field="${a.key}" aria-describedby="def-${id} err-${a.key}"${a.optional ? ' placeholder="auto"' : ''}>`;
+    div.innerHTML = `<label for="${id}"></label>${control}<span class="def" id="def-${id}"></span><span class="err" id="err-${a.key}" role="alert"></span>`;
     div.querySelector('label').textContent = a.label;
-    div.querySelector('.def').textContent = `${a.unit === '—' || a.unit === 'count' ? '' : a.unit + ' · '}default ${d}`;
+    const dtext = d === null ? 'auto' : a.choices ? (a.choices.find(c => c[0] === d) || [d, d])[1] : d;
+    div.querySelector('.def').textContent = `${a.unit === '—' || a.unit === 'count' || !a.unit ? '' : a.unit + ' · '}default ${dtext}`;
     box.append(div);
-    div.querySelector('input').addEventListener('input', e => onNumber(a.key, e.target, a.int, LEVEL.SOLVER));
+    const el = div.querySelector(a.choices ? 'select' : 'input');
+    if (a.choices) el.addEventListener('change', () => { setPath(state.inputs, a.key, el.value); schedule(LEVEL.SOLVER); });
+    else if (a.optional) el.addEventListener('input', () => {
+      if (el.value.trim() === '') { parseErrors.delete(a.key); setPath(state.inputs, a.key, null); schedule(LEVEL.SOLVER); }
+      else onNumber(a.key, el, false, LEVEL.SOLVER);
+    });
+    else el.addEventListener('input', () => onNumber(a.key, el, a.int, LEVEL.SOLVER));
   }
   const basisErr = document.createElement('span');
   basisErr.className = 'err'; basisErr.id = 'err-basis'; basisErr.setAttribute('role', 'alert');
@@ -170,7 +194,7 @@ function syncControls() {
   $('amp-range').value = state.inputs.amplitude_deg;
   $('delta').value = state.inputs.detachment;
   $('delta-range').value = state.inputs.detachment;
-  for (const a of ADV) $('adv-' + a.key.replace('.', '-')).value = getPath(state.inputs, a.key);
+  for (const a of advList()) { const x = getPath(state.inputs, a.key); $(advId(a)).value = x === null ? '' : x; }
   $('quantity').value = state.quantity;
   $('arrows').checked = state.arrows;
   $('hold').checked = state.hold;
@@ -180,7 +204,7 @@ function syncControls() {
   document.body.classList.toggle('big', state.big); document.documentElement.classList.toggle('big', state.big);
   document.body.classList.toggle('no-explain', !state.explain);
   theme.big = state.big;
-  if (ADV.some(a => getPath(state.inputs, a.key) !== getPath(defaults, a.key))) $('advanced').open = true;
+  if (advList().some(a => getPath(state.inputs, a.key) !== getPath(defaults, a.key))) $('advanced').open = true;
 }
 
 function wireControls() {
@@ -228,7 +252,7 @@ function wireControls() {
   $('explain').addEventListener('change', e => { state.explain = e.target.checked; document.body.classList.toggle('no-explain', !state.explain); writeUrl(); });
   $('modal-model').addEventListener('change', e => { state.modalModel = e.target.value; drawModal(); writeUrl(); });
   $('reset-adv').addEventListener('click', () => {
-    for (const a of ADV) { setPath(state.inputs, a.key, getPath(defaults, a.key)); parseErrors.delete(a.key); }
+    for (const a of advList()) { setPath(state.inputs, a.key, getPath(defaults, a.key)); parseErrors.delete(a.key); }
     syncControls(); schedule(LEVEL.SOLVER);
   });
   $('sweep-n').addEventListener('input', e => {
@@ -256,6 +280,8 @@ function errEl(field) {
 }
 function showFieldError(field, message) {
   const el = errEl(field) || $('err-general');
+  // the solver's messages may repeat the field's name ("poisson: must be …"): it sits next to the field already
+  if (field && errEl(field)) message = String(message).replace(new RegExp('^' + field.replace(/[.]/g, '\\.') + ':\\s*'), '');
   el.textContent = el.textContent ? el.textContent + ' ' + message : message;
   for (const inp of document.querySelectorAll(`[data-field="${field}"], [data-field="basis.${field}"]`)) { inp.classList.add('invalid'); inp.setAttribute('aria-invalid', 'true'); }
   if (ADV.some(a => a.key === field || a.key === 'basis.' + field) || field === 'basis') $('advanced').open = true;
