@@ -114,6 +114,34 @@ test('switching the model changes the field', async () => {
   await page.close();
 });
 
+test('the time scrubber plays through and after the saccade', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&t=0');
+  const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
+  const t0 = await page.$eval('#time', e => Number(e.value));
+  await page.selectOption('#speed', '1');
+  await page.click('#play');
+  assert.equal(await page.$eval('#play', e => e.getAttribute('aria-pressed')), 'true');
+  await page.waitForFunction(() => /after the saccade/.test(document.getElementById('time-phase').textContent), null, { timeout: 20000 });
+  await page.click('#play');
+  const t1 = await page.$eval('#time', e => Number(e.value));
+  assert.ok(t1 > t0, `time advanced: ${t0} → ${t1} ms`);
+  assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'playing does not recompute modes');
+  const timeUpdates = await page.evaluate(() => window.__app.perf.updates.filter(u => u.level === 1).map(u => u.ms));
+  const mean = timeUpdates.reduce((a, b) => a + b, 0) / timeUpdates.length;
+  console.log(`# playback: ${timeUpdates.length} frames, mean redraw ${mean.toFixed(1)} ms, max ${Math.max(...timeUpdates).toFixed(1)} ms`);
+  // holding the colour scale keeps the bar's limits while the time moves
+  await page.check('#hold');
+  await page.waitForTimeout(200);
+  const lim0 = await page.evaluate(() => [window.__app.eyeViews[0].scale.lo, window.__app.eyeViews[0].scale.hi]);
+  const n = await perfCount(page);
+  await page.$eval('#time-range', e => { e.value = '900'; e.dispatchEvent(new Event('input', { bubbles: true })); });
+  await waitUpdate(page, n);
+  assert.deepEqual(await page.evaluate(() => [window.__app.eyeViews[0].scale.lo, window.__app.eyeViews[0].scale.hi]), lim0);
+  await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/15-after-saccade-held-scale.png` });
+  noProblems(problems, 'play');
+  await page.close();
+});
+
 test('an invalid value shows its message next to the field and no exception', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP);
   const before = await energyData(page);

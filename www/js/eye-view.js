@@ -71,13 +71,15 @@ export class EyeView {
       this.u.redraw(false, false);
     }
     this.updateBar();
-    this.plotEl.setAttribute('aria-label', `Eye section, heat map of ${content.label} in ${content.unit}; range ${fmt(f.min)} to ${fmt(f.max)}. Arrow keys move a probe.`);
+    this.plotEl.setAttribute('aria-label', `Eye section, heat map of ${content.label}${content.unit === '1' ? ' (normalised mode shape)' : ' in ' + content.unit}; range ${fmt(f.min)} to ${fmt(f.max)}. Arrow keys move a probe.`);
     if (!this.probe) this.readout.textContent = this.defaultReadout();
   }
 
+  get unitText() { return this.c.unit === '1' ? '' : ' ' + this.c.unit; }
+
   defaultReadout() {
     const f = this.c.field;
-    return `${this.c.label}: min ${fmt(f.min)} ${this.c.unit}, max ${fmt(f.max)} ${this.c.unit}. Hover (or focus and use arrow keys) to read a value.`;
+    return `${this.c.label}: min ${fmt(f.min)}${this.unitText}, max ${fmt(f.max)}${this.unitText}${this.c.unit === '1' ? ' (normalised mode shape)' : ''}. Hover (or focus and use arrow keys) to read a value.`;
   }
 
   extents(g) {
@@ -326,7 +328,7 @@ export class EyeView {
     if (Number.isNaN(val)) return `${pos}: outside the vitreous`;
     const r = Math.hypot(x, y);
     const region = r > this.c.geometry.detachment_radius_mm ? 'S2, detached region' : 'S1, attached gel';
-    return `${pos} (r = ${r.toFixed(2)} mm, ${region}): ${this.c.label} = ${fmt(val)} ${this.c.unit}`;
+    return `${pos} (r = ${r.toFixed(2)} mm, ${region}): ${this.c.label} = ${fmt(val)}${this.unitText}`;
   }
 
   hover(u) {
@@ -372,7 +374,7 @@ export class EyeView {
     this.bar = new uPlot(opts, [[0, 1]], this.barEl);
   }
 
-  barLabel() { return `${this.c.label} (${this.c.unit})`; }
+  barLabel() { return `${this.c.label} (${this.c.unit === '1' ? 'normalised' : this.c.unit})`; }
 
   updateBar() {
     if (!this.bar) return;
