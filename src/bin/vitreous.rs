@@ -346,12 +346,13 @@ fn run(cli: Cli) -> Result<String> {
                 }
                 out.push('\n');
                 for (k, (x, y)) in positions.iter().enumerate() {
-                    out += &format!("{},{}", x * mm, y * mm);
+                    out += &format!("{:.9e},{:.9e}", x * mm, y * mm);
                     for (_, _, values) in &columns {
-                        out += &format!(",{}", values[k]);
+                        out += &format!(",{:.9e}", values[k]);
                     }
                     out.push('\n');
                 }
+                out.pop();
                 Ok(out)
             } else {
                 let fields: serde_json::Map<String, Value> = columns.iter().map(|(n, u, v)| (n.to_string(), json!({"unit": u, "values": v}))).collect();

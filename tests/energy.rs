@@ -1,0 +1,87 @@
+//! Energy identities of the forced response and the energy release rate.
+
+use vitreous::detachment::EnergyReleaseProbe;
+use vitreous::geometry::gauss_legendre;
+use vitreous::oscillator::{CubicPulse, Oscillator};
+use vitreous::params::{Inputs, ModelKind};
+use vitreous::solver::Solver;
+
+#[test]
+fn work_of_the_inertial_load_equals_kinetic_plus_strain_plus_dissipated() {
+    // Per mode (unit modal mass): ∫ g η̇ dt = ½η̇² + ½ω²η² + ∫ 2ζω η̇² dt, integrated by Gauss–Legendre
+    // on [0, ts] and on [ts, T] (the load jumps at ts).
+    for model in [ModelKind::Constrained, ModelKind::Full] {
+        let solver = Solver::new(&Inputs { model, ..Default::default() }).unwrap();
+        let response = solver.response(20.0).unwrap();
+        let frame = response.frame;
+        let t_end = 3.0 * frame.duration;
+        // Composite rule on panels of 0.005 (the stiffest mode decays over ~1/300 after ts).
+        let panels = (t_end / 0.005).ceil() as usize;
+        let edges: Vec<f64> = (0..=panels).map(|k| t_end * k as f64 / panels as f64).chain(std::iter::once(frame.duration)).collect();
+        let mut edges = edges;
+        edges.sort_by(f64::total_cmp);
+        let rules: Vec<(f64, f64)> = edges.windows(2).filter(|w| w[1] > w[0]).flat_map(|w| gauss_legendre(12, w[0], w[1])).collect();
+        for (m, mode) in solver.basis.modes.iter().enumerate().filter(|(_, md)| md.symmetric) {
+            let osc = Oscillator { omega: mode.omega, zeta: mode.zeta };
+            let pulse = CubicPulse { coefficients: frame.acceleration.map(|q| -mode.participation * q), duration: frame.duration };
+            let (mut work, mut dissipated) = (0.0, 0.0);
+            for &(t, w) in &rules {
+                let s = osc.response(&pulse, t);
+                let g = if t <= frame.duration { -mode.participation * frame.acceleration_at(t) } else { 0.0 };
+                work += w * g * s.velocity;
+                dissipated += w * 2.0 * mode.zeta * mode.omega * s.velocity * s.velocity;
+            }
+            let end = response.states(t_end)[m];
+            let stored = 0.5 * end.velocity.powi(2) + 0.5 * (mode.omega * end.displacement).powi(2);
+            assert!((work - stored - dissipated).abs() <= 1e-8 * work.abs(), "{model:?} mode {:?}: work {work:e}, stored {stored:e}, dissipated {dissipated:e}", mode.dominant);
+        }
+    }
+}
+
+#[test]
+fn general_and_reduced_energy_release_agree_for_equal_regions() {
+    // ρ1 = ρ2, G1 = G2, μ1 = μ2 (the defaults): (2.38) reduces to (3.30) / (4.36).
+    for model in [ModelKind::Constrained, ModelKind::Full, ModelKind::Vonly] {
+        for delta in [0.136, 0.236, 0.436] {
+            let solver = Solver::new(&Inputs { model, detachment: delta, ..Default::default() }).unwrap();
+            let probe = EnergyReleaseProbe::new(&solver.basis).unwrap();
+            let response = solver.response(30.0).unwrap();
+            let mut scale: f64 = 0.0;
+            let mut worst: f64 = 0.0;
+            for k in 0..200 {
+                let t = 2.0 * response.frame.duration * k as f64 / 199.0;
+                let states = response.states(t);
+                let general = probe.evaluate(&solver.basis, &states, &response.frame, t);
+                let reduced = probe.evaluate_reduced(&solver.basis, &states, &response.frame, t);
+                scale = scale.max(general.total.abs());
+                worst = worst.max((general.total - reduced).abs());
+                assert!((general.at_a - general.at_b).abs() <= 1e-12 * scale.max(1e-300) + 1e-300, "a and b differ for the symmetric response");
+            }
+            assert!(worst <= 1e-8 * scale, "{model:?} δ {delta}: worst difference {worst:e} of {scale:e}");
+        }
+    }
+}
+
+#[test]
+fn interface_term_vanishes_without_radial_motion() {
+    let solver = Solver::new(&Inputs::default()).unwrap();
+    let probe = EnergyReleaseProbe::new(&solver.basis).unwrap();
+    let response = solver.response(20.0).unwrap();
+    let t = solver.energy_release(20.0).unwrap().time_of_max;
+    let g = probe.evaluate(&solver.basis, &response.states(t), &response.frame, t);
+    assert_eq!(g.interface, 0.0);
+    assert!(g.total > 0.0);
+}
+
+#[test]
+fn energy_release_grows_with_amplitude_and_dies_out() {
+    let solver = Solver::new(&Inputs::default()).unwrap();
+    let mut last = 0.0;
+    for a in [10.0, 20.0, 30.0, 40.0, 50.0] {
+        let curve = solver.energy_release(a).unwrap();
+        assert!(curve.g_max > last, "A = {a}");
+        last = curve.g_max;
+        assert!(curve.g.last().unwrap().abs() < 1e-6 * curve.g_max, "not decayed at the end of the window");
+        assert!(curve.g_max >= curve.g.iter().copied().fold(f64::MIN, f64::max));
+    }
+}
