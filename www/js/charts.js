@@ -60,7 +60,7 @@ export class LineChart {
   /** spec: {x: Array, series: [{label, color, dash, width, scale, points, values}], xLabel?, yLabel?, meta} */
   update(spec) {
     this.spec = spec;
-    const sig = JSON.stringify([spec.series.map(s => [s.label, s.color, s.dash, s.width, s.scale, !!s.points]),
+    const sig = JSON.stringify([spec.series.map(s => [s.label, s.color, s.dash, s.width, s.scale, !!s.points, !!s.pointsOnly]),
       spec.xLabel, spec.yLabel, spec.y2Label, theme.big]);
     const data = [Array.from(spec.x), ...spec.series.map(s => nullify(s.values))];
     if (this.u && sig === this.sig) {
@@ -111,7 +111,8 @@ export class LineChart {
           width: (s.width || 2) * ls,
           dash: s.dash && s.dash.length ? s.dash.map(d => d * ls) : undefined,
           scale: s.scale || 'y',
-          points: s.points ? { show: true, size: (s.pointSize || 7) * ls, fill: s.color, stroke: s.color } : { show: false },
+          points: s.points || s.pointsOnly ? { show: true, size: (s.pointSize || 7) * ls, fill: s.color, stroke: s.color } : { show: false },
+          ...(s.pointsOnly ? { paths: () => null } : {}),
           spanGaps: false,
           value: (u, v) => fmt(v),
         })),

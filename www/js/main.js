@@ -590,7 +590,7 @@ function drawSummary() {
   const i = cur.inputs;
   const parts = cur.models.map((m, k) => {
     const r = cur.results[k], md = cur.modes[k], e = r.energy;
-    const acr = sweepAcrAt(m, i.detachment);
+    const acr = acrText(m);
     const verdict = e.propagates
       ? `Grows: G max ${fmt(e.g_max_j_m2 * pf.factor, 3)} ≥ 4γ = ${fmt(e.critical_j_m2 * pf.factor, 3)} ${pf.unit}`
       : `Does not grow: G max ${fmt(e.g_max_j_m2 * pf.factor, 3)} < 4γ = ${fmt(e.critical_j_m2 * pf.factor, 3)} ${pf.unit}`;
@@ -600,7 +600,7 @@ function drawSummary() {
         <dt>G max at</dt><dd>t = ${fmtMs(e.time_of_max_s)}</dd>
         <dt>modes</dt><dd>${md.count}; f₁ = ${fmt(md.frequency_hz[0], 3)} Hz, ζ₁ = ${fmt(md.zeta[0], 3)}</dd>
         <dt>detachment</dt><dd>${cur.geometry.detachment_length_mm.toFixed(2)} mm (δ·R̄)</dd>
-        <dt>A_cr at this δ</dt><dd>${acr === undefined ? 'sweep pending' : Number.isNaN(acr) ? 'none in 10°–50°' : fmt(acr, 3) + '°'}</dd>
+        <dt>A_cr at this δ</dt><dd>${acr}</dd>
       </dl></div>`;
   });
   $('summary').innerHTML = parts.join('');
@@ -743,18 +743,27 @@ function drawSweepChartsThrottled() {
   setTimeout(() => { sweepDrawPending = false; drawSweepCharts(); }, 120);
 }
 
-function sweepAcrAt(model, d) {
-  const rows = sweep.rows[model];
-  if (!rows || sweep.key !== sweepKey() || sweep.running) return undefined;
-  const pts = rows.map((r, i) => [sweep.detachments[i], r ? r.critical_amplitude_deg : NaN]);
-  for (let i = 0; i + 1 < pts.length; i++) {
-    if (d >= pts[i][0] && d <= pts[i + 1][0]) {
-      const [a, fa] = pts[i], [b, fb] = pts[i + 1];
-      if (Number.isNaN(fa) || Number.isNaN(fb)) return Number.isNaN(fa) ? fb : fa;
-      return fa + (fb - fa) * (d - a) / (b - a);
-    }
+// Where a threshold row has no critical amplitude in 10°–50°: below the range (every amplitude
+// makes the detachment grow) or above it (none does).
+function rowClass(row, crit) {
+  if (!row) return null;
+  if (Number.isFinite(row.critical_amplitude_deg)) return 'in';
+  const g = row.g_max_j_m2;
+  if (g.length && g[0] >= crit) return 'below';
+  if (g.length && g[g.length - 1] < crit) return 'above';
+  return 'none';
+}
+function acrText(m) {
+  const p = progression.rows[m];
+  if (!p || p.key !== progressionKey()) return 'computing…';
+  if (p.error) return p.error.message;
+  const crit = cur.results[0].energy.critical_j_m2;
+  switch (rowClass(p.row, crit)) {
+    case 'in': return `${fmt(p.row.critical_amplitude_deg, 3)}° (saccades larger than this make it grow)`;
+    case 'below': return `below ${AMPS[0]}°: even a ${AMPS[0]}° saccade makes it grow`;
+    case 'above': return `above ${AMPS.at(-1)}°: no saccade of ${AMPS[0]}°–${AMPS.at(-1)}° makes it grow`;
+    default: return `none in ${AMPS[0]}°–${AMPS.at(-1)}°`;
   }
-  return NaN;
 }
 
 function drawSweepCharts() {
@@ -806,6 +815,13 @@ function drawSweepCharts() {
       series.push({ label: `${name}A_cr stable (A_cr rises with δ)`, color: mi ? '#56B4E9' : '#0072B2', width: 3.5, values: part('stable'), points: true, pointSize: 5 });
       series.push({ label: `${name}A_cr unstable (A_cr falls with δ)`, color: mi ? '#CC79A7' : '#D55E00', width: 3.5, dash: [9, 5], values: part('unstable'), points: true, pointSize: 5 });
     });
+    const crit = cur.results[0].energy.critical_j_m2;
+    ms_.forEach((m, mi) => {
+      const name = many ? MODEL_NAME[m] + ' ' : '';
+      const cls = idx.map(i => rowClass(sweep.rows[m][i], crit));
+      if (cls.includes('below')) series.push({ label: `${name}A_cr < ${AMPS[0]}° (grows at every amplitude)`, color: mi ? '#CC79A7' : '#D55E00', pointsOnly: true, pointSize: 6, values: cls.map(c => (c === 'below' ? AMPS[0] : NaN)) });
+      if (cls.includes('above')) series.push({ label: `${name}A_cr > ${AMPS.at(-1)}° (no growth up to ${AMPS.at(-1)}°)`, color: mi ? '#56B4E9' : '#0072B2', pointsOnly: true, pointSize: 6, values: cls.map(c => (c === 'above' ? AMPS.at(-1) : NaN)) });
+    });
     charts.threshold.update({
       x: idx.length ? X : [cur.inputs.detachment], series: idx.length ? series : [{ label: 'A_cr (sweep pending)', color: '#777', values: [NaN] }],
       meta: { amplitudes_deg: AMPS, stability: sweep.stability, progression: sweep.progression, detachments: X },
@@ -841,9 +857,9 @@ function drawGrowthRegion(u) {
     ctx.fillStyle = '#8a3300';
     ctx.font = `italic ${(theme.big ? 18 : 13) * dpr}px system-ui, sans-serif`;
     ctx.textAlign = 'center';
-    ctx.fillText('detachment grows', u.valToPos(x, 'x', true), Math.max(top + 16 * dpr, u.valToPos(y, 'y', true) - 40 * dpr));
+    ctx.fillText('↑ detachment grows', u.valToPos(x, 'x', true), top + 18 * dpr);
     ctx.fillStyle = '#0a5d3a';
-    ctx.fillText('no growth', u.valToPos(x, 'x', true), Math.min(u.bbox.top + u.bbox.height - 8 * dpr, u.valToPos(y, 'y', true) + 34 * dpr));
+    ctx.fillText('↓ no growth', u.valToPos(x, 'x', true), u.bbox.top + u.bbox.height - 8 * dpr);
   }
   ctx.restore();
 }
@@ -867,7 +883,7 @@ function drawThresholdOverlay(u) {
 }
 
 // ---------------------------------------------------------------- progression (worker)
-const progression = { worker: null, busy: false, id: 0, results: {}, timer: 0 };
+const progression = { worker: null, busy: false, id: 0, results: {}, rows: {}, timer: 0 };
 function progressionKey() { return JSON.stringify([sweepBase(), cur.models, cur.inputs.detachment, cur.inputs.amplitude_deg]); }
 function scheduleProgression() {
   clearTimeout(progression.timer);
@@ -886,7 +902,10 @@ function runProgression() {
   progression.worker.onmessage = ev => {
     const msg = ev.data;
     if (msg.id !== id) return;
-    if (msg.type === 'progression') {
+    if (msg.type === 'row-now') {
+      progression.rows[msg.model] = { key, row: msg.row, error: msg.error };
+      drawSummary();
+    } else if (msg.type === 'progression') {
       progression.results[msg.model] = { key, result: msg.result, error: msg.error };
     } else if (msg.type === 'done' || msg.type === 'error') {
       progression.busy = false;
@@ -895,7 +914,7 @@ function runProgression() {
     }
   };
   progression.worker.onerror = e => { progression.busy = false; $('progression-text').textContent = 'Progression worker failed: ' + (e.message || 'could not load'); };
-  progression.worker.postMessage({ type: 'progression', id, jobs: ms_.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })) });
+  progression.worker.postMessage({ type: 'progression', id, jobs: ms_.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })), amplitudes: AMPS });
 }
 function progressionText(ms_, key, err) {
   if (err) { $('progression-text').textContent = 'Progression: ' + err; return; }

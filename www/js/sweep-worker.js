@@ -56,7 +56,16 @@ self.onmessage = async ev => {
     }
     self.postMessage({ type: 'done', id: msg.id });
   } else if (msg.type === 'progression') {
-    // msg: {id, jobs: [{model, inputs}]}
+    // msg: {id, jobs: [{model, inputs}], amplitudes}
+    // first the threshold row at the current δ (quick: the summary's A_cr), then the progression
+    for (const job of msg.jobs) {
+      try {
+        const r = w.thresholdRow(job.inputs, job.inputs.detachment, Float64Array.from(msg.amplitudes));
+        self.postMessage({ type: 'row-now', id: msg.id, model: job.model, row: { detachment: r.detachment, g_max_j_m2: Array.from(r.g_max_j_m2), critical_amplitude_deg: r.critical_amplitude_deg } });
+      } catch (e) {
+        self.postMessage({ type: 'row-now', id: msg.id, model: job.model, error: errInfo(e) });
+      }
+    }
     for (const job of msg.jobs) {
       try {
         const p = w.progression(job.inputs);
