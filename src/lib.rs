@@ -21,6 +21,8 @@
 //!   [`error::VitreousError`]; nothing panics on user input.
 
 pub mod assembly;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
 pub mod constrained;
 pub mod detachment;
 pub mod error;
