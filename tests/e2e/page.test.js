@@ -55,6 +55,9 @@ test('the field canvas shows the eye outline and a non-uniform field', async () 
 
 test('changing the amplitude changes the energy-release plot without recomputing modes', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  // measure on a quiet machine: the sweep worker done
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  await page.waitForTimeout(3000);
   const before = await energyData(page);
   const px0 = await canvasStats(page, '#plot-energy canvas');
   const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
@@ -64,6 +67,7 @@ test('changing the amplitude changes the energy-release plot without recomputing
     await setValue(page, '#amp', A);
     await waitUpdate(page, n);
     times.push(await page.evaluate(() => window.__app.perf.last));
+    await page.waitForTimeout(300);
   }
   const after = await energyData(page);
   assert.notDeepEqual(after, before, 'energy release data changed');
@@ -71,7 +75,7 @@ test('changing the amplitude changes the energy-release plot without recomputing
   assert.notEqual(px1.hash, px0.hash, 'energy release pixels changed');
   assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'no new Solver for an amplitude change');
   for (const t of times) assert.equal(t.level, 2, 'amplitude-level update');
-  console.log(`# redraw after amplitude change: ${times.map(t => t.ms.toFixed(1)).join(', ')} ms`);
+  console.log(`# redraw after amplitude change: ${times.map(t => `${t.msWithDraw.toFixed(1)}`).join(', ')} ms incl. chart drawing (${times.map(t => t.ms.toFixed(1)).join(', ')} ms synchronous part); breakdown of the last: ${JSON.stringify(Object.fromEntries(Object.entries(times.at(-1).marks).map(([k, x]) => [k, +x.toFixed(1)])))}`);
   // the range slider moves too, and the time slider redraws at the cheapest level
   assert.equal(await page.$eval('#amp-range', e => e.value), '45');
   const n = await perfCount(page);
@@ -79,7 +83,7 @@ test('changing the amplitude changes the energy-release plot without recomputing
   await waitUpdate(page, n);
   const tl = await page.evaluate(() => window.__app.perf.last);
   assert.equal(tl.level, 1);
-  console.log(`# redraw after time change: ${tl.ms.toFixed(1)} ms`);
+  console.log(`# redraw after time change: ${tl.msWithDraw.toFixed(1)} ms incl. drawing`);
   await shot(page, '03-amplitude-45', { fullPage: true });
   noProblems(problems, 'amplitude');
   await page.close();
@@ -126,7 +130,7 @@ test('the time scrubber plays through and after the saccade', async () => {
   const t1 = await page.$eval('#time', e => Number(e.value));
   assert.ok(t1 > t0, `time advanced: ${t0} → ${t1} ms`);
   assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'playing does not recompute modes');
-  const timeUpdates = await page.evaluate(() => window.__app.perf.updates.filter(u => u.level === 1).map(u => u.ms));
+  const timeUpdates = await page.evaluate(() => window.__app.perf.updates.filter(u => u.level === 1 && u.msWithDraw !== undefined).map(u => u.msWithDraw));
   const mean = timeUpdates.reduce((a, b) => a + b, 0) / timeUpdates.length;
   console.log(`# playback: ${timeUpdates.length} frames, mean redraw ${mean.toFixed(1)} ms, max ${Math.max(...timeUpdates).toFixed(1)} ms`);
   // holding the colour scale keeps the bar's limits while the time moves

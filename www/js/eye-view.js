@@ -15,7 +15,8 @@ export class EyeView {
     this.c = null;            // content
     this.u = null;            // eye plot
     this.bar = null;          // colour bar
-    this.raster = null;       // {key, canvas, values, W, H}
+    this.raster = null;       // {canvas, ctx, img, values, W, H, left, top}
+    this.dirty = true;        // values or colour scale changed since the last raster
     this.probe = null;        // keyboard probe {x, y} in mm
     this.scale = null;
     el.classList.add('eye-view');
@@ -60,7 +61,7 @@ export class EyeView {
     const f = content.field;
     const lim = content.limits || { min: f.min, max: f.max };
     this.scale = makeScale(content.kind, lim.min, lim.max);
-    this.raster = null;
+    this.dirty = true;
     const ext = this.extents(content.geometry);
     const extKey = ext.join(',');
     if (!this.u || this.extKey !== extKey || this.big !== theme.big) {
@@ -143,7 +144,7 @@ export class EyeView {
     if (!this.u || !this.c || this.c.error) return;
     const s = this.sizes();
     if (Math.abs(this.u.width - s.pw) > 1 || Math.abs(this.u.height - s.h) > 1) {
-      this.raster = null;
+      this.dirty = true;
       this.u.setSize({ width: s.pw, height: s.h });
       if (this.bar) this.bar.setSize({ width: s.barW, height: s.h });
     }
@@ -157,7 +158,7 @@ export class EyeView {
     const cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
     const xmin = cx - k * pw / 2, ymin = cy - k * ph / 2;
     if (Math.abs(u.scales.x.min - xmin) < 1e-9 && Math.abs(u.scales.y.min - ymin) < 1e-9) return;
-    this.raster = null;
+    this.dirty = true;
     this.xr = [xmin, cx + k * pw / 2];
     this.yr = [ymin, cy + k * ph / 2];
     u.setScale('x', { min: this.xr[0], max: this.xr[1] });
@@ -165,36 +166,36 @@ export class EyeView {
   }
 
   // ---------- heat map ----------
-  rasterize(u) {
-    const { left, top, width, height } = u.bbox;
-    const W = Math.max(1, Math.floor(width)), H = Math.max(1, Math.floor(height));
-    const f = this.c.field;
+  // Which triangle of the (r, φ) grid covers each pixel, with its barycentric weights. It depends
+  // on the node positions and the view only, not on the values, so a new time or amplitude
+  // re-shades the pixels without rasterising again.
+  coverage(u, f, W, H) {
     const xs = u.scales.x, ys = u.scales.y;
-    const ax = W / (xs.max - xs.min), ay = H / (ys.max - ys.min);
     const n = f.nr * f.nphi;
+    const key = [W, H, xs.min, xs.max, ys.min, ys.max, f.nr, f.nphi, f.x_mm[n - 1], f.y_mm[n - 1], f.x_mm[(n >> 1) + 3], f.y_mm[(n >> 1) + 3]].join(',');
+    if (this.cov && this.cov.key === key) return this.cov;
+    const ax = W / (xs.max - xs.min), ay = H / (ys.max - ys.min);
     const px = new Float32Array(n), py = new Float32Array(n);
     for (let i = 0; i < n; i++) { px[i] = (f.x_mm[i] - xs.min) * ax; py[i] = (ys.max - f.y_mm[i]) * ay; }
-    const vals = new Float32Array(W * H).fill(NaN);
-    const val = f.values;
+    const node = new Int32Array(W * H * 3).fill(-1);
+    const wts = new Float32Array(W * H * 2);
     const tri = (a, b, c) => {
       const x0 = px[a], y0 = py[a], x1 = px[b], y1 = py[b], x2 = px[c], y2 = py[c];
       const det = (y1 - y2) * (x0 - x2) + (x2 - x1) * (y0 - y2);
       if (Math.abs(det) < 1e-9) return;
-      const v0 = val[a], v1 = val[b], v2 = val[c];
       const minX = Math.max(0, Math.floor(Math.min(x0, x1, x2))), maxX = Math.min(W - 1, Math.ceil(Math.max(x0, x1, x2)));
       const minY = Math.max(0, Math.floor(Math.min(y0, y1, y2))), maxY = Math.min(H - 1, Math.ceil(Math.max(y0, y1, y2)));
       const inv = 1 / det, eps = -1e-4;
+      // w0, w1 are affine in the pixel position: step them by addition along a row
+      const a0x = (y1 - y2) * inv, a0y = (x2 - x1) * inv, a1x = (y2 - y0) * inv, a1y = (x0 - x2) * inv;
       for (let yy = minY; yy <= maxY; yy++) {
-        const cy = yy + 0.5;
-        for (let xx = minX; xx <= maxX; xx++) {
-          const cx = xx + 0.5;
-          const w0 = ((y1 - y2) * (cx - x2) + (x2 - x1) * (cy - y2)) * inv;
-          if (w0 < eps) continue;
-          const w1 = ((y2 - y0) * (cx - x2) + (x0 - x2) * (cy - y2)) * inv;
-          if (w1 < eps) continue;
-          const w2 = 1 - w0 - w1;
-          if (w2 < eps) continue;
-          vals[yy * W + xx] = w0 * v0 + w1 * v1 + w2 * v2;
+        const cy = yy + 0.5 - y2, cx0 = minX + 0.5 - x2;
+        let w0 = a0x * cx0 + a0y * cy, w1 = a1x * cx0 + a1y * cy;
+        for (let xx = minX; xx <= maxX; xx++, w0 += a0x, w1 += a1x) {
+          if (w0 < eps || w1 < eps || 1 - w0 - w1 < eps) continue;
+          const p = yy * W + xx;
+          node[p * 3] = a; node[p * 3 + 1] = b; node[p * 3 + 2] = c;
+          wts[p * 2] = w0; wts[p * 2 + 1] = w1;
         }
       }
     };
@@ -205,23 +206,44 @@ export class EyeView {
         tri(a, b, c); tri(a, c, d);
       }
     }
-    const img = new ImageData(W, H);
-    const lut = this.scale.lut, data = img.data;
-    for (let i = 0; i < W * H; i++) {
-      const v = vals[i];
-      if (v !== v) continue;
-      const li = this.scale.index(v) * 3;
-      data[i * 4] = lut[li]; data[i * 4 + 1] = lut[li + 1]; data[i * 4 + 2] = lut[li + 2]; data[i * 4 + 3] = 255;
+    this.cov = { key, node, wts };
+    return this.cov;
+  }
+
+  rasterize(u) {
+    const { left, top, width, height } = u.bbox;
+    const W = Math.max(1, Math.floor(width)), H = Math.max(1, Math.floor(height));
+    const f = this.c.field;
+    const { node, wts } = this.coverage(u, f, W, H);
+    const val = f.values;
+    let r = this.raster;
+    if (!r || r.W !== W || r.H !== H) {
+      const canvas = document.createElement('canvas');
+      canvas.width = W; canvas.height = H;
+      r = { canvas, ctx: canvas.getContext('2d'), img: new ImageData(W, H), values: new Float32Array(W * H), W, H };
     }
-    const canvas = document.createElement('canvas');
-    canvas.width = W; canvas.height = H;
-    canvas.getContext('2d').putImageData(img, 0, 0);
-    this.raster = { canvas, values: vals, W, H, left, top };
+    r.left = left; r.top = top;
+    const vals = r.values, data = r.img.data;
+    const lut = this.scale.lut, lo = this.scale.lo, k = (lut.length / 3 - 1) / (this.scale.hi - this.scale.lo);
+    const last = lut.length / 3 - 1;
+    for (let p = 0, N = W * H; p < N; p++) {
+      const a = node[p * 3];
+      if (a < 0) { vals[p] = NaN; data[p * 4 + 3] = 0; continue; }
+      const w0 = wts[p * 2], w1 = wts[p * 2 + 1];
+      const v = w0 * val[a] + w1 * val[node[p * 3 + 1]] + (1 - w0 - w1) * val[node[p * 3 + 2]];
+      vals[p] = v;
+      let li = Math.round((v - lo) * k);
+      li = li < 0 ? 0 : li > last ? last : li;
+      li *= 3;
+      data[p * 4] = lut[li]; data[p * 4 + 1] = lut[li + 1]; data[p * 4 + 2] = lut[li + 2]; data[p * 4 + 3] = 255;
+    }
+    r.ctx.putImageData(r.img, 0, 0);
+    this.raster = r;
   }
 
   draw(u) {
     if (!this.c || this.c.error) return;
-    if (!this.raster || this.raster.left !== u.bbox.left || this.raster.top !== u.bbox.top) this.rasterize(u);
+    if (this.dirty || !this.raster || this.raster.left !== u.bbox.left || this.raster.top !== u.bbox.top) { this.rasterize(u); this.dirty = false; }
     const ctx = u.ctx, dpr = devicePixelRatio, big = theme.big ? 1.4 : 1;
     const { left, top, width, height } = u.bbox;
     ctx.save();

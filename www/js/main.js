@@ -45,6 +45,7 @@ window.addEventListener('error', e => app.errors.push(String(e.message)));
 window.addEventListener('unhandledrejection', e => app.errors.push(String(e.reason && e.reason.message || e.reason)));
 
 let v = null;          // the wasm module
+let wasmModule = null; // its compiled WebAssembly.Module, shared with the workers
 let defaults = null;   // v.defaultInputs()
 const state = {
   model: 'constrained', inputs: null, t: null, quantity: 'v', show: 'response',
@@ -301,9 +302,28 @@ function markStale(stale, why) {
 
 // ---------------------------------------------------------------- update pipeline
 let pending = 0, raf = 0;
+let solveTimer = 0;
+function runPending() { raf = 0; const l = pending; pending = 0; update(l); }
+function solversCached() {
+  try { return models().every(m => solverCache.has(solverKey(inputsFor(m)))); } catch { return false; }
+}
+// A new modal basis takes a few hundred ms on the main thread: wait until the slider or field has
+// been still for a moment (no stutter while dragging δ) and say so; cached bases are instant.
 function schedule(level) {
   pending = Math.max(pending, level);
-  if (!raf) raf = requestAnimationFrame(() => { raf = 0; const l = pending; pending = 0; update(l); });
+  if (pending >= LEVEL.SOLVER && !parseErrors.size && !solversCached()) {
+    if (raf) { cancelAnimationFrame(raf); raf = 0; }
+    clearTimeout(solveTimer);
+    busy(true);
+    solveTimer = setTimeout(() => { solveTimer = 0; raf = requestAnimationFrame(runPending); }, 150);
+    return;
+  }
+  if (!raf && !solveTimer) raf = requestAnimationFrame(runPending);
+}
+function busy(on) {
+  const b = $('busy');
+  b.hidden = !on;
+  document.body.classList.toggle('computing', on);
 }
 
 function timeRange() {
@@ -321,6 +341,7 @@ function currentTime() {
 
 function update(level) {
   const t0 = performance.now();
+  busy(false);
   clearErrors();
   if (parseErrors.size) {
     for (const [f, m] of parseErrors) showFieldError(f, m);
@@ -342,6 +363,8 @@ function update(level) {
     writeUrl();
     return;
   }
+  const marks = { validate: performance.now() - t0 };
+  const mark = name => { marks[name] = performance.now() - t0; };
   const firstSolve = !cur.ok;
   const solverChanged = level >= LEVEL.SOLVER || !cur.ok;
   if (solverChanged) {
@@ -361,6 +384,7 @@ function update(level) {
     cur.models = ms_;
     updateModeSelect();
     updateDeltaText();
+    mark('solver');
   }
   if (solverChanged || level >= LEVEL.AMPLITUDE) {
     const A = state.inputs.amplitude_deg;
@@ -373,19 +397,26 @@ function update(level) {
     }
     cur.ok = true;
     cur.inputs = clone(state.inputs);
+    mark('compute');
     drawSaccade(); drawModal(); drawEnergy(); drawSummary();
-    drawSweepCharts();
+    if (solverChanged || sweep.drawnVersion !== sweep.version || sweep.drawnPrefix !== energyPrefix().unit) drawSweepCharts();
+    else { charts.freq.redraw(); charts.gmax.redraw(); charts.threshold.redraw(); }
     scheduleProgression();
+    mark('charts');
   }
   updateTimeUi();
   drawEye();
+  mark('eye');
   if (level < LEVEL.AMPLITUDE) { charts.saccade.redraw(); charts.modal.redraw(); charts.energy.redraw(); }
   markStale(false);
   scheduleSweep();
   writeUrl();
   const dt = performance.now() - t0;
-  app.perf.last = { level, ms: dt };
-  app.perf.updates.push({ level, ms: dt });
+  const rec = { level, ms: dt, marks };
+  // uPlot draws in a microtask after setData: this one runs after those, before the frame is painted
+  queueMicrotask(() => { rec.msWithDraw = performance.now() - t0; });
+  app.perf.last = rec;
+  app.perf.updates.push(rec);
   app.perf.count++;
   if (app.perf.updates.length > 200) app.perf.updates.shift();
   if (firstSolve && !app.ready) {
@@ -647,7 +678,7 @@ function drawEye() {
 }
 
 // ---------------------------------------------------------------- sweeps (worker)
-const sweep = { key: null, worker: null, id: 0, detachments: [], rows: {}, stability: {}, models: [], done: 0, total: 0, running: false, errors: [] };
+const sweep = { version: 0, drawnVersion: -1, drawnPrefix: '', key: null, worker: null, id: 0, detachments: [], rows: {}, stability: {}, models: [], done: 0, total: 0, running: false, errors: [] };
 let sweepTimer = 0;
 function sweepBase(inp = cur.inputs) {
   const c = clone(inp); delete c.amplitude_deg; delete c.detachment;
@@ -682,6 +713,7 @@ function startSweep() {
   sweep.progression = {};
   sweep.errors = [];
   sweep.done = 0;
+  sweep.version++;
   sweep.total = ds.length * sweep.models.length;
   sweep.running = true;
   sweep.t0 = performance.now();
@@ -698,12 +730,14 @@ function startSweep() {
     if (msg.id !== id) return;
     if (msg.type === 'row') {
       sweep.done = msg.done;
+      sweep.version++;
       if (msg.row) sweep.rows[msg.model][msg.index] = msg.row;
       else sweep.errors.push(`δ = ${fmt(ds[msg.index], 3)}: ${msg.error.message}`);
       pr.value = msg.done;
       $('sweep-status').textContent = `running: ${msg.done} / ${msg.total} rows (last ${msg.ms.toFixed(0)} ms)`;
       drawSweepChartsThrottled();
     } else if (msg.type === 'stability') {
+      sweep.version++;
       if (msg.stability) sweep.stability[msg.model] = msg.stability;
       else sweep.errors.push('stability: ' + msg.error.message);
     } else if (msg.type === 'done') {
@@ -722,7 +756,7 @@ function startSweep() {
   };
   w.onerror = e => { $('sweep-status').textContent = 'Sweep worker failed: ' + (e.message || 'could not load'); sweep.running = false; $('sweep-cancel').disabled = true; };
   document.body.dataset.sweep = 'running';
-  w.postMessage({ type: 'sweep', id, jobs: sweep.models.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })), detachments: ds, amplitudes: AMPS });
+  w.postMessage({ type: 'sweep', id, module: wasmModule, jobs: sweep.models.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })), detachments: ds, amplitudes: AMPS });
 }
 
 function cancelSweep(why) {
@@ -769,6 +803,8 @@ function acrText(m) {
 function drawSweepCharts() {
   if (!cur.ok) return;
   const pf = energyPrefix();
+  sweep.drawnVersion = sweep.version;
+  sweep.drawnPrefix = pf.unit;
   const ms_ = sweep.models.length ? sweep.models : cur.models;
   const haveRows = ms_.some(m => sweep.rows[m] && sweep.rows[m].some(r => r));
   const idx = haveRows ? sweep.detachments.map((_, i) => i).filter(i => ms_.some(m => sweep.rows[m][i])) : [];
@@ -887,7 +923,7 @@ const progression = { worker: null, busy: false, id: 0, results: {}, rows: {}, t
 function progressionKey() { return JSON.stringify([sweepBase(), cur.models, cur.inputs.detachment, cur.inputs.amplitude_deg]); }
 function scheduleProgression() {
   clearTimeout(progression.timer);
-  progression.timer = setTimeout(runProgression, 250);
+  progression.timer = setTimeout(runProgression, 400);
 }
 function runProgression() {
   const key = progressionKey();
@@ -914,7 +950,7 @@ function runProgression() {
     }
   };
   progression.worker.onerror = e => { progression.busy = false; $('progression-text').textContent = 'Progression worker failed: ' + (e.message || 'could not load'); };
-  progression.worker.postMessage({ type: 'progression', id, jobs: ms_.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })), amplitudes: AMPS });
+  progression.worker.postMessage({ type: 'progression', id, module: wasmModule, jobs: ms_.map(m => ({ model: m, inputs: inputsFor(m, cur.inputs) })), amplitudes: AMPS });
 }
 function progressionText(ms_, key, err) {
   if (err) { $('progression-text').textContent = 'Progression: ' + err; return; }
@@ -949,7 +985,11 @@ async function boot() {
   const t0 = performance.now();
   try {
     const mod = await import('../pkg/vitreous.js');
-    await mod.default();
+    // compile once and hand the module to every worker (a worker then instantiates without compiling)
+    const url = new URL('../pkg/vitreous_bg.wasm', import.meta.url);
+    try { wasmModule = await WebAssembly.compileStreaming(fetch(url)); }
+    catch { wasmModule = await WebAssembly.compile(await (await fetch(url)).arrayBuffer()); }
+    await mod.default({ module_or_path: wasmModule });
     v = mod;
   } catch (e) {
     banner(`The solver could not be loaded (www/pkg/vitreous.js): ${e.message}. Build it with scripts/build-wasm.sh (or start the page with scripts/serve.sh).`);

@@ -3,10 +3,11 @@
 // Cancel = the page terminates this worker.
 let v = null;
 
-async function solver() {
+// module: the page's compiled WebAssembly.Module (saves compiling again here), or null
+async function solver(module) {
   if (!v) {
     const mod = await import('../pkg/vitreous.js');
-    await mod.default();
+    await mod.default(module ? { module_or_path: module } : undefined);
     v = mod;
   }
   return v;
@@ -20,7 +21,7 @@ self.onmessage = async ev => {
   const msg = ev.data;
   let w;
   try {
-    w = await solver();
+    w = await solver(msg.module);
   } catch (e) {
     self.postMessage({ type: 'error', id: msg.id, error: errInfo(e) });
     return;
