@@ -121,21 +121,25 @@ impl Saccade {
             coefficients[k] = amplitude_deg * shape[j] / ts.powi(k as i32);
         }
         let saccade = Self { amplitude_deg, duration_s: ts, peak_time_s: tau_p * ts, coefficients };
-        saccade.check_monotone()?;
+        saccade.check_monotone(peak_velocity_deg_s.is_some())?;
         Ok(saccade)
     }
 
-    fn check_monotone(&self) -> Result<()> {
+    /// Rejects a profile whose velocity changes sign on [0, ts]; `given_peak` says whether the user chose Ωp.
+    fn check_monotone(&self, given_peak: bool) -> Result<()> {
         let samples = 4000;
         let scale = self.amplitude_deg / self.duration_s;
         for i in 1..samples {
             let t = self.duration_s * i as f64 / samples as f64;
             let velocity = self.velocity_deg_s(t);
             if velocity < -1e-12 * scale {
+                let hint = if given_peak {
+                    "choose a peak velocity closer to the minimum-jerk value (omit it to get that profile)".to_string()
+                } else {
+                    format!("the time-to-peak law (2.8) admits no monotone minimum-jerk profile at A = {}°; the law is fitted on 10°–50°", self.amplitude_deg)
+                };
                 return Err(VitreousError::InadmissibleSaccade(format!(
-                    "the eye would run backwards ({velocity:.3} °/s at t = {:.4} s); choose a peak velocity closer to the minimum-jerk value {:.1} °/s",
-                    t,
-                    Saccade::new(self.amplitude_deg, None).map(|s| s.peak_velocity_deg_s()).unwrap_or(f64::NAN)
+                    "the eye would run backwards ({velocity:.3} °/s at t = {t:.4} s); {hint}"
                 )));
             }
         }

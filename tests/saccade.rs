@@ -62,5 +62,10 @@ fn backwards_running_profiles_are_rejected_with_a_reason() {
     let err = Saccade::new(20.0, Some(2000.0)).unwrap_err();
     assert!(err.to_string().contains("backwards"), "{err}");
     assert!(Saccade::new(0.2, None).is_err());
+    // Beyond ~67° the fitted laws (2.7)-(2.8) give no monotone minimum-jerk member: an error, not a crash.
+    for a in [67.5, 70.0, 90.0] {
+        let err = Saccade::new(a, None).unwrap_err();
+        assert!(err.to_string().contains("no monotone"), "{err}");
+    }
     assert!(Saccade::new(f64::NAN, None).is_err());
 }
