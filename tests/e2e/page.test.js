@@ -134,8 +134,9 @@ test('the time scrubber plays through and after the saccade', async () => {
   const mean = timeUpdates.reduce((a, b) => a + b, 0) / timeUpdates.length;
   console.log(`# playback: ${timeUpdates.length} frames, mean redraw ${mean.toFixed(1)} ms, max ${Math.max(...timeUpdates).toFixed(1)} ms`);
   // holding the colour scale keeps the bar's limits while the time moves
+  const nh = await perfCount(page);
   await page.check('#hold');
-  await page.waitForTimeout(200);
+  await waitUpdate(page, nh);
   const lim0 = await page.evaluate(() => [window.__app.eyeViews[0].scale.lo, window.__app.eyeViews[0].scale.hi]);
   const n = await perfCount(page);
   await page.$eval('#time-range', e => { e.value = '900'; e.dispatchEvent(new Event('input', { bubbles: true })); });
@@ -242,8 +243,10 @@ test('a shared URL restores the same inputs', async () => {
   await page.selectOption('#quantity', 'sigma_rphi');
   await page.check('#arrows');
   await page.$eval('#time-range', e => { e.value = '250'; e.dispatchEvent(new Event('input', { bubbles: true })); });
-  await page.waitForTimeout(500);
-  const url = page.url();
+  // the URL follows the view shortly after each change (debounced)
+  await page.waitForFunction(() => ['t=', 'q=sigma_rphi', 'arrows=1', 'G1=12', 'model=full'].every(k => location.search.includes(k)), null, { timeout: 20000 });
+  await page.waitForTimeout(300);
+  const url = await page.evaluate(() => location.href);
   console.log(`# shared URL: ${url}`);
   const read = p => p.evaluate(() => ({
     model: document.querySelector('input[name=model]:checked').value,
