@@ -1,15 +1,7 @@
 #!/usr/bin/env bash
 # Builds the crate for the browser: www/pkg/vitreous.js + www/pkg/vitreous_bg.wasm
 # (wasm-bindgen --target web). Needs the tools of scripts/install-tools.sh.
-set -euo pipefail
-
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-CARGO_HOME="${CARGO_HOME:-$HOME/.cargo}"
-case ":$PATH:" in
-  *":$CARGO_HOME/bin:"*) ;;
-  *) export PATH="$CARGO_HOME/bin:$PATH" ;;
-esac
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 log() { printf '[build-wasm] %s\n' "$*"; }
 size_of() { stat -c %s "$1"; }

@@ -6,16 +6,7 @@
 #   - Debian's chromium + chromium-driver (headless browser tests)
 #   - the npm dependencies of the page tests (`npm ci`, if package-lock.json exists)
 # Idempotent: everything already present is skipped. Fails loudly on any error.
-set -euo pipefail
-
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-
-CARGO_HOME="${CARGO_HOME:-$HOME/.cargo}"
-case ":$PATH:" in
-  *":$CARGO_HOME/bin:"*) ;;
-  *) export PATH="$CARGO_HOME/bin:$PATH" ;;
-esac
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 log() { printf '[install-tools] %s\n' "$*"; }
 die() { printf '[install-tools] ERROR: %s\n' "$*" >&2; exit 1; }

@@ -6,15 +6,7 @@
 #   4. scripts/build-wasm.sh      (www/pkg)
 #   5. scripts/e2e.sh             (page tests with playwright-core)
 # Stops at the first failure with a non-zero exit status.
-set -euo pipefail
-
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-CARGO_HOME="${CARGO_HOME:-$HOME/.cargo}"
-case ":$PATH:" in
-  *":$CARGO_HOME/bin:"*) ;;
-  *) export PATH="$CARGO_HOME/bin:$PATH" ;;
-esac
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 # Headless-browser settings for wasm-bindgen-test-runner (see .cargo/config.toml).
 export CHROMEDRIVER="${CHROMEDRIVER:-/usr/bin/chromedriver}"
