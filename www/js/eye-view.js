@@ -206,8 +206,46 @@ export class EyeView {
         tri(a, b, c); tri(a, c, d);
       }
     }
+    this.fillRim(node, wts, W, H, xs, ys, ax, ay);
     this.cov = { key, node, wts };
     return this.cov;
+  }
+
+  // The grid's chords cut slightly inside the curved retina (most near the posterior pole, where
+  // the rings shrink to a point): give the pixels between the chords and the outline their nearest
+  // covered neighbour's triangle and weights, so the colour reaches the drawn outline.
+  fillRim(node, wts, W, H, xs, ys, ax, ay) {
+    const g = this.c.geometry;
+    const mask = document.createElement('canvas');
+    mask.width = W; mask.height = H;
+    const mc = mask.getContext('2d');
+    mc.beginPath();
+    for (let i = 0; i < g.outline.x_mm.length; i++) {
+      const x = (g.outline.x_mm[i] - xs.min) * ax, y = (ys.max - g.outline.y_mm[i]) * ay;
+      i ? mc.lineTo(x, y) : mc.moveTo(x, y);
+    }
+    mc.closePath();
+    mc.fill();
+    const alpha = mc.getImageData(0, 0, W, H).data;
+    const R = Math.ceil(10 * devicePixelRatio);
+    const src = node.slice();
+    for (let y = 0; y < H; y++) {
+      for (let x = 0; x < W; x++) {
+        const p = y * W + x;
+        if (src[p * 3] >= 0 || alpha[p * 4 + 3] < 100) continue;
+        let best = -1;
+        for (let d = 1; d <= R && best < 0; d++) {
+          for (const [qx, qy] of [[x - d, y], [x + d, y], [x, y - d], [x, y + d], [x - d, y - d], [x + d, y - d], [x - d, y + d], [x + d, y + d]]) {
+            if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+            const q = qy * W + qx;
+            if (src[q * 3] >= 0) { best = q; break; }
+          }
+        }
+        if (best < 0) continue;
+        node[p * 3] = src[best * 3]; node[p * 3 + 1] = src[best * 3 + 1]; node[p * 3 + 2] = src[best * 3 + 2];
+        wts[p * 2] = wts[best * 2]; wts[p * 2 + 1] = wts[best * 2 + 1];
+      }
+    }
   }
 
   rasterize(u) {

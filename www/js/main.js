@@ -37,7 +37,7 @@ const MODEL_NAME = { constrained: 'Constrained', full: 'Full', vonly: 'v-only Ri
 const MODEL_COLOR = { constrained: PALETTE[0], full: PALETTE[3], vonly: PALETTE[2] };
 const AMP_COLORS = ['#440154', '#472d7b', '#3b528b', '#2c728e', '#21918c', '#28ae80', '#5ec962', '#addc30', '#d8c800'];
 const LEVEL = { TIME: 1, AMPLITUDE: 2, SOLVER: 3 };
-const NR = 41, NPHI = 61, MAX_SOLVERS = 6;
+const NR = 81, NPHI = 81, MAX_SOLVERS = 6;
 
 const $ = id => document.getElementById(id);
 const app = (window.__app = { ready: false, perf: { updates: [], count: 0 }, stats: { solversCreated: 0, fieldCalls: 0, sweepsStarted: 0 }, errors: [] });
