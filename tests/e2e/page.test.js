@@ -172,7 +172,8 @@ test('an invalid value shows its message next to the field and no exception', as
   await setValue(page, '#adv-poisson', 0.7);
   await page.waitForFunction(() => document.getElementById('err-poisson').textContent.length > 0, null, { timeout: 10000 });
   console.log(`# poisson 0.7 → "${await page.$eval('#err-poisson', e => e.textContent)}"`);
-  await (await page.$('#advanced')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/08-invalid-advanced.png` });
+  await (await page.$('#adv-poisson')).scrollIntoViewIfNeeded();
+  await (await page.$('#adv-poisson >> xpath=..')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/08-invalid-advanced.png` });
   // a detachment outside the geometry's range
   await setValue(page, '#adv-poisson', 0.49);
   await setValue(page, '#delta', 0.95);

@@ -29,6 +29,22 @@ export function siPrefix(value) {
   return { factor: 1 / best[0], prefix: best[1] };
 }
 
+/** Tick labels that tell neighbouring ticks apart at any magnitude (uPlot's axis `values`). */
+export function tickValues(u, splits, axisIdx, space, incr) {
+  const fin = splits.filter(Number.isFinite);
+  if (!fin.length) return splits.map(() => '');
+  const max = Math.max(...fin.map(Math.abs));
+  const step = Math.abs(incr) || (fin.length > 1 ? Math.abs(fin[1] - fin[0]) : max) || 1;
+  if (max === 0) return splits.map(() => '0');
+  if (max >= 1e5 || max < 1e-3) {
+    const digits = Math.max(0, Math.min(6, Math.ceil(Math.log10(max / step) - 1e-9)));
+    return splits.map(v => (Math.abs(v) < step * 1e-6 ? '0' : v.toExponential(digits).replace('e+', 'e')));
+  }
+  const str = String(+step.toPrecision(6));
+  const dec = str.includes('e') ? Math.min(12, Math.ceil(-Math.log10(step))) : (str.split('.')[1] || '').length;
+  return splits.map(v => (Math.abs(v) < step * 1e-6 ? '0' : v.toFixed(dec)));
+}
+
 const nullify = arr => Array.from(arr, x => (x === null || x === undefined || Number.isNaN(x) ? null : x));
 
 export class LineChart {
@@ -81,7 +97,7 @@ export class LineChart {
     const labelFont = `bold ${f}px system-ui, sans-serif`;
     const axis = (label, extra = {}) => ({
       label, font, labelFont, stroke: '#222', labelSize: f + 10,
-      grid: { stroke: '#e3e3e3', width: 1 }, ticks: { stroke: '#999', width: 1, size: 6 },
+      grid: { stroke: '#e3e3e3', width: 1 }, ticks: { stroke: '#999', width: 1, size: 6 }, values: tickValues,
       size: (u, values) => {
         if (!values) return 50;
         const longest = Math.max(...values.map(v => String(v).length));

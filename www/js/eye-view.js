@@ -1,7 +1,7 @@
 // The eye section with a heat map of one field. Axes, ticks and the hover cursor come from
 // uPlot; the heat map itself is rasterised here (barycentric interpolation over the solver's
 // (r, φ) grid, drawn as ImageData) and the colour bar is a slim uPlot whose only axis is the value.
-import { uPlot, theme, fmt } from './charts.js';
+import { uPlot, theme, fmt, tickValues } from './charts.js';
 import { makeScale } from './colormap.js';
 import { compose, toCsv, toJson, download, downloadCanvas } from './export.js';
 
@@ -423,7 +423,7 @@ export class EyeView {
       scales: { x: { time: false, auto: false, range: [0, 1] }, y: { auto: false, range: [this.scale.lo, this.scale.hi] } },
       axes: [
         { show: false },
-        { scale: 'y', side: 1, font, labelFont, labelSize: f + 8, size: s.barW - 10 - (theme.big ? 30 : 24) - (f + 8), grid: { show: false }, stroke: '#222', label: this.barLabel() },
+        { scale: 'y', side: 1, font, labelFont, labelSize: f + 8, values: tickValues, size: s.barW - 10 - (theme.big ? 30 : 24) - (f + 8), grid: { show: false }, stroke: '#222', label: this.barLabel() },
       ],
       series: [{}],
       legend: { show: false },

@@ -49,7 +49,7 @@ let wasmModule = null; // its compiled WebAssembly.Module, shared with the worke
 let defaults = null;   // v.defaultInputs()
 const state = {
   model: 'constrained', inputs: null, t: null, quantity: 'v', show: 'response',
-  arrows: false, hold: false, big: false, explain: true, sweepN: 30, modalModel: null,
+  arrows: false, hold: false, robust: false, big: false, explain: true, sweepN: 30, modalModel: null,
 };
 const parseErrors = new Map();  // field -> message (text that is not a number)
 const cur = { ok: false, inputs: null, models: [], solvers: [], geometry: null, modes: [], results: [], fields: [], heldLimits: null };
@@ -114,6 +114,7 @@ function readUrl() {
   const q = p.get('q'); if (q && QUANT[q]) state.quantity = q;
   const show = p.get('show'); if (show && /^mode\d+$/.test(show)) state.show = Number(show.slice(4)) - 1;
   state.arrows = p.get('arrows') === '1';
+  state.robust = p.get('robust') === '1';
   state.big = p.get('big') === '1';
   state.explain = p.get('explain') !== '0';
   const n = num('n'); if (n !== undefined && Number.isInteger(n) && n >= 3 && n <= 200) state.sweepN = n;
@@ -132,6 +133,7 @@ function writeUrl() {
     p.set('q', state.quantity);
     if (state.show !== 'response') p.set('show', 'mode' + (state.show + 1));
     if (state.arrows) p.set('arrows', '1');
+    if (state.robust) p.set('robust', '1');
     for (const a of advList()) {
       const x = getPath(state.inputs, a.key), d = getPath(defaults, a.key);
       if (x !== d) p.set(a.url, x === null ? 'auto' : String(x));
@@ -199,6 +201,7 @@ function syncControls() {
   $('quantity').value = state.quantity;
   $('arrows').checked = state.arrows;
   $('hold').checked = state.hold;
+  $('robust').checked = state.robust;
   $('big').checked = state.big;
   $('explain').checked = state.explain;
   $('sweep-n').value = state.sweepN;
@@ -245,6 +248,7 @@ function wireControls() {
   $('show').addEventListener('change', e => { state.show = e.target.value === 'response' ? 'response' : Number(e.target.value); cur.heldLimits = null; schedule(LEVEL.TIME); });
   $('arrows').addEventListener('change', e => { state.arrows = e.target.checked; schedule(LEVEL.TIME); });
   $('hold').addEventListener('change', e => { state.hold = e.target.checked; cur.heldLimits = null; schedule(LEVEL.TIME); });
+  $('robust').addEventListener('change', e => { state.robust = e.target.checked; cur.heldLimits = null; schedule(LEVEL.TIME); });
   $('big').addEventListener('change', e => {
     state.big = e.target.checked; theme.big = state.big;
     document.body.classList.toggle('big', state.big); document.documentElement.classList.toggle('big', state.big);
@@ -658,17 +662,30 @@ function drawEye() {
   cur.fields = fields;
   const good = fields.filter(f => !f.error);
   let lim = null;
+  const kind = mapKindFor(q);
+  let clipped = 0;
   if (good.length) {
     lim = { min: Math.min(...good.map(f => f.min)), max: Math.max(...good.map(f => f.max)) };
+    if (state.robust) {
+      // the 99th percentile of |value| (diverging) or of value (sequential) over all shown nodes
+      const all = [];
+      for (const f of good) for (const x of f.values) all.push(kind === 'diverging' ? Math.abs(x) : x);
+      all.sort((a, b) => a - b);
+      const p99 = all[Math.min(all.length - 1, Math.floor(all.length * 0.99))];
+      if (p99 > 0) {
+        clipped = all.filter(x => x > p99).length / all.length;
+        lim = kind === 'diverging' ? { min: -p99, max: p99 } : { min: Math.min(0, lim.min), max: p99 };
+      }
+    }
     if (state.hold) { if (!cur.heldLimits) cur.heldLimits = lim; lim = cur.heldLimits; }
   }
-  const kind = mapKindFor(q);
   fields.forEach((f, i) => {
     const m = cur.models[i];
     const when = state.show === 'response' ? `t = ${fmtMs(t)}` : `mode ${state.show + 1}, ${fmt(cur.modes[i].frequency_hz[state.show], 3)} Hz (shape, normalised)`;
     const title = `${MODEL_NAME[m]} model — ${QUANT[q].name}, ${when}`;
     if (f.error) { eyeViews[i].set({ title, error: `Cannot show ${QUANT[q].name}: ${f.error}` }); return; }
     let note = `${MAPS[kind].name} colour map${state.hold ? ' (held)' : ''}${n > 1 ? ', shared by both panels' : ''}.`;
+    if (state.robust && !state.hold) note += ` Colours clipped at the 99th percentile: ${(clipped * 100).toFixed(1)}% of the nodes lie beyond the bar (their values still show in the read-out).`;
     if (state.arrows) {
       let mx = 0; for (let j = 0; j < f.u_um.length; j++) mx = Math.max(mx, Math.hypot(f.u_um[j], f.v_um[j]));
       note += ` Arrows: displacement (u, v), longest ≈ ${fmt(mx, 3)} ${f.unit === '1' ? '(normalised)' : 'µm'}.`;
