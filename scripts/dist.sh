@@ -17,6 +17,7 @@ cp -RL www/. dist/
 # only what the page loads from pkg/
 find dist/pkg -type f ! -name 'vitreous.js' ! -name 'vitreous_bg.wasm' ! -name '*.d.ts' -delete
 find dist/pkg -name '.gitignore' -delete 2>/dev/null || true
+rm -f dist/README.md
 ( cd dist && find . -type f | sort | xargs sha256sum > SHA256SUMS )
 echo "dist/ ready: $(du -sh dist | cut -f1) in $(find dist -type f | wc -l) files"
 echo "serve it with: python3 -m http.server 8000 --bind 127.0.0.1 --directory dist"

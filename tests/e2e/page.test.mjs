@@ -1,7 +1,7 @@
 // End-to-end tests of the page (www/) against the real WebAssembly solver in www/pkg.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, shot, canvasStats, setValue, waitUpdate } from './helpers.js';
+import { launch, openPage, shot, canvasStats, setValue, waitUpdate } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
