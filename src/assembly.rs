@@ -1,5 +1,5 @@
 //! Mass, stiffness and load of a set of trial functions on the true domain (Eqs. 2.13–2.15,
-//! 4.22–4.23, 4.30d), by tensor Gauss–Legendre quadrature in (r, φ*) over each region.
+//! 4.22–4.23, 4.30d), by Gauss–Legendre quadrature in (r, φ*) over each region.
 //!
 //! Strain energy (twice U): ∫ eᵀ D e dA with e = (ε_rr, ε_φφ, γ) and D the plane-strain law in S1,
 //! the shear-only law (2.5) in S2. Kinetic energy (twice T at unit ω): ∫ ρ (u_a u_b + v_a v_b) dA.
@@ -10,7 +10,8 @@ use nalgebra::{DMatrix, DVector};
 use crate::error::Result;
 use crate::geometry::{Eye, QuadratureOrder, Region, angular_rule, radial_rule};
 use crate::params::Material;
-use crate::trial::{Angular, Component, Trial, TrialValue, density, elastic_stress, strains};
+use crate::geometry::AngleScale;
+use crate::trial::{Angular, Component, RadialValue, Trial, density, elastic_stress};
 
 /// Assembled matrices of a trial set.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,54 +33,116 @@ impl Matrices {
     }
 }
 
-/// Strain vector (ε_rr, ε_φφ, γ) of one trial at radius r.
-fn trial_strain(component: Component, r: f64, w: &TrialValue) -> [f64; 3] {
-    let zero = TrialValue::default();
+/// Angular factors H0 = Φn, H1 = Φn′, H2 = φ*Φn′ at every node of the angular rule.
+fn angular_factors(n: usize, rule: &[(f64, f64)]) -> Vec<[f64; 3]> {
+    rule.iter()
+        .map(|&(x, _)| {
+            let (phi, dphi, _) = Angular { n }.eval(x);
+            [phi, dphi, x * dphi]
+        })
+        .collect()
+}
+
+/// Strain coefficients G[k][t] of one trial at radius r: ε_k = Σ_t G[k][t] H_t(φ*), from the chain
+/// rule of `trial.rs` (u: ε_rr = R′H0 + (s′/s)R H2, ε_φφ = (R/r)H0, γ = (sR/r)H1;
+/// v: ε_φφ = (sR/r)H1, γ = (R′ − R/r)H0 + (s′/s)R H2).
+fn strain_coefficients(component: Component, r: f64, radial: RadialValue, scale: AngleScale) -> [[f64; 3]; 3] {
+    let RadialValue { value, slope } = radial;
+    let ratio = scale.ds_dr / scale.s;
     match component {
-        Component::Radial => strains(r, w, &zero),
-        Component::Circumferential => strains(r, &zero, w),
+        Component::Radial => [[slope, 0.0, ratio * value], [value / r, 0.0, 0.0], [0.0, scale.s * value / r, 0.0]],
+        Component::Circumferential => [[0.0; 3], [0.0, scale.s * value / r, 0.0], [slope - value / r, 0.0, ratio * value]],
     }
 }
 
 /// Assembles K1, K2, M and P for `trials` (scaled by their `scale`) with quadrature `order`.
+///
+/// Separable: every strain is Σ_t g_t(r) H_t(φ*) with H ∈ {Φn, Φn′, φ*Φn′}, so each entry is a
+/// radial sum of products of radial coefficients with angular integrals ∫H_t H_t′ dφ* computed once
+/// per pair of orders. Only the load, whose direction field is not separable, is summed over the
+/// full tensor grid. tests/assembly_oracle.rs checks this against plain 2D quadrature of the
+/// energy densities.
 pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: QuadratureOrder) -> Result<Matrices> {
     let count = trials.len();
     let mut stiffness = [DMatrix::<f64>::zeros(count, count), DMatrix::<f64>::zeros(count, count)];
     let mut mass = DMatrix::<f64>::zeros(count, count);
     let mut load = DVector::<f64>::zeros(count);
     let angular = angular_rule(order.angular);
-    let mut values = vec![TrialValue::default(); count];
-    let mut strain = vec![[0.0; 3]; count];
-    let mut stress = vec![[0.0; 3]; count];
+    let n_max = trials.iter().map(|t| t.n).max().unwrap_or(0);
+    let factors: Vec<Vec<[f64; 3]>> = (0..=n_max).map(|n| angular_factors(n, &angular)).collect();
+    // integrals[na][nb][t][t'] = ∫ H_t(na) H_t'(nb) dφ*
+    let integrals: Vec<Vec<[[f64; 3]; 3]>> = (0..=n_max)
+        .map(|na| {
+            (0..=n_max)
+                .map(|nb| {
+                    let mut a = [[0.0; 3]; 3];
+                    for (k, &(_, w)) in angular.iter().enumerate() {
+                        for t in 0..3 {
+                            for u in 0..3 {
+                                a[t][u] += w * factors[na][k][t] * factors[nb][k][u];
+                            }
+                        }
+                    }
+                    a
+                })
+                .collect()
+        })
+        .collect();
+    let mut coefficients = vec![[[0.0; 3]; 3]; count];
+    let mut stressed = vec![[[0.0; 3]; 3]; count];
+    let mut loads = vec![[0.0; 2]; n_max + 1];
     for (slot, region) in [Region::Attached, Region::Detached].into_iter().enumerate() {
         let rho = density(material, region);
+        let law = |strain: [f64; 3]| elastic_stress(material, region, strain);
         for (r, wr) in radial_rule(eye, region, order.radial) {
             let scale = eye.angle_scale(r);
-            let radial: Vec<_> = trials.iter().map(|t| t.radial.eval(eye, r, region)).collect::<Result<_>>()?;
-            for &(mapped_angle, wa) in &angular {
-                let weight = wr * wa * r / scale.s;
-                let phi = mapped_angle / scale.s;
-                let (f_r, f_phi) = eye.loading_direction(r, phi);
-                for (k, trial) in trials.iter().enumerate() {
-                    let w = TrialValue::combine(radial[k], Angular { n: trial.n }.eval(mapped_angle), scale, mapped_angle)
-                        .scaled(trial.scale);
-                    values[k] = w;
-                    strain[k] = trial_strain(trial.component, r, &w);
-                    stress[k] = elastic_stress(material, region, strain[k]);
-                    let f = match trial.component {
-                        Component::Radial => f_r,
-                        Component::Circumferential => f_phi,
-                    };
-                    load[k] += weight * rho * f * w.value;
+            let weight = wr * r / scale.s;
+            // ∫ f_r Φn dφ*, ∫ f_φ Φn dφ* on this ring.
+            for (n, slot_load) in loads.iter_mut().enumerate() {
+                *slot_load = [0.0; 2];
+                if n == 0 {
+                    continue;
                 }
-                let k_region = &mut stiffness[slot];
-                for a in 0..count {
-                    for b in a..count {
-                        let e = strain[a][0] * stress[b][0] + strain[a][1] * stress[b][1] + strain[a][2] * stress[b][2];
-                        k_region[(a, b)] += weight * e;
-                        if trials[a].component == trials[b].component {
-                            mass[(a, b)] += weight * rho * values[a].value * values[b].value;
+                for (k, &(x, w)) in angular.iter().enumerate() {
+                    let (f_r, f_phi) = eye.loading_direction(r, x / scale.s);
+                    slot_load[0] += w * f_r * factors[n][k][0];
+                    slot_load[1] += w * f_phi * factors[n][k][0];
+                }
+            }
+            let mut values = Vec::with_capacity(count);
+            for (a, trial) in trials.iter().enumerate() {
+                let radial = trial.radial.eval(eye, r, region)?;
+                let radial = RadialValue { value: radial.value * trial.scale, slope: radial.slope * trial.scale };
+                values.push(radial.value);
+                coefficients[a] = strain_coefficients(trial.component, r, radial, scale);
+                // σ coefficients: S[l][t] = Σ_k D_lk G[k][t], column by column through the law.
+                for t in 0..3 {
+                    let column = law([coefficients[a][0][t], coefficients[a][1][t], coefficients[a][2][t]]);
+                    for l in 0..3 {
+                        stressed[a][l][t] = column[l];
+                    }
+                }
+                let component = if trial.component == Component::Radial { 0 } else { 1 };
+                load[a] += weight * rho * radial.value * loads[trial.n][component];
+            }
+            let k_region = &mut stiffness[slot];
+            for a in 0..count {
+                for b in a..count {
+                    let angle = &integrals[trials[a].n][trials[b].n];
+                    let mut e = 0.0;
+                    for l in 0..3 {
+                        for t in 0..3 {
+                            let s = stressed[a][l][t];
+                            if s != 0.0 {
+                                for u in 0..3 {
+                                    e += s * coefficients[b][l][u] * angle[t][u];
+                                }
+                            }
                         }
+                    }
+                    k_region[(a, b)] += weight * e;
+                    if trials[a].component == trials[b].component {
+                        mass[(a, b)] += weight * rho * values[a] * values[b] * angle[0][0];
                     }
                 }
             }

@@ -1,0 +1,76 @@
+//! Native benchmarks of the operations the page performs (docs/PERFORMANCE.md):
+//! `cargo bench --bench solver`. The wasm counterparts run in headless Chromium (scripts/bench.sh).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use vitreous::fields::{FieldGrid, Quantity};
+use vitreous::params::{BasisSize, Inputs, ModelKind};
+use vitreous::solver::{Solver, threshold_row};
+
+fn inputs(model: ModelKind) -> Inputs {
+    Inputs { model, ..Default::default() }
+}
+
+fn basis(c: &mut Criterion) {
+    let mut g = c.benchmark_group("basis");
+    g.sample_size(20);
+    g.bench_function("constrained", |b| b.iter(|| Solver::new(black_box(&inputs(ModelKind::Constrained))).unwrap()));
+    g.bench_function("full", |b| b.iter(|| Solver::new(black_box(&inputs(ModelKind::Full))).unwrap()));
+    g.finish();
+}
+
+fn basis_growth(c: &mut Criterion) {
+    let mut g = c.benchmark_group("basis_growth");
+    g.sample_size(10);
+    for (v_n, v_j, u_n, u_j) in [(4, 2, 4, 3), (6, 3, 6, 4), (8, 4, 8, 6), (10, 5, 10, 8)] {
+        let i = Inputs { model: ModelKind::Full, basis: BasisSize { v_n, v_j, u_n, u_j }, ..Default::default() };
+        let size = v_n * v_j + u_n * u_j;
+        g.bench_function(format!("full_{size}"), |b| b.iter(|| Solver::new(black_box(&i)).unwrap()));
+    }
+    g.finish();
+}
+
+fn from_cached_basis(c: &mut Criterion) {
+    let mut g = c.benchmark_group("cached");
+    for model in [ModelKind::Constrained, ModelKind::Full] {
+        let solver = Solver::new(&inputs(model)).unwrap();
+        g.bench_function(format!("energy_release_{}", model.name()), |b| b.iter(|| solver.energy_release(black_box(20.0)).unwrap()));
+        let response = solver.response(20.0).unwrap();
+        let states = response.states(0.3);
+        g.sample_size(10);
+        g.bench_function(format!("field_grid_build_128_{}", model.name()), |b| b.iter(|| FieldGrid::new(&solver.basis, 128, 128).unwrap()));
+        let grid = FieldGrid::new(&solver.basis, 128, 128).unwrap();
+        g.bench_function(format!("field_evaluate_128_{}", model.name()), |b| {
+            b.iter(|| grid.evaluate(&solver.basis, black_box(&states), 0.0, Quantity::SigmaPhiphi).unwrap())
+        });
+        g.sample_size(100);
+    }
+    g.finish();
+}
+
+fn field_growth(c: &mut Criterion) {
+    let mut g = c.benchmark_group("field_growth");
+    g.sample_size(10);
+    let solver = Solver::new(&inputs(ModelKind::Full)).unwrap();
+    let states = solver.response(20.0).unwrap().states(0.3);
+    for n in [32, 64, 128, 256] {
+        let grid = FieldGrid::new(&solver.basis, n, n).unwrap();
+        g.bench_function(format!("evaluate_{n}"), |b| b.iter(|| grid.evaluate(&solver.basis, black_box(&states), 0.0, Quantity::V).unwrap()));
+    }
+    g.finish();
+}
+
+fn threshold(c: &mut Criterion) {
+    let mut g = c.benchmark_group("threshold_path_30x9");
+    g.sample_size(10);
+    let amplitudes: Vec<f64> = (0..9).map(|k| 10.0 + 5.0 * k as f64).collect();
+    let deltas: Vec<f64> = (0..30).map(|k| 0.036 + 0.4 * k as f64 / 29.0).collect();
+    for model in [ModelKind::Constrained, ModelKind::Full] {
+        let i = inputs(model);
+        g.bench_function(model.name(), |b| b.iter(|| deltas.iter().map(|&d| threshold_row(&i, d, &amplitudes).unwrap()).count()));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, basis, basis_growth, from_cached_basis, field_growth, threshold);
+criterion_main!(benches);
