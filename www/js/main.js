@@ -865,8 +865,12 @@ function drawSweepCharts() {
       }
       const seg = j => { let s = stab[j]; if (s === 'none' && j + 1 < stab.length) s = stab[j + 1]; return s; };
       const part = cls => acr.map((a, j) => ((j > 0 && seg(j - 1) === cls && !Number.isNaN(acr[j - 1])) || (j + 1 < acr.length && seg(j) === cls && !Number.isNaN(acr[j + 1])) || (stab[j] === cls) ? a : NaN));
-      series.push({ label: `${name}A_cr stable (A_cr rises with δ)`, color: mi ? '#56B4E9' : '#0072B2', width: 3.5, values: part('stable'), points: true, pointSize: 5 });
-      series.push({ label: `${name}A_cr unstable (A_cr falls with δ)`, color: mi ? '#CC79A7' : '#D55E00', width: 3.5, dash: [9, 5], values: part('unstable'), points: true, pointSize: 5 });
+      const st = part('stable'), un = part('unstable');
+      series.push({ label: `${name}A_cr stable (A_cr rises with δ)`, color: mi ? '#56B4E9' : '#0072B2', width: 3.5, values: st, points: true, pointSize: 5 });
+      series.push({ label: `${name}A_cr unstable (A_cr falls with δ)`, color: mi ? '#CC79A7' : '#D55E00', width: 3.5, dash: [9, 5], values: un, points: true, pointSize: 5 });
+      // critical amplitudes the solver could not classify (e.g. no finite neighbour): still shown
+      const other = acr.map((a, j) => (Number.isFinite(a) && !Number.isFinite(st[j]) && !Number.isFinite(un[j]) ? a : NaN));
+      if (other.some(Number.isFinite)) series.push({ label: `${name}A_cr (stability not determined)`, color: mi ? '#999' : '#555', width: 2, values: other, points: true, pointSize: 7 });
     });
     const crit = cur.results[0].energy.critical_j_m2;
     ms_.forEach((m, mi) => {
