@@ -62,7 +62,7 @@ test('changing the amplitude changes the energy-release plot without recomputing
   const px0 = await canvasStats(page, '#plot-energy canvas');
   const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
   const times = [];
-  for (const A of [40, 25, 45]) {
+  for (const A of [40, 25, 45, 15, 35, 30, 45]) {
     const n = await perfCount(page);
     await setValue(page, '#amp', A);
     await waitUpdate(page, n);
@@ -75,7 +75,9 @@ test('changing the amplitude changes the energy-release plot without recomputing
   assert.notEqual(px1.hash, px0.hash, 'energy release pixels changed');
   assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'no new Solver for an amplitude change');
   for (const t of times) assert.equal(t.level, 2, 'amplitude-level update');
-  console.log(`# redraw after amplitude change: ${times.map(t => `${t.msWithDraw.toFixed(1)}`).join(', ')} ms incl. chart drawing (${times.map(t => t.ms.toFixed(1)).join(', ')} ms synchronous part); breakdown of the last: ${JSON.stringify(Object.fromEntries(Object.entries(times.at(-1).marks).map(([k, x]) => [k, +x.toFixed(1)])))}`);
+  const median = a => a.slice().sort((x, y) => x - y)[a.length >> 1];
+  const withDraw = times.map(t => t.msWithDraw);
+  console.log(`# redraw after amplitude change: median ${median(withDraw).toFixed(1)} ms, max ${Math.max(...withDraw).toFixed(1)} ms incl. chart drawing (all: ${withDraw.map(x => x.toFixed(0)).join(', ')}; synchronous part median ${median(times.map(t => t.ms)).toFixed(1)} ms); breakdown of the last: ${JSON.stringify(Object.fromEntries(Object.entries(times.at(-1).marks).map(([k, x]) => [k, +x.toFixed(1)])))}; load average ${(await import('node:os')).loadavg()[0].toFixed(1)} on ${(await import('node:os')).cpus().length} cores`);
   // the range slider moves too, and the time slider redraws at the cheapest level
   assert.equal(await page.$eval('#amp-range', e => e.value), '45');
   const n = await perfCount(page);
