@@ -75,13 +75,33 @@ pub fn radial_function(eye: &Eye, material: &Material, n: usize, omega: f64) -> 
 }
 
 /// Number of sign changes of the radial function on (0, R0): j − 1 for the j-th root (Sturm).
+///
+/// Sampled where zeros can be and finely enough to see each: J_ξ(x) has no zero below x = ξ, and
+/// consecutive zeros of any cylinder function of order ≥ 1 are more than π apart in x, so steps of
+/// π/3 in α r cannot step over a pair.
 pub fn radial_zero_count(eye: &Eye, radial: &Radial) -> Result<usize> {
-    let samples = 240;
+    let Radial::Bessel { order, alpha1, alpha2, .. } = *radial else {
+        return Err(VitreousError::NonConvergence("zero counts are defined for the constrained radial functions only".into()));
+    };
+    let step = std::f64::consts::PI / 3.0;
+    let rd = eye.detachment_radius;
+    let start = (order / alpha1).min(rd);
+    let attached = ((alpha1 * (rd - start)) / step).ceil().max(1.0) as usize;
+    let detached = ((alpha2 * (eye.max_radius - rd)) / step).ceil().max(2.0) as usize;
+    let mut samples = Vec::with_capacity(attached + detached + 1);
+    for k in 0..=attached {
+        samples.push((start + (rd - start) * k as f64 / attached as f64, Region::Attached));
+    }
+    for k in 1..detached {
+        samples.push((rd + (eye.max_radius - rd) * k as f64 / detached as f64, Region::Detached));
+    }
     let mut count = 0;
     let mut last = 0.0_f64;
-    for k in 1..samples {
-        let r = eye.max_radius * k as f64 / samples as f64;
-        let value = radial.eval(eye, r, eye.region(r))?.value;
+    for (r, region) in samples {
+        if r <= 0.0 {
+            continue;
+        }
+        let value = radial.eval(eye, r, region)?.value;
         if value != 0.0 {
             if last != 0.0 && value.signum() != last.signum() {
                 count += 1;
@@ -99,7 +119,8 @@ pub fn radial_zero_count(eye: &Eye, radial: &Radial) -> Result<usize> {
 /// otherwise the grid is halved (a pair of close roots hid in one step).
 pub fn frequencies(eye: &Eye, material: &Material, n: usize, count: usize) -> Result<Vec<f64>> {
     let slowness = (material.rho1 / material.g1).sqrt().max((material.rho2 / material.g2).sqrt());
-    let mut step = std::f64::consts::PI / (eye.max_radius * slowness) / 16.0;
+    // A quarter of the typical root spacing; the zero counts catch a pair hidden in one step.
+    let mut step = std::f64::consts::PI / (eye.max_radius * slowness) / 4.0;
     for _ in 0..8 {
         let roots = scan_roots(eye, material, n, count, step)?;
         let mut consistent = roots.len() == count;

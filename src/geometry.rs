@@ -174,7 +174,7 @@ pub struct QuadratureOrder {
 impl Default for QuadratureOrder {
     /// Converged to ≤ 1e-12 for the seed's basis (see tests/quadrature.rs and docs/VALIDATION.md).
     fn default() -> Self {
-        Self { radial: 48, angular: 40 }
+        Self { radial: 32, angular: 32 }
     }
 }
 

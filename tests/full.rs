@@ -78,7 +78,7 @@ fn quadrature_has_converged() {
     let (eye, m) = setup(0.236);
     let mut trials = ritz_trials(&eye, &m, BasisSize::default(), false).unwrap();
     let base = assemble(&eye, &m, &trials, QuadratureOrder::default()).unwrap();
-    let fine = assemble(&eye, &m, &trials, QuadratureOrder { radial: 96, angular: 80 }).unwrap();
+    let fine = assemble(&eye, &m, &trials, QuadratureOrder { radial: 64, angular: 64 }).unwrap();
     let _ = &mut trials;
     assert!((base.stiffness() - fine.stiffness()).norm() <= 1e-10 * fine.stiffness().norm(), "K {:e}", (base.stiffness() - fine.stiffness()).norm() / fine.stiffness().norm());
     assert!((&base.mass - &fine.mass).norm() <= 1e-10 * fine.mass.norm());

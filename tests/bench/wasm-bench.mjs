@@ -1,0 +1,342 @@
+#!/usr/bin/env node
+// In-browser benchmark of the WebAssembly solver (www/pkg/vitreous.js) and of the page's redraw,
+// in Debian's headless Chromium through playwright-core (same launch as tests/e2e/helpers.js).
+//
+//   node tests/bench/wasm-bench.mjs [--url http://127.0.0.1:8000/] [--www www] [--reps 15]
+//                                   [--out target/bench/wasm.json] [--skip-page] [--skip-api] [--quick]
+//
+// Without --url (or BENCH_URL) it serves --www (default www/) itself on a free loopback port.
+// Everything is timed inside the page with performance.now(); each operation is repeated and the
+// median is reported (warm-up calls first, not counted). Prints the JSON to stdout and writes it
+// to --out. Progress goes to stderr.
+//
+// Operations (names of the keys in "median_ms"; the native counterparts are in benches/solver.rs):
+//   basis_<model>                    new Solver({...defaultInputs(), model})            (basis/<model>)
+//   energy_release_<model>           solver.energyRelease(20) on a cached solver        (cached/energy_release_<model>)
+//   field_first_128_<model>          first solver.field(20, 0.03, "sigma_phiphi", 128, 128) on a fresh
+//                                    solver: grid build + response + evaluation
+//   field_repeat_128_<model>         the same call again at another time (the solver keeps the grid)
+//   field_grid_build_128_<model>     field_first − field_repeat (derived, per-rep medians of the difference)
+//   threshold_path_<model>           30 × thresholdRow(inputs, δ, [10,15,…,50]), δ = 0.036 … 0.436
+//   basis_growth_full_<size>         new Solver, model "full", basis {v_n,v_j,u_n,u_j}, size = v_n·v_j + u_n·u_j
+//   field_growth_evaluate_<n>        repeated solver.field(20, t, "v", n, n), full model (cached grid)
+//   redraw_amplitude_<model>         the real page (index.html?model=<model>&n=5): amplitude slider
+//                                    'input' event → the page's update() done incl. chart drawing
+//                                    (window.__app.perf.last.msWithDraw, the page's own measurement)
+//   redraw_input_to_update_<model>   performance.now() before dispatching 'input' → first animation
+//                                    frame callback after window.__app.perf.count increments
+//                                    (includes waiting for the frame the page schedules the update in)
+//   redraw_input_to_frame_<model>    … → one more animation frame (the redrawn frame has been produced)
+import { chromium } from 'playwright-core';
+import { createServer } from 'node:http';
+import { mkdtempSync, mkdirSync, readFileSync, rmSync, statSync, writeFileSync, existsSync } from 'node:fs';
+import { execSync } from 'node:child_process';
+import { tmpdir, loadavg, cpus } from 'node:os';
+import path from 'node:path';
+
+// ------------------------------------------------------------------ options
+const argv = process.argv.slice(2);
+const opt = (name, dflt) => {
+  const i = argv.indexOf('--' + name);
+  if (i >= 0 && i + 1 < argv.length) return argv[i + 1];
+  const eq = argv.find(a => a.startsWith('--' + name + '='));
+  return eq ? eq.slice(name.length + 3) : dflt;
+};
+const flag = name => argv.includes('--' + name);
+if (flag('help')) {
+  console.error(readFileSync(new URL(import.meta.url), 'utf8').split('\n').filter(l => l.startsWith('//')).map(l => l.slice(3)).join('\n'));
+  process.exit(0);
+}
+const QUICK = flag('quick');
+const REPS = Math.max(3, Number(opt('reps', QUICK ? 5 : 15)));
+const SLOW_REPS = Math.max(3, Math.min(REPS, Number(opt('slow-reps', QUICK ? 3 : 5))));
+const WWW = path.resolve(opt('www', 'www'));
+const OUT = path.resolve(opt('out', 'target/bench/wasm.json'));
+const SKIP_PAGE = flag('skip-page');
+const SKIP_API = flag('skip-api');
+let BASE = opt('url', process.env.BENCH_URL || '');
+const log = (...a) => console.error('[wasm-bench]', ...a);
+
+// ------------------------------------------------------------------ static server (when no URL given)
+const MIME = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8', '.json': 'application/json', '.wasm': 'application/wasm', '.svg': 'image/svg+xml',
+  '.png': 'image/png', '.ico': 'image/x-icon', '.txt': 'text/plain; charset=utf-8', '.ts': 'text/plain; charset=utf-8',
+};
+function serve(root) {
+  const server = createServer((req, res) => {
+    let p = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    if (p.endsWith('/')) p += 'index.html';
+    const file = path.join(root, path.normalize(p).replace(/^(\.\.[/\\])+/, ''));
+    if (!file.startsWith(root) || !existsSync(file) || !statSync(file).isFile()) { res.writeHead(404); res.end('not found'); return; }
+    res.writeHead(200, { 'content-type': MIME[path.extname(file)] || 'application/octet-stream', 'cache-control': 'no-store' });
+    res.end(readFileSync(file));
+  });
+  return new Promise(resolve => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+// ------------------------------------------------------------------ helpers
+const median = xs => { const s = [...xs].sort((a, b) => a - b); const n = s.length; return n ? (n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2) : NaN; };
+const sh = cmd => { try { return execSync(cmd, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim(); } catch { return null; } };
+const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--no-first-run', '--disable-sync'];
+
+// The in-page benchmark of the wasm API (runs on a blank page at BASE, so ./pkg/ resolves).
+async function benchApi(page, { reps, slowReps }) {
+  return page.evaluate(async ({ reps, slowReps }) => {
+    const v = await import(new URL('./pkg/vitreous.js', location.href).href);
+    const tInit = performance.now();
+    await v.default();
+    const initMs = performance.now() - tInit;
+    const samples = {};
+    const batches = {};
+    const med = xs => { const s = [...xs].sort((a, b) => a - b); const n = s.length; return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2; };
+    // time fn() n times after `warm` untimed calls; setup()/teardown() run outside the timed part.
+    // batch: 'auto' times calls shorter than 2 ms in batches (≥ ~4 ms per sample) and divides, so
+    // the timer's resolution does not matter; a number fixes the batch size.
+    const time = (name, n, fn, { warm = 2, setup = () => undefined, teardown = () => {}, batch = 1 } = {}) => {
+      for (let i = 0; i < warm; i++) { const c = setup(i); teardown(fn(c, i), c); }
+      let b = typeof batch === 'number' ? batch : 1;
+      if (batch === 'auto') {
+        const c = setup(-1); const t0 = performance.now(); const r = fn(c, -1); const dt = performance.now() - t0; teardown(r, c);
+        b = dt < 2 ? Math.min(500, Math.ceil(4 / Math.max(dt, 0.01))) : 1;
+      }
+      const xs = [];
+      for (let i = 0; i < n; i++) {
+        const cs = Array.from({ length: b }, (_, j) => setup(i * b + j));
+        const rs = new Array(b);
+        const t0 = performance.now();
+        for (let j = 0; j < b; j++) rs[j] = fn(cs[j], i * b + j);
+        xs.push((performance.now() - t0) / b);
+        for (let j = 0; j < b; j++) teardown(rs[j], cs[j]);
+      }
+      samples[name] = xs;
+      if (b > 1) batches[name] = b;
+      return med(xs);
+    };
+    const inputsFor = (model, extra = {}) => ({ ...v.defaultInputs(), model, ...extra });
+    const free = s => { try { s.free(); } catch { /* already freed */ } };
+    const MODELS = ['constrained', 'full'];
+
+    for (const m of MODELS) {
+      const inp = inputsFor(m);
+      time(`basis_${m}`, reps, () => new v.Solver(inp), { teardown: free, batch: 'auto' });
+
+      const s = new v.Solver(inp);
+      time(`energy_release_${m}`, Math.max(reps, 25), () => s.energyRelease(20), { warm: 3, batch: 'auto' });
+
+      // first field call on a fresh solver (grid build + evaluation), then repeats at other times
+      const fresh = [];
+      time(`field_first_128_${m}`, reps, c => c.field(20, 0.03, 'sigma_phiphi', 128, 128),
+        { warm: 1, setup: () => { const f = new v.Solver(inp); fresh.push(f); return f; } });
+      let k = 0;
+      time(`field_repeat_128_${m}`, reps, () => s.field(20, 0.04 + 0.001 * (k++ % 50), 'sigma_phiphi', 128, 128),
+        { warm: 2, batch: 'auto', setup: () => { if (k === 0) s.field(20, 0.03, 'sigma_phiphi', 128, 128); } });
+      // derived: grid build ≈ first − repeat, on the same fresh solvers (each: first, then a repeat)
+      const build = [];
+      for (const f of fresh.slice(-reps)) {
+        const t0 = performance.now(); f.field(20, 0.035, 'sigma_phiphi', 128, 128); const rep = performance.now() - t0;
+        build.push(rep);
+      }
+      const firsts = samples[`field_first_128_${m}`];
+      samples[`field_grid_build_128_${m}`] = firsts.map((x, i) => x - build[i]);
+      fresh.forEach(free);
+      free(s);
+
+      // threshold path: 30 detachment sizes × 9 amplitudes, on this (main) thread
+      const amps = Float64Array.from({ length: 9 }, (_, i) => 10 + 5 * i);
+      const ds = Array.from({ length: 30 }, (_, i) => 0.036 + 0.4 * i / 29);
+      time(`threshold_path_${m}`, slowReps, () => { let n = 0; for (const d of ds) { v.thresholdRow(inp, d, amps); n++; } return n; }, { warm: 1 });
+    }
+
+    // cost growth: basis size (full model) and field grid size (full model, evaluation only)
+    const growth = { basis: [], field: [] };
+    for (const [v_n, v_j, u_n, u_j] of [[4, 2, 4, 3], [6, 3, 6, 4], [8, 4, 8, 6], [10, 5, 10, 8]]) {
+      const size = v_n * v_j + u_n * u_j;
+      const inp = inputsFor('full', { basis: { v_n, v_j, u_n, u_j } });
+      try {
+        time(`basis_growth_full_${size}`, size > 60 ? slowReps : reps, () => new v.Solver(inp), { warm: 1, teardown: free, batch: 'auto' });
+        growth.basis.push({ size, basis: { v_n, v_j, u_n, u_j } });
+      } catch (e) { growth.basis.push({ size, error: e.message }); }
+    }
+    {
+      const s = new v.Solver(inputsFor('full'));
+      for (const n of [32, 64, 128, 256]) {
+        let k = 0;
+        s.field(20, 0.3, 'v', n, n); // builds and caches the grid for this size
+        time(`field_growth_evaluate_${n}`, n >= 256 ? Math.max(slowReps, 7) : reps, () => s.field(20, 0.1 + 0.001 * (k++ % 100), 'v', n, n), { warm: 2, batch: 'auto' });
+        growth.field.push({ n });
+      }
+      free(s);
+    }
+    const round = x => Math.round(x * 1e4) / 1e4;
+    for (const k of Object.keys(samples)) samples[k] = samples[k].map(round);
+    const median_ms = Object.fromEntries(Object.entries(samples).map(([k, xs]) => [k, round(med(xs))]));
+    return { initMs, median_ms, samples_ms: samples, batches, crossOriginIsolated: self.crossOriginIsolated, growth, userAgent: navigator.userAgent, hardwareConcurrency: navigator.hardwareConcurrency };
+  }, { reps, slowReps });
+}
+
+// The real page: amplitude slider → redraw.
+async function benchRedraw(context, model, reps) {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
+  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  await page.goto(BASE + `index.html?model=${model}&n=5`);
+  await page.waitForFunction(() => window.__app && window.__app.ready === true, null, { timeout: 120000 });
+  // a quiet page: the (small) threshold sweep worker done, and the progression worker idle
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300000 }).catch(() => log(`redraw ${model}: sweep not done, measuring anyway`));
+  const quiet = async () => {
+    await page.waitForTimeout(600); // the page starts its progression worker 400 ms after an update
+    await page.waitForFunction(() => !/Predicting/.test((document.getElementById('progression-text') || {}).textContent || ''), null, { timeout: 60000 }).catch(() => {});
+    await page.waitForTimeout(200);
+  };
+  await quiet();
+  const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
+  const xs = { work: [], sync: [], toUpdate: [], toFrame: [], level: [] };
+  const amps = [];
+  for (let i = 0; i < reps + 1; i++) amps.push(i % 2 ? 30 + 0.5 * i : 20 + 0.5 * i); // every value different
+  for (let i = 0; i < amps.length; i++) {
+    const r = await page.evaluate(A => new Promise((resolve, reject) => {
+      const app = window.__app;
+      const n = app.perf.count;
+      const el = document.getElementById('amp-range');
+      const t0 = performance.now();
+      el.value = String(A);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+      el.dispatchEvent(new Event('change', { bubbles: true }));
+      const deadline = t0 + 30000;
+      const poll = () => {
+        if (app.perf.count > n) {
+          const tUpdate = performance.now();
+          requestAnimationFrame(() => {
+            const tFrame = performance.now();
+            const last = app.perf.last;
+            resolve({ work: last.msWithDraw ?? last.ms, sync: last.ms, level: last.level, toUpdate: tUpdate - t0, toFrame: tFrame - t0 });
+          });
+        } else if (performance.now() > deadline) reject(new Error('no update within 30 s'));
+        else requestAnimationFrame(poll);
+      };
+      requestAnimationFrame(poll);
+    }), amps[i]);
+    if (i > 0) for (const k of Object.keys(xs)) xs[k].push(r[k]); // the first one is a warm-up
+    await quiet();
+  }
+  const solvers1 = await page.evaluate(() => window.__app.stats.solversCreated);
+  await page.close();
+  if (solvers1 !== solvers0) log(`redraw ${model}: ${solvers1 - solvers0} new Solver(s) during amplitude changes (expected none)`);
+  if (xs.level.some(l => l !== xs.level[0])) log(`redraw ${model}: mixed update levels ${xs.level}`);
+  if (problems.length) log(`redraw ${model}: page problems: ${problems.join(' | ')}`);
+  const r4 = x => Math.round(x * 1e4) / 1e4;
+  for (const k of Object.keys(xs)) if (k !== 'level') xs[k] = xs[k].map(r4);
+  return {
+    median_ms: {
+      [`redraw_amplitude_${model}`]: median(xs.work),
+      [`redraw_sync_${model}`]: median(xs.sync),
+      [`redraw_input_to_update_${model}`]: median(xs.toUpdate),
+      [`redraw_input_to_frame_${model}`]: median(xs.toFrame),
+    },
+    samples_ms: {
+      [`redraw_amplitude_${model}`]: xs.work, [`redraw_sync_${model}`]: xs.sync,
+      [`redraw_input_to_update_${model}`]: xs.toUpdate, [`redraw_input_to_frame_${model}`]: xs.toFrame,
+    },
+    problems,
+  };
+}
+
+// ------------------------------------------------------------------ main
+let server = null;
+if (!BASE) {
+  if (!existsSync(path.join(WWW, 'pkg/vitreous.js')) || !existsSync(path.join(WWW, 'pkg/vitreous_bg.wasm'))) {
+    console.error(`[wasm-bench] ${WWW}/pkg/vitreous.js is missing: run scripts/build-wasm.sh first`);
+    process.exit(1);
+  }
+  server = await serve(WWW);
+  BASE = `http://127.0.0.1:${server.address().port}/`;
+}
+if (!BASE.endsWith('/')) BASE += '/';
+log(`base ${BASE}; reps ${REPS} (slow operations ${SLOW_REPS})`);
+
+const load0 = loadavg();
+const t0 = Date.now();
+const dir = mkdtempSync(path.join(tmpdir(), 'vitreous-bench-'));
+let context;
+let result;
+try {
+  context = await chromium.launchPersistentContext(dir, {
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    args: ARGS,
+    viewport: { width: 1400, height: 1000 },
+    deviceScaleFactor: 1,
+  });
+  // a blank page at the served origin (so './pkg/vitreous.js' resolves), without touching www/
+  const blank = BASE + '__wasm_bench_blank__.html';
+  await context.route(blank, route => route.fulfill({
+    status: 200, contentType: 'text/html; charset=utf-8',
+    // cross-origin isolated: performance.now() at its fine resolution (same-origin subresources only)
+    headers: { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' },
+    body: '<!doctype html><meta charset="utf-8"><title>vitreous wasm bench</title><body></body>' }));
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
+  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  await page.goto(blank);
+  if (!SKIP_API) log('API benchmarks (blank page, main thread)…');
+  const api = SKIP_API
+    ? await page.evaluate(() => ({ median_ms: {}, samples_ms: {}, batches: {}, growth: {}, crossOriginIsolated: self.crossOriginIsolated, userAgent: navigator.userAgent, hardwareConcurrency: navigator.hardwareConcurrency }))
+    : await benchApi(page, { reps: REPS, slowReps: SLOW_REPS });
+  await page.close();
+  log(`API done in ${((Date.now() - t0) / 1000).toFixed(0)} s`);
+
+  const median_ms = { ...api.median_ms };
+  const samples_ms = { ...api.samples_ms };
+  const pageProblems = [...problems];
+  if (!SKIP_PAGE) {
+    for (const model of ['constrained', 'full']) {
+      log(`page redraw after an amplitude change (model ${model})…`);
+      const r = await benchRedraw(context, model, Math.max(3, Math.min(REPS, 9)));
+      Object.assign(median_ms, r.median_ms);
+      Object.assign(samples_ms, r.samples_ms);
+      pageProblems.push(...r.problems);
+    }
+  }
+  const wasmFile = path.join(WWW, 'pkg/vitreous_bg.wasm');
+  result = {
+    meta: {
+      date: new Date().toISOString(),
+      git: sh('git rev-parse --short HEAD') + (sh('git status --porcelain -- src Cargo.toml') ? ' (+ uncommitted changes in src/ or Cargo.toml)' : ''),
+      browser: context.browser() ? context.browser().version() : sh('/usr/bin/chromium --version 2>/dev/null'),
+      userAgent: api.userAgent,
+      hardwareConcurrency: api.hardwareConcurrency,
+      cpu: cpus()[0] ? cpus()[0].model : null,
+      cores: cpus().length,
+      loadavg_before: load0.map(x => +x.toFixed(2)),
+      loadavg_after: loadavg().map(x => +x.toFixed(2)),
+      uptime: sh('uptime'),
+      wasm_bytes: existsSync(wasmFile) ? statSync(wasmFile).size : null,
+      wasm_init_ms: api.initMs,
+      cross_origin_isolated: api.crossOriginIsolated,
+      batches: api.batches,
+      reps: REPS, slow_reps: SLOW_REPS,
+      wall_s: (Date.now() - t0) / 1000,
+      problems: pageProblems,
+      notes: [
+        'All timings inside Chromium with performance.now() (its resolution is 0.1 ms or coarser in a non-isolated page); medians of the samples.',
+        'field_grid_build_128_* = first field call on a fresh solver minus a repeat on that solver (derived).',
+        'redraw_amplitude_* is the page\'s own window.__app.perf.last.msWithDraw (update() incl. uPlot drawing); redraw_input_to_* include waiting for the animation frame in which the page runs the update.',
+      ],
+    },
+    median_ms,
+    samples_ms,
+    growth: api.growth,
+  };
+} finally {
+  if (context) await context.close().catch(() => {});
+  rmSync(dir, { recursive: true, force: true });
+  if (server) server.close();
+}
+mkdirSync(path.dirname(OUT), { recursive: true });
+writeFileSync(OUT, JSON.stringify(result, null, 2) + '\n');
+log(`wrote ${path.relative(process.cwd(), OUT)} (${result.meta.wall_s.toFixed(0)} s)`);
+process.stdout.write(JSON.stringify(result.median_ms, null, 2) + '\n');
