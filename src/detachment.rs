@@ -19,7 +19,9 @@ fn contract(stress: [f64; 3], strain: [f64; 3]) -> f64 {
 fn superpose(shapes: &[Displacement], weights: impl Iterator<Item = f64>) -> Displacement {
     let mut total = Displacement::default();
     for (shape, w) in shapes.iter().zip(weights) {
-        total.add_scaled(shape, w);
+        if w != 0.0 {
+            total.add_scaled(shape, w);
+        }
     }
     total
 }
@@ -33,6 +35,8 @@ pub struct EnergyReleaseProbe {
     interface: Vec<(f64, Vec<Displacement>)>,
     radius: f64,
     tangent_projection: f64,
+    /// Whether the basis has radial trials (else the C4 term is identically zero).
+    radial_motion: bool,
 }
 
 /// G at one instant, split into its parts (nondimensional).
@@ -65,7 +69,8 @@ impl EnergyReleaseProbe {
             .into_iter()
             .map(|(mapped, w)| Ok((w * rd / s, basis.mode_displacements(rd, mapped, Region::Attached)?)))
             .collect::<Result<_>>()?;
-        Ok(Self { points, interface, radius: rd, tangent_projection: eye.wall_tangent_projection() })
+        let radial_motion = basis.trials.iter().any(|t| t.component == crate::trial::Component::Radial);
+        Ok(Self { points, interface, radius: rd, tangent_projection: eye.wall_tangent_projection(), radial_motion })
     }
 
     /// G(t) in its general form (2.38)/(3.11)/(4.15): at a and b,
@@ -100,7 +105,9 @@ impl EnergyReleaseProbe {
         }
         let mu1 = damping(m, Region::Attached);
         let mut integral = 0.0;
-        for (w, shapes) in &self.interface {
+        // Without radial trials ∂u1/∂r ≡ 0 on C4 and the term vanishes.
+        let interface_points: &[(f64, Vec<Displacement>)] = if self.radial_motion { &self.interface } else { &[] };
+        for (w, shapes) in interface_points {
             let d = superpose(shapes, eta());
             let rate = superpose(shapes, eta_dot());
             let strain = strains(r, &d.u, &d.v);

@@ -123,12 +123,15 @@ pub struct ModalResponse {
 impl ModalResponse {
     /// η̈ + 2ζω η̇ + ω² η = −P ü_o(t) for every mode (Eq. 3.23 with m̃ = 1).
     pub fn new(basis: &ModalBasis, frame: FrameMotion) -> Self {
+        // Modes whose participation is rounding noise (the antisymmetric family, |P| ~ 1e-18) are
+        // left at rest, so downstream sums can skip them.
+        let largest = basis.modes.iter().fold(0.0_f64, |m, mode| m.max(mode.participation.abs()));
         let pulses = basis
             .modes
             .iter()
-            .map(|m| CubicPulse {
-                coefficients: frame.acceleration.map(|q| -m.participation * q),
-                duration: frame.duration,
+            .map(|m| {
+                let p = if m.participation.abs() > 1e-12 * largest { m.participation } else { 0.0 };
+                CubicPulse { coefficients: frame.acceleration.map(|q| -p * q), duration: frame.duration }
             })
             .collect();
         Self { frame, oscillators: basis.oscillators(), pulses }
@@ -136,7 +139,11 @@ impl ModalResponse {
 
     /// (η, η̇) of every mode at nondimensional time t.
     pub fn states(&self, t: f64) -> Vec<State> {
-        self.oscillators.iter().zip(&self.pulses).map(|(o, p)| o.response(p, t)).collect()
+        self.oscillators
+            .iter()
+            .zip(&self.pulses)
+            .map(|(o, p)| if p.coefficients.iter().all(|&c| c == 0.0) { State::default() } else { o.response(p, t) })
+            .collect()
     }
 
     /// Time after which every excited mode has decayed by e^{−decades·ln 10} from its state at ts.

@@ -1,6 +1,7 @@
 //! One façade for the CLI and the wasm API: a validated problem with its cached modal basis, and
 //! the sweeps over detachment size (threshold path, progression).
 
+use roots::{SimpleConvergency, find_root_brent};
 use serde::Serialize;
 
 use crate::constrained::constrained_basis;
@@ -91,22 +92,12 @@ impl Solver {
         let Some(pair) = points.windows(2).find(|w| w[0].1 < 0.0 && w[1].1 >= 0.0) else {
             return Ok(None);
         };
-        let (mut a, mut fa, mut b) = (pair[0].0, pair[0].1, pair[1].0);
-        // Bisection: G_max is smooth in A but each evaluation is a full curve; 40 halvings reach 1e-10°.
-        for _ in 0..40 {
-            let mid = 0.5 * (a + b);
-            let fm = self.excess(mid)?;
-            if (fm < 0.0) == (fa < 0.0) {
-                a = mid;
-                fa = fm;
-            } else {
-                b = mid;
-            }
-            if b - a < 1e-9 {
-                break;
-            }
-        }
-        Ok(Some(0.5 * (a + b)))
+        // Brent on G_max/4γ − 1 (order one), to 1e-10° in A.
+        let relative = |a: f64| self.excess(a).map(|e| e / level).unwrap_or(f64::NAN);
+        let mut convergency = SimpleConvergency { eps: 1e-10, max_iter: 100 };
+        let root = find_root_brent(pair[0].0, pair[1].0, relative, &mut convergency)
+            .map_err(|e| VitreousError::NonConvergence(format!("critical amplitude search: {e:?}")))?;
+        Ok(Some(root))
     }
 }
 
