@@ -1,15 +1,16 @@
 //! Displacement, stress and constraint-force fields on a polar grid that follows the eye's own
 //! outline (§3.3.5, §4.2.4): node (i, k) at r_i = R0·i/(nr − 1), φ*_k = −π/2 + π k/(nphi − 1).
-//! Mode shapes are evaluated once per grid; a new time only recombines them.
+//! Radial and angular parts of the trial functions are evaluated once per grid; a new time only
+//! recombines them with the trial coefficients of the modal state.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VitreousError};
-use crate::geometry::{Eye, Region};
+use crate::geometry::{AngleScale, Eye, Region};
 use crate::modal::{Displacement, ModalBasis};
 use crate::oscillator::State;
 use crate::params::ModelKind;
-use crate::trial::{damping, density, elastic_stress, strains};
+use crate::trial::{Angular, Component, RadialValue, TrialValue, damping, density, elastic_stress, strains};
 
 /// A field quantity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -74,21 +75,25 @@ pub enum QuantityKind {
     BodyForce,
 }
 
-/// One grid node and every mode's shape there.
+/// One ring of the grid: radius, region, angle scale and every trial's radial part there.
 #[derive(Debug, Clone)]
-struct Node {
+struct Ring {
     r: f64,
-    phi: f64,
     region: Region,
-    shapes: Vec<Displacement>,
+    scale: AngleScale,
+    radial: Vec<RadialValue>,
 }
 
-/// The polar grid with the mode shapes evaluated on it.
+/// The polar grid with the trial functions' radial parts (per ring) and angular parts (per angle
+/// and order) evaluated on it; a time only needs the trial coefficients Σ_m c_m η_m(t).
 #[derive(Debug, Clone)]
 pub struct FieldGrid {
     pub radial_nodes: usize,
     pub angular_nodes: usize,
-    nodes: Vec<Node>,
+    rings: Vec<Ring>,
+    angles: Vec<f64>,
+    /// angular[k][n] = (Φn, Φn′, Φn″) at angle k.
+    angular: Vec<Vec<(f64, f64, f64)>>,
 }
 
 impl FieldGrid {
@@ -103,21 +108,26 @@ impl FieldGrid {
         let eye: &Eye = &basis.eye;
         let half_pi = std::f64::consts::FRAC_PI_2;
         let angles: Vec<f64> = (0..angular_nodes).map(|k| -half_pi + std::f64::consts::PI * k as f64 / (angular_nodes - 1) as f64).collect();
-        let mut nodes = Vec::with_capacity(radial_nodes * angular_nodes);
-        for i in 0..radial_nodes {
-            let r = (eye.max_radius * i as f64 / (radial_nodes - 1) as f64).clamp(1e-6 * eye.max_radius, eye.max_radius * (1.0 - 1e-6));
-            let region = eye.region(r);
-            let scale = eye.angle_scale(r).s;
-            for (angle, shapes) in angles.iter().zip(basis.ring_displacements(r, &angles, region)?) {
-                nodes.push(Node { r, phi: angle / scale, region, shapes });
-            }
-        }
-        Ok(Self { radial_nodes, angular_nodes, nodes })
+        let n_max = basis.trials.iter().map(|t| t.n).max().unwrap_or(0);
+        let angular = angles.iter().map(|&x| (0..=n_max).map(|n| Angular { n }.eval(x)).collect()).collect();
+        let rings = (0..radial_nodes)
+            .map(|i| {
+                let r = (eye.max_radius * i as f64 / (radial_nodes - 1) as f64).clamp(1e-6 * eye.max_radius, eye.max_radius * (1.0 - 1e-6));
+                let region = eye.region(r);
+                let radial = basis
+                    .trials
+                    .iter()
+                    .map(|t| t.radial.eval(eye, r, region).map(|v| RadialValue { value: v.value * t.scale, slope: v.slope * t.scale }))
+                    .collect::<Result<_>>()?;
+                Ok(Ring { r, region, scale: eye.angle_scale(r), radial })
+            })
+            .collect::<Result<_>>()?;
+        Ok(Self { radial_nodes, angular_nodes, rings, angles, angular })
     }
 
-    /// Node positions (x, y), nondimensional, x towards the posterior pole.
+    /// Node positions (x, y), nondimensional, x towards the posterior pole; node (i, k) at i·nphi + k.
     pub fn positions(&self) -> Vec<(f64, f64)> {
-        self.nodes.iter().map(|n| Eye::position(n.r, n.phi)).collect()
+        self.rings.iter().flat_map(|ring| self.angles.iter().map(move |&x| Eye::position(ring.r, x / ring.scale.s))).collect()
     }
 
     /// `quantity` at every node for modal states `states` (η, η̇) and frame acceleration `frame_acceleration`
@@ -126,34 +136,55 @@ impl FieldGrid {
         if quantity == Quantity::Lambda && basis.model != ModelKind::Constrained {
             return Err(VitreousError::invalid("quantity", "the constraint force λ exists only in the constrained model (the full model has no constraint)"));
         }
-        let m = &basis.material;
-        let mut values = Vec::with_capacity(self.nodes.len());
-        let mut displacement = Vec::with_capacity(self.nodes.len());
-        for node in &self.nodes {
-            let mut d = Displacement::default();
-            let mut rate = Displacement::default();
-            for (shape, s) in node.shapes.iter().zip(states) {
-                d.add_scaled(shape, s.displacement);
-                rate.add_scaled(shape, s.velocity);
+        // Trial-space coefficients of displacement and rate: a_i = Σ_m c_mi η_m, b_i = Σ_m c_mi η̇_m.
+        let mut a = vec![0.0; basis.trials.len()];
+        let mut b = vec![0.0; basis.trials.len()];
+        for (mode, state) in basis.modes.iter().zip(states) {
+            if state.displacement != 0.0 || state.velocity != 0.0 {
+                for (i, &c) in mode.coefficients.iter().enumerate() {
+                    a[i] += c * state.displacement;
+                    b[i] += c * state.velocity;
+                }
             }
-            let mu = damping(m, node.region);
-            let r = node.r;
-            let stress = || {
-                let strain = strains(r, &d.u, &d.v);
-                let strain_rate = strains(r, &rate.u, &rate.v);
-                elastic_stress(m, node.region, [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]))
-            };
-            let value = match quantity {
-                Quantity::V => d.v.value,
-                Quantity::U => d.u.value,
-                Quantity::Magnitude => d.u.value.hypot(d.v.value),
-                Quantity::SigmaRr => stress()[0],
-                Quantity::SigmaPhiphi => stress()[1],
-                Quantity::SigmaRphi => stress()[2],
-                Quantity::Lambda => constraint_force(basis, node.region, r, node.phi, &d, &rate, frame_acceleration),
-            };
-            values.push(value);
-            displacement.push((d.u.value, d.v.value));
+        }
+        let active: Vec<usize> = (0..a.len()).filter(|&i| a[i] != 0.0 || b[i] != 0.0).collect();
+        let m = &basis.material;
+        let count = self.rings.len() * self.angles.len();
+        let mut values = Vec::with_capacity(count);
+        let mut displacement = Vec::with_capacity(count);
+        for ring in &self.rings {
+            let mu = damping(m, ring.region);
+            let r = ring.r;
+            for (k, &x) in self.angles.iter().enumerate() {
+                let mut d = Displacement::default();
+                let mut rate = Displacement::default();
+                for &i in &active {
+                    let trial = &basis.trials[i];
+                    let w = TrialValue::combine(ring.radial[i], self.angular[k][trial.n], ring.scale, x);
+                    let (target, target_rate) = match trial.component {
+                        Component::Radial => (&mut d.u, &mut rate.u),
+                        Component::Circumferential => (&mut d.v, &mut rate.v),
+                    };
+                    target.add_scaled(&w, a[i]);
+                    target_rate.add_scaled(&w, b[i]);
+                }
+                let stress = || {
+                    let strain = strains(r, &d.u, &d.v);
+                    let strain_rate = strains(r, &rate.u, &rate.v);
+                    elastic_stress(m, ring.region, [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]))
+                };
+                let value = match quantity {
+                    Quantity::V => d.v.value,
+                    Quantity::U => d.u.value,
+                    Quantity::Magnitude => d.u.value.hypot(d.v.value),
+                    Quantity::SigmaRr => stress()[0],
+                    Quantity::SigmaPhiphi => stress()[1],
+                    Quantity::SigmaRphi => stress()[2],
+                    Quantity::Lambda => constraint_force(basis, ring.region, r, x / ring.scale.s, &d, &rate, frame_acceleration),
+                };
+                values.push(value);
+                displacement.push((d.u.value, d.v.value));
+            }
         }
         Ok(FieldValues { values, displacement })
     }
