@@ -1,6 +1,7 @@
 //! Detachment (§2.5, §3.3.6, §4.2.5): the energy release rate G(t) at the detachment points, its
 //! maximum over a saccade, the critical amplitude, the threshold path and the progression.
 
+use nalgebra::DMatrix;
 use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
@@ -8,7 +9,7 @@ use crate::geometry::{Region, gauss_legendre};
 use crate::modal::{Displacement, ModalBasis};
 use crate::oscillator::State;
 use crate::saccade::FrameMotion;
-use crate::trial::{damping, density, elastic_stress, strains};
+use crate::trial::{Component, damping, density, elastic_stress, strains};
 
 /// σ·ε = σ_rr ε_rr + σ_φφ ε_φφ + σ_rφ γ.
 fn contract(stress: [f64; 3], strain: [f64; 3]) -> f64 {
@@ -31,12 +32,11 @@ fn superpose(shapes: &[Displacement], weights: impl Iterator<Item = f64>) -> Dis
 pub struct EnergyReleaseProbe {
     /// Per-mode shapes at [a, b], each [S1 side, S2 side] of C4 at the retina.
     points: [[Vec<Displacement>; 2]; 2],
-    /// Quadrature on C4 (S1 side): (weight incl. ds = Rd dφ, per-mode shapes).
-    interface: Vec<(f64, Vec<Displacement>)>,
+    /// Q_mn = ∫_C4 σ_rr[m] ∂u[n]/∂r ds (S1 side, per unit modal amplitudes), so that
+    /// ∫ σ_rr^(T) ∂u1/∂r ds = Σ (η_m + μ1 η̇_m) Q_mn η_n. Zero without radial trials.
+    interface_form: DMatrix<f64>,
     radius: f64,
     tangent_projection: f64,
-    /// Whether the basis has radial trials (else the C4 term is identically zero).
-    radial_motion: bool,
 }
 
 /// G at one instant, split into its parts (nondimensional).
@@ -64,13 +64,23 @@ impl EnergyReleaseProbe {
         };
         let half_pi = std::f64::consts::FRAC_PI_2;
         let points = [at(half_pi)?, at(-half_pi)?];
-        let s = eye.angle_scale(rd).s;
-        let interface = gauss_legendre(48, -half_pi, half_pi)
-            .into_iter()
-            .map(|(mapped, w)| Ok((w * rd / s, basis.mode_displacements(rd, mapped, Region::Attached)?)))
-            .collect::<Result<_>>()?;
-        let radial_motion = basis.trials.iter().any(|t| t.component == crate::trial::Component::Radial);
-        Ok(Self { points, interface, radius: rd, tangent_projection: eye.wall_tangent_projection(), radial_motion })
+        let count = basis.modes.len();
+        let mut interface_form = DMatrix::<f64>::zeros(count, count);
+        if basis.trials.iter().any(|t| t.component == Component::Radial) {
+            let s = eye.angle_scale(rd).s;
+            let rule = gauss_legendre(48, -half_pi, half_pi);
+            let angles: Vec<f64> = rule.iter().map(|p| p.0).collect();
+            for ((_, w), shapes) in rule.iter().zip(basis.ring_displacements(rd, &angles, Region::Attached)?) {
+                let ds = w * rd / s;
+                let sigma: Vec<f64> = shapes.iter().map(|d| elastic_stress(&basis.material, Region::Attached, strains(rd, &d.u, &d.v))[0]).collect();
+                for m in 0..count {
+                    for n in 0..count {
+                        interface_form[(m, n)] += ds * sigma[m] * shapes[n].u.d_r;
+                    }
+                }
+            }
+        }
+        Ok(Self { points, interface_form, radius: rd, tangent_projection: eye.wall_tangent_projection() })
     }
 
     /// G(t) in its general form (2.38)/(3.11)/(4.15): at a and b,
@@ -105,15 +115,13 @@ impl EnergyReleaseProbe {
         }
         let mu1 = damping(m, Region::Attached);
         let mut integral = 0.0;
-        // Without radial trials ∂u1/∂r ≡ 0 on C4 and the term vanishes.
-        let interface_points: &[(f64, Vec<Displacement>)] = if self.radial_motion { &self.interface } else { &[] };
-        for (w, shapes) in interface_points {
-            let d = superpose(shapes, eta());
-            let rate = superpose(shapes, eta_dot());
-            let strain = strains(r, &d.u, &d.v);
-            let strain_rate = strains(r, &rate.u, &rate.v);
-            let stress = elastic_stress(m, Region::Attached, [0, 1, 2].map(|i| strain[i] + mu1 * strain_rate[i]));
-            integral += w * stress[0] * d.u.d_r;
+        for (m_index, a) in states.iter().enumerate() {
+            let weight = a.displacement + mu1 * a.velocity;
+            if weight != 0.0 {
+                for (n_index, b) in states.iter().enumerate() {
+                    integral += weight * self.interface_form[(m_index, n_index)] * b.displacement;
+                }
+            }
         }
         let interface = self.tangent_projection * integral;
         EnergyRelease { at_a: at[0], at_b: at[1], interface, total: at[0] + at[1] + interface }
