@@ -94,6 +94,8 @@ pub struct FieldGrid {
     angles: Vec<f64>,
     /// angular[k][n] = (Φn, Φn′, Φn″) at angle k.
     angular: Vec<Vec<(f64, f64, f64)>>,
+    /// Node positions (x, y), node (i, k) at i·nphi + k.
+    positions: Vec<(f64, f64)>,
 }
 
 impl FieldGrid {
@@ -110,7 +112,7 @@ impl FieldGrid {
         let angles: Vec<f64> = (0..angular_nodes).map(|k| -half_pi + std::f64::consts::PI * k as f64 / (angular_nodes - 1) as f64).collect();
         let n_max = basis.trials.iter().map(|t| t.n).max().unwrap_or(0);
         let angular = angles.iter().map(|&x| (0..=n_max).map(|n| Angular { n }.eval(x)).collect()).collect();
-        let rings = (0..radial_nodes)
+        let rings: Vec<Ring> = (0..radial_nodes)
             .map(|i| {
                 let r = (eye.max_radius * i as f64 / (radial_nodes - 1) as f64).clamp(1e-6 * eye.max_radius, eye.max_radius * (1.0 - 1e-6));
                 let region = eye.region(r);
@@ -122,12 +124,13 @@ impl FieldGrid {
                 Ok(Ring { r, region, scale: eye.angle_scale(r), radial })
             })
             .collect::<Result<_>>()?;
-        Ok(Self { radial_nodes, angular_nodes, rings, angles, angular })
+        let positions = rings.iter().flat_map(|ring: &Ring| angles.iter().map(move |&x| Eye::position(ring.r, x / ring.scale.s))).collect();
+        Ok(Self { radial_nodes, angular_nodes, rings, angles, angular, positions })
     }
 
     /// Node positions (x, y), nondimensional, x towards the posterior pole; node (i, k) at i·nphi + k.
-    pub fn positions(&self) -> Vec<(f64, f64)> {
-        self.rings.iter().flat_map(|ring| self.angles.iter().map(move |&x| Eye::position(ring.r, x / ring.scale.s))).collect()
+    pub fn positions(&self) -> &[(f64, f64)] {
+        &self.positions
     }
 
     /// `quantity` at every node for modal states `states` (η, η̇) and frame acceleration `frame_acceleration`
