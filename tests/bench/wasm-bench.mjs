@@ -23,6 +23,8 @@
 //   redraw_amplitude_<model>         the real page (index.html?model=<model>&n=5): amplitude slider
 //                                    'input' event → the page's update() done incl. chart drawing
 //                                    (window.__app.perf.last.msWithDraw, the page's own measurement)
+//   redraw_sync_<model>              … its synchronous part only (window.__app.perf.last.ms); the cumulative
+//                                    marks inside update() go to "redraw_breakdown_ms" in the JSON file
 //   redraw_input_to_update_<model>   performance.now() before dispatching 'input' → first animation
 //                                    frame callback after window.__app.perf.count increments
 //                                    (includes waiting for the frame the page schedules the update in)
@@ -44,7 +46,8 @@ const opt = (name, dflt) => {
 };
 const flag = name => argv.includes('--' + name);
 if (flag('help')) {
-  console.error(readFileSync(new URL(import.meta.url), 'utf8').split('\n').filter(l => l.startsWith('//')).map(l => l.slice(3)).join('\n'));
+  const lines = readFileSync(new URL(import.meta.url), 'utf8').split('\n').slice(1);
+  console.error(lines.slice(0, lines.findIndex(l => !l.startsWith('//'))).map(l => l.slice(3)).join('\n'));
   process.exit(0);
 }
 const QUICK = flag('quick');
@@ -194,6 +197,7 @@ async function benchRedraw(context, model, reps) {
   await quiet();
   const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
   const xs = { work: [], sync: [], toUpdate: [], toFrame: [], level: [] };
+  const marks = [];
   const amps = [];
   for (let i = 0; i < reps + 1; i++) amps.push(i % 2 ? 30 + 0.5 * i : 20 + 0.5 * i); // every value different
   for (let i = 0; i < amps.length; i++) {
@@ -212,14 +216,14 @@ async function benchRedraw(context, model, reps) {
           requestAnimationFrame(() => {
             const tFrame = performance.now();
             const last = app.perf.last;
-            resolve({ work: last.msWithDraw ?? last.ms, sync: last.ms, level: last.level, toUpdate: tUpdate - t0, toFrame: tFrame - t0 });
+            resolve({ work: last.msWithDraw ?? last.ms, sync: last.ms, level: last.level, marks: last.marks || {}, toUpdate: tUpdate - t0, toFrame: tFrame - t0 });
           });
         } else if (performance.now() > deadline) reject(new Error('no update within 30 s'));
         else requestAnimationFrame(poll);
       };
       requestAnimationFrame(poll);
     }), amps[i]);
-    if (i > 0) for (const k of Object.keys(xs)) xs[k].push(r[k]); // the first one is a warm-up
+    if (i > 0) { for (const k of Object.keys(xs)) xs[k].push(r[k]); marks.push(r.marks); } // the first one is a warm-up
     await quiet();
   }
   const solvers1 = await page.evaluate(() => window.__app.stats.solversCreated);
@@ -240,6 +244,8 @@ async function benchRedraw(context, model, reps) {
       [`redraw_amplitude_${model}`]: xs.work, [`redraw_sync_${model}`]: xs.sync,
       [`redraw_input_to_update_${model}`]: xs.toUpdate, [`redraw_input_to_frame_${model}`]: xs.toFrame,
     },
+    // the page's cumulative marks inside update() (ms since its start), medians
+    breakdown: Object.fromEntries([...new Set(marks.flatMap(Object.keys))].map(k => [k, r4(median(marks.map(m => m[k]).filter(Number.isFinite)))])),
     problems,
   };
 }
@@ -292,12 +298,14 @@ try {
   const median_ms = { ...api.median_ms };
   const samples_ms = { ...api.samples_ms };
   const pageProblems = [...problems];
+  const redrawBreakdown = {};
   if (!SKIP_PAGE) {
     for (const model of ['constrained', 'full']) {
       log(`page redraw after an amplitude change (model ${model})…`);
       const r = await benchRedraw(context, model, Math.max(3, Math.min(REPS, 9)));
       Object.assign(median_ms, r.median_ms);
       Object.assign(samples_ms, r.samples_ms);
+      redrawBreakdown[model] = r.breakdown;
       pageProblems.push(...r.problems);
     }
   }
@@ -330,6 +338,7 @@ try {
     median_ms,
     samples_ms,
     growth: api.growth,
+    redraw_breakdown_ms: redrawBreakdown,
   };
 } finally {
   if (context) await context.close().catch(() => {});
