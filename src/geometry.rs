@@ -97,11 +97,6 @@ impl Eye {
         }
     }
 
-    /// Physical polar angle φ of the point with radius r and mapped angle φ*.
-    pub fn polar_angle(&self, r: f64, mapped_angle: f64) -> f64 {
-        mapped_angle / self.angle_scale(r).s
-    }
-
     /// The region of radius r (the interface itself counts as attached).
     pub fn region(&self, r: f64) -> Region {
         if r <= self.detachment_radius { Region::Attached } else { Region::Detached }
@@ -136,7 +131,7 @@ impl Eye {
         (r * phi.cos(), r * phi.sin())
     }
 
-    /// Outer radius of the domain in the current metric (the mapped domain is the half-disk r ≤ R0).
+    /// Panel ends of the radial quadrature over `region`: its two ends plus r_c and d0 where they fall inside.
     pub fn radial_breakpoints(&self, region: Region) -> Vec<f64> {
         let (start, end) = match region {
             Region::Attached => (0.0, self.detachment_radius),

@@ -227,7 +227,8 @@ impl WasmSolver {
             QuantityKind::BodyForce => ("N/m³", scales.body_force_n_m3()),
         };
         let peak = field.values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        let (unit, factor, shift) = if normalise { ("1", 1.0 / peak.max(f64::MIN_POSITIVE), 1.0 / peak.max(f64::MIN_POSITIVE)) } else { (unit, factor, scales.length_m * 1e6) };
+        // Mode shapes are shown normalised to a largest |value| of 1, their arrows with the same factor.
+        let (unit, factor, displacement_factor) = if normalise { ("1", 1.0 / peak.max(f64::MIN_POSITIVE), 1.0 / peak.max(f64::MIN_POSITIVE)) } else { (unit, factor, scales.length_m * 1e6) };
         let values: Vec<f64> = field.values.iter().map(|v| v * factor).collect();
         let (min, max) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
         let mm = self.mm();
@@ -240,8 +241,8 @@ impl WasmSolver {
             .array("x_mm", &positions.iter().map(|p| p.0 * mm).collect::<Vec<_>>())
             .array("y_mm", &positions.iter().map(|p| p.1 * mm).collect::<Vec<_>>())
             .array("values", &values)
-            .array("u_um", &field.displacement.iter().map(|d| d.0 * shift).collect::<Vec<_>>())
-            .array("v_um", &field.displacement.iter().map(|d| d.1 * shift).collect::<Vec<_>>())
+            .array("u_um", &field.displacement.iter().map(|d| d.0 * displacement_factor).collect::<Vec<_>>())
+            .array("v_um", &field.displacement.iter().map(|d| d.1 * displacement_factor).collect::<Vec<_>>())
             .set("min", min)
             .set("max", max)
             .done())
