@@ -29,14 +29,45 @@ fn compute() -> Value {
     })
 }
 
+/// Walks two JSON values side by side; numbers must agree to `tol(path)` relative.
+fn compare(path: &str, stored: &Value, fresh: &Value, failures: &mut Vec<String>) {
+    match (stored, fresh) {
+        (Value::Number(a), Value::Number(b)) => {
+            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+            // The time of a flat maximum moves with last-bit changes of G (builds differ in how
+            // LLVM folds powi); everything else is a plain evaluation.
+            let tol = if path.contains("time_of_max") { 1e-6 } else { 1e-12 };
+            if !((a - b).abs() <= tol * b.abs().max(1e-300)) {
+                failures.push(format!("{path}: stored {a:e}, now {b:e}"));
+            }
+        }
+        (Value::Array(a), Value::Array(b)) if a.len() == b.len() => {
+            for (k, (x, y)) in a.iter().zip(b).enumerate() {
+                compare(&format!("{path}[{k}]"), x, y, failures);
+            }
+        }
+        (Value::Object(a), Value::Object(b)) if a.len() == b.len() => {
+            for (k, x) in a {
+                match b.get(k) {
+                    Some(y) => compare(&format!("{path}.{k}"), x, y, failures),
+                    None => failures.push(format!("{path}.{k}: missing")),
+                }
+            }
+        }
+        (a, b) if a == b => {}
+        _ => failures.push(format!("{path}: shape changed")),
+    }
+}
+
 #[test]
 fn native_reference_fixture_is_current() {
     let path = format!("{}/tests/fixtures/native_reference.json", env!("CARGO_MANIFEST_DIR"));
-    // Compared as text: serde_json's default float parsing is not guaranteed to round-trip.
-    let fresh = serde_json::to_string_pretty(&compute()).unwrap();
+    let fresh = compute();
     if std::env::var_os("REGENERATE_NATIVE_REFERENCE").is_some() {
-        std::fs::write(&path, &fresh).unwrap();
+        std::fs::write(&path, serde_json::to_string_pretty(&fresh).unwrap()).unwrap();
     }
-    let stored = std::fs::read_to_string(&path).expect("fixture exists; regenerate it");
-    assert!(stored == fresh, "native output changed: regenerate tests/fixtures/native_reference.json");
+    let stored: Value = serde_json::from_str(&std::fs::read_to_string(&path).expect("fixture exists; regenerate it")).unwrap();
+    let mut failures = Vec::new();
+    compare("", &stored, &fresh, &mut failures);
+    assert!(failures.is_empty(), "native output changed (regenerate tests/fixtures/native_reference.json if intended):\n{}", failures.join("\n"));
 }
