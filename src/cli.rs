@@ -227,7 +227,7 @@ fn modes_json(solver: &Solver) -> Value {
             let largest = m.coefficients.iter().fold(0.0_f64, |a, c| a.max(c.abs()));
             json!({
                 "n": m.dominant.n, "j": m.dominant.j, "omega": m.omega, "zeta": m.zeta,
-                "frequency_hz": m.omega / (2.0 * std::f64::consts::PI * solver.problem.scales.time_s),
+                "frequency_hz": solver.problem.scales.frequency_hz(m.omega),
                 "modal_mass": 1.0, "participation": m.participation, "rayleigh_quotient_true_domain": m.rayleigh_quotient, "symmetric": m.symmetric,
                 "dominant": m.dominant,
                 "coefficients": m.coefficients.iter().map(|c| c / largest).collect::<Vec<_>>(),
@@ -326,10 +326,13 @@ fn run(cli: Cli) -> Result<String> {
                 None => Quantity::ALL.into_iter().filter(|&q| q != Quantity::Lambda || material.model == ModelKind::Constrained).collect(),
             };
             let scales = solver.problem.scales;
-            let unit = |q: Quantity| match q.kind() {
-                crate::fields::QuantityKind::Displacement => ("um", scales.length_m * 1e6),
-                crate::fields::QuantityKind::Stress => ("Pa", scales.modulus_pa),
-                crate::fields::QuantityKind::BodyForce => ("N/m^3", scales.body_force_n_m3()),
+            let unit = |q: Quantity| {
+                let name = match q.kind() {
+                    crate::fields::QuantityKind::Displacement => "um",
+                    crate::fields::QuantityKind::Stress => "Pa",
+                    crate::fields::QuantityKind::BodyForce => "N/m^3",
+                };
+                (name, q.kind().si_factor(&scales))
             };
             let positions = grid.positions();
             let mut columns = Vec::new();

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Region, gauss_legendre};
-use crate::modal::{Displacement, ModalBasis};
+use crate::modal::{Displacement, ModalBasis, total_stress};
 use crate::oscillator::State;
 use crate::saccade::FrameMotion;
 use crate::trial::{Component, damping, density, elastic_stress, strains};
@@ -102,11 +102,8 @@ impl EnergyReleaseProbe {
             for (side, region, sign) in [(0, Region::Attached, 1.0), (1, Region::Detached, -1.0)] {
                 let d = superpose(&sides[side], eta());
                 let rate = superpose(&sides[side], eta_dot());
-                let strain = strains(r, &d.u, &d.v);
-                let strain_rate = strains(r, &rate.u, &rate.v);
-                let mu = damping(m, region);
-                let total = [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]);
-                let stress = elastic_stress(m, region, total);
+                let stress = total_stress(m, region, r, &d, &rate);
+                let strain = d.strains(r);
                 let rho = density(m, region);
                 let kinetic = (rate.u.value + frame_velocity * f.0).powi(2) + (rate.v.value + frame_velocity * f.1).powi(2);
                 value += sign * (0.5 * contract(stress, strain) - 0.5 * rho * kinetic);

@@ -7,10 +7,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, VitreousError};
 use crate::geometry::{AngleScale, Eye, Region};
-use crate::modal::{Displacement, ModalBasis};
+use crate::modal::{Displacement, ModalBasis, total_stress};
 use crate::oscillator::State;
-use crate::params::ModelKind;
-use crate::trial::{Angular, Component, RadialValue, TrialValue, damping, density, elastic_stress, strains};
+use crate::params::{ModelKind, Scales};
+use crate::trial::{Angular, RadialValue, TrialValue, damping, density};
 
 /// A field quantity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -73,6 +73,17 @@ pub enum QuantityKind {
     Displacement,
     Stress,
     BodyForce,
+}
+
+impl QuantityKind {
+    /// Factor from the nondimensional value to µm, Pa or N/m³.
+    pub fn si_factor(self, scales: &Scales) -> f64 {
+        match self {
+            Self::Displacement => scales.displacement_um(),
+            Self::Stress => scales.modulus_pa,
+            Self::BodyForce => scales.body_force_n_m3(),
+        }
+    }
 }
 
 /// One ring of the grid: radius, region, angle scale and every trial's radial part there.
@@ -156,7 +167,6 @@ impl FieldGrid {
         let mut values = Vec::with_capacity(count);
         let mut displacement = Vec::with_capacity(count);
         for ring in &self.rings {
-            let mu = damping(m, ring.region);
             let r = ring.r;
             for (k, &x) in self.angles.iter().enumerate() {
                 let mut d = Displacement::default();
@@ -164,18 +174,10 @@ impl FieldGrid {
                 for &i in &active {
                     let trial = &basis.trials[i];
                     let w = TrialValue::combine(ring.radial[i], self.angular[k][trial.n], ring.scale, x);
-                    let (target, target_rate) = match trial.component {
-                        Component::Radial => (&mut d.u, &mut rate.u),
-                        Component::Circumferential => (&mut d.v, &mut rate.v),
-                    };
-                    target.add_scaled(&w, a[i]);
-                    target_rate.add_scaled(&w, b[i]);
+                    d.add_trial(trial.component, &w, a[i]);
+                    rate.add_trial(trial.component, &w, b[i]);
                 }
-                let stress = || {
-                    let strain = strains(r, &d.u, &d.v);
-                    let strain_rate = strains(r, &rate.u, &rate.v);
-                    elastic_stress(m, ring.region, [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]))
-                };
+                let stress = || total_stress(m, ring.region, r, &d, &rate);
                 let value = match quantity {
                     Quantity::V => d.v.value,
                     Quantity::U => d.u.value,

@@ -7,7 +7,7 @@ use crate::geometry::{Eye, Region};
 use crate::oscillator::{CubicPulse, Oscillator, State};
 use crate::params::{Material, ModelKind};
 use crate::saccade::FrameMotion;
-use crate::trial::{Angular, Component, Trial, TrialValue};
+use crate::trial::{Angular, Component, Trial, TrialValue, damping, elastic_stress, strains};
 
 /// The trial function that dominates a mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -65,6 +65,27 @@ impl Displacement {
         self.u.add_scaled(&other.u, factor);
         self.v.add_scaled(&other.v, factor);
     }
+
+    /// Adds factor × a trial function of `component` to u or v.
+    pub fn add_trial(&mut self, component: Component, value: &TrialValue, factor: f64) {
+        match component {
+            Component::Radial => self.u.add_scaled(value, factor),
+            Component::Circumferential => self.v.add_scaled(value, factor),
+        }
+    }
+
+    /// Strains (ε_rr, ε_φφ, γ) at radius r (Eq. 2.2).
+    pub fn strains(&self, r: f64) -> [f64; 3] {
+        strains(r, &self.u, &self.v)
+    }
+}
+
+/// Total stress of displacement `d` moving at `rate`: the elastic law of ε + μ ε̇ in `region`
+/// (Eqs. 2.3–2.6 with c = μE, Eq. 2.29; IOP excluded).
+pub fn total_stress(material: &Material, region: Region, r: f64, d: &Displacement, rate: &Displacement) -> [f64; 3] {
+    let (strain, strain_rate) = (d.strains(r), rate.strains(r));
+    let mu = damping(material, region);
+    elastic_stress(material, region, [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]))
 }
 
 impl ModalBasis {
@@ -93,10 +114,7 @@ impl ModalBasis {
                         let mut d = Displacement::default();
                         for ((trial, value), &c) in self.trials.iter().zip(&values).zip(&mode.coefficients) {
                             if c != 0.0 {
-                                match trial.component {
-                                    Component::Radial => d.u.add_scaled(value, c),
-                                    Component::Circumferential => d.v.add_scaled(value, c),
-                                }
+                                d.add_trial(trial.component, value, c);
                             }
                         }
                         d

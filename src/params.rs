@@ -180,6 +180,16 @@ impl Scales {
     pub fn body_force_n_m3(&self) -> f64 {
         self.modulus_pa / self.length_m
     }
+
+    /// Displacement scale R̄ in µm.
+    pub fn displacement_um(&self) -> f64 {
+        self.length_m * 1e6
+    }
+
+    /// Frequency in Hz of a nondimensional angular frequency ω: ω/(2π T0).
+    pub fn frequency_hz(&self, omega: f64) -> f64 {
+        omega / (2.0 * std::f64::consts::PI * self.time_s)
+    }
 }
 
 /// Validated, nondimensional problem definition (everything but the saccade amplitude).

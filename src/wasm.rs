@@ -136,7 +136,7 @@ impl WasmSolver {
     /// Frequencies, damping ratios, participations and labels, ascending.
     pub fn modes(&self) -> JsValue {
         let modes = &self.inner.basis.modes;
-        let t0 = self.inner.problem.scales.time_s;
+        let scales = self.inner.problem.scales;
         let col = |f: &dyn Fn(&crate::modal::Mode) -> f64| modes.iter().map(f).collect::<Vec<_>>();
         let symmetric = Array::new();
         let fields = Array::new();
@@ -148,7 +148,7 @@ impl WasmSolver {
             .set("model", self.inner.problem.model.name())
             .set("count", modes.len() as u32)
             .array("omega", &col(&|m| m.omega))
-            .array("frequency_hz", &col(&|m| m.omega / (2.0 * std::f64::consts::PI * t0)))
+            .array("frequency_hz", &col(&|m| scales.frequency_hz(m.omega)))
             .array("zeta", &col(&|m| m.zeta))
             .array("participation", &col(&|m| m.participation))
             .set("symmetric", symmetric)
@@ -221,14 +221,15 @@ impl WasmSolver {
         let q = Quantity::parse(quantity).map_err(js_error)?;
         let field = grid.evaluate(&self.inner.basis, states, acceleration, q).map_err(js_error)?;
         let scales = self.inner.problem.scales;
-        let (unit, factor) = match q.kind() {
-            QuantityKind::Displacement => ("µm", scales.length_m * 1e6),
-            QuantityKind::Stress => ("Pa", scales.modulus_pa),
-            QuantityKind::BodyForce => ("N/m³", scales.body_force_n_m3()),
+        let unit = match q.kind() {
+            QuantityKind::Displacement => "µm",
+            QuantityKind::Stress => "Pa",
+            QuantityKind::BodyForce => "N/m³",
         };
+        let factor = q.kind().si_factor(&scales);
         let peak = field.values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         // Mode shapes are shown normalised to a largest |value| of 1, their arrows with the same factor.
-        let (unit, factor, displacement_factor) = if normalise { ("1", 1.0 / peak.max(f64::MIN_POSITIVE), 1.0 / peak.max(f64::MIN_POSITIVE)) } else { (unit, factor, scales.length_m * 1e6) };
+        let (unit, factor, displacement_factor) = if normalise { ("1", 1.0 / peak.max(f64::MIN_POSITIVE), 1.0 / peak.max(f64::MIN_POSITIVE)) } else { (unit, factor, scales.displacement_um()) };
         let values: Vec<f64> = field.values.iter().map(|v| v * factor).collect();
         let (min, max) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
         let mm = self.mm();
@@ -284,7 +285,7 @@ pub fn js_threshold_row(inputs: JsValue, detachment: f64, amplitudes_deg: Vec<f6
         .set("detachment", detachment)
         .array("g_max_j_m2", &row.g_max.iter().map(|g| g * unit).collect::<Vec<_>>())
         .set("critical_amplitude_deg", row.critical_amplitude_deg.unwrap_or(f64::NAN))
-        .array("frequency_hz", &row.omega.iter().map(|w| w / (2.0 * std::f64::consts::PI * problem.scales.time_s)).collect::<Vec<_>>())
+        .array("frequency_hz", &row.omega.iter().map(|&w| problem.scales.frequency_hz(w)).collect::<Vec<_>>())
         .done())
 }
 
