@@ -91,6 +91,7 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
     let mut coefficients = vec![[[0.0; 3]; 3]; count];
     let mut stressed = vec![[[0.0; 3]; 3]; count];
     let mut loads = vec![[0.0; 2]; n_max + 1];
+    let mut directions = vec![(0.0, 0.0); angular.len()];
     for (slot, region) in [Region::Attached, Region::Detached].into_iter().enumerate() {
         let rho = density(material, region);
         let law = |strain: [f64; 3]| elastic_stress(material, region, strain);
@@ -98,13 +99,12 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
             let scale = eye.angle_scale(r);
             let weight = wr * r / scale.s;
             // ∫ f_r Φn dφ*, ∫ f_φ Φn dφ* on this ring.
-            for (n, slot_load) in loads.iter_mut().enumerate() {
+            for (direction, &(x, _)) in directions.iter_mut().zip(&angular) {
+                *direction = eye.loading_direction(r, x / scale.s);
+            }
+            for (n, slot_load) in loads.iter_mut().enumerate().skip(1) {
                 *slot_load = [0.0; 2];
-                if n == 0 {
-                    continue;
-                }
-                for (k, &(x, w)) in angular.iter().enumerate() {
-                    let (f_r, f_phi) = eye.loading_direction(r, x / scale.s);
+                for (k, (&(_, w), &(f_r, f_phi))) in angular.iter().zip(&directions).enumerate() {
                     slot_load[0] += w * f_r * factors[n][k][0];
                     slot_load[1] += w * f_phi * factors[n][k][0];
                 }

@@ -8,7 +8,7 @@ use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, QuadratureOrder, Region};
 use crate::modal::{Dominant, ModalBasis, Mode};
 use crate::params::{Material, ModelKind};
-use crate::special::{ValueAndSlope, bessel_j, bessel_y};
+use crate::special::{ValueAndSlope, bessel_j, bessel_jy};
 use crate::trial::{Component, Radial, Trial, damping, detached_bessel};
 
 /// ξn = sqrt(1 + 2(1 − ν1)/(1 − 2ν1) n²), the order of the attached region's Bessel function (Eq. 3.17).
@@ -35,8 +35,8 @@ struct Interface {
 fn interface(eye: &Eye, material: &Material, order: f64, omega: f64) -> Result<Interface> {
     let (alpha1, alpha2) = wave_numbers(material, omega);
     let rd = eye.detachment_radius;
-    let j1_r0 = bessel_j(1.0, alpha2 * eye.max_radius)?.value;
-    let y1_r0 = bessel_y(1.0, alpha2 * eye.max_radius)?.value;
+    let at_r0 = bessel_jy(1.0, alpha2 * eye.max_radius)?;
+    let (j1_r0, y1_r0) = (at_r0.j.value, at_r0.y.value);
     let w = detached_bessel(alpha2, j1_r0, y1_r0, rd)?;
     Ok(Interface { j: bessel_j(order, alpha1 * rd)?, w: w.value, dw: w.slope, alpha1, alpha2, j1_r0, y1_r0 })
 }

@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::error::Result;
 use crate::geometry::{AngleScale, Eye, Region};
 use crate::params::Material;
-use crate::special::{bessel_j, bessel_y};
+use crate::special::{Cylinder, bessel_j, bessel_jy};
 
 /// Displacement component a trial function describes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -65,8 +65,7 @@ pub struct RadialValue {
 
 /// W(r) and W′(r) for the detached region (pole-free form of 3.16b with S = J1(α2R0)/Y1(α2R0)).
 pub fn detached_bessel(alpha2: f64, j1_r0: f64, y1_r0: f64, r: f64) -> Result<RadialValue> {
-    let j = bessel_j(1.0, alpha2 * r)?;
-    let y = bessel_y(1.0, alpha2 * r)?;
+    let Cylinder { j, y } = bessel_jy(1.0, alpha2 * r)?;
     Ok(RadialValue {
         value: j.value * y1_r0 - y.value * j1_r0,
         slope: alpha2 * (j.slope * y1_r0 - y.slope * j1_r0),
