@@ -33,6 +33,16 @@ impl Matrices {
     }
 }
 
+/// Which entries of K1, K2 and M [`assemble`] computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Coupling {
+    /// Every pair of trials (the Ritz models).
+    All,
+    /// Only each trial with itself; the off-diagonal entries stay zero. The constrained model
+    /// uses nothing else (each separable mode is its own trial, MODEL.md §5).
+    Diagonal,
+}
+
 /// Angular factors H0 = Φn, H1 = Φn′, H2 = φ*Φn′ at every node of the angular rule.
 fn angular_factors(n: usize, rule: &[(f64, f64)]) -> Vec<[f64; 3]> {
     rule.iter()
@@ -55,14 +65,15 @@ fn strain_coefficients(component: Component, r: f64, radial: RadialValue, scale:
     }
 }
 
-/// Assembles K1, K2, M and P for `trials` (scaled by their `scale`) with quadrature `order`.
+/// Assembles K1, K2, M (the entries `coupling` asks for) and P for `trials` (scaled by their
+/// `scale`) with quadrature `order`.
 ///
 /// Separable: every strain is Σ_t g_t(r) H_t(φ*) with H ∈ {Φn, Φn′, φ*Φn′}, so each entry is a
 /// radial sum of products of radial coefficients with angular integrals ∫H_t H_t′ dφ* computed once
 /// per pair of orders. Only the load, whose direction field is not separable, is summed over the
 /// full tensor grid. tests/assembly_oracle.rs checks this against plain 2D quadrature of the
 /// energy densities.
-pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: QuadratureOrder) -> Result<Matrices> {
+pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: QuadratureOrder, coupling: Coupling) -> Result<Matrices> {
     let count = trials.len();
     let mut stiffness = [DMatrix::<f64>::zeros(count, count), DMatrix::<f64>::zeros(count, count)];
     let mut mass = DMatrix::<f64>::zeros(count, count);
@@ -95,7 +106,10 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
     for (slot, region) in [Region::Attached, Region::Detached].into_iter().enumerate() {
         let rho = density(material, region);
         let law = |strain: [f64; 3]| elastic_stress(material, region, strain);
-        for (r, wr) in radial_rule(eye, region, order.radial) {
+        let rule = radial_rule(eye, region, order.radial);
+        let radii: Vec<f64> = rule.iter().map(|&(r, _)| r).collect();
+        let radial_values = trials.iter().map(|t| t.radial.eval_along(eye, &radii, region)).collect::<Result<Vec<_>>>()?;
+        for (ring, &(r, wr)) in rule.iter().enumerate() {
             let scale = eye.angle_scale(r);
             let weight = wr * r / scale.s;
             // ∫ f_r Φn dφ*, ∫ f_φ Φn dφ* on this ring.
@@ -111,7 +125,7 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
             }
             let mut values = Vec::with_capacity(count);
             for (a, trial) in trials.iter().enumerate() {
-                let radial = trial.radial.eval(eye, r, region)?;
+                let radial = radial_values[a][ring];
                 let radial = RadialValue { value: radial.value * trial.scale, slope: radial.slope * trial.scale };
                 values.push(radial.value);
                 coefficients[a] = strain_coefficients(trial.component, r, radial, scale);
@@ -127,22 +141,33 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
             }
             let k_region = &mut stiffness[slot];
             for a in 0..count {
-                for b in a..count {
-                    let angle = &integrals[trials[a].n][trials[b].n];
+                let partners = match coupling {
+                    Coupling::All => a..count,
+                    Coupling::Diagonal => a..a + 1,
+                };
+                // σ_a paired with the angular integrals of (n_a, n_b): SA[l][u] = Σ_t S[l][t] ∫H_t H_u,
+                // recomputed only when n_b changes (trials come grouped by order).
+                let mut paired_order = usize::MAX;
+                let mut stress_angle = [[0.0; 3]; 3];
+                for b in partners {
+                    if trials[b].n != paired_order {
+                        paired_order = trials[b].n;
+                        let angle = &integrals[trials[a].n][paired_order];
+                        for l in 0..3 {
+                            for u in 0..3 {
+                                stress_angle[l][u] = (0..3).map(|t| stressed[a][l][t] * angle[t][u]).sum();
+                            }
+                        }
+                    }
                     let mut e = 0.0;
                     for l in 0..3 {
-                        for t in 0..3 {
-                            let s = stressed[a][l][t];
-                            if s != 0.0 {
-                                for u in 0..3 {
-                                    e += s * coefficients[b][l][u] * angle[t][u];
-                                }
-                            }
+                        for u in 0..3 {
+                            e += stress_angle[l][u] * coefficients[b][l][u];
                         }
                     }
                     k_region[(a, b)] += weight * e;
                     if trials[a].component == trials[b].component {
-                        mass[(a, b)] += weight * rho * values[a] * values[b] * angle[0][0];
+                        mass[(a, b)] += weight * rho * values[a] * values[b] * integrals[trials[a].n][trials[b].n][0][0];
                     }
                 }
             }

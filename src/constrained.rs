@@ -3,7 +3,7 @@
 
 use roots::{SimpleConvergency, find_root_brent};
 
-use crate::assembly::{assemble, normalise};
+use crate::assembly::{Coupling, assemble, normalise};
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, QuadratureOrder, Region};
 use crate::modal::{Dominant, ModalBasis, Mode};
@@ -114,15 +114,18 @@ pub fn radial_zero_count(eye: &Eye, radial: &Radial) -> Result<usize> {
 
 /// The lowest `count` roots ω_n1 < ω_n2 < … of F for circumferential order n.
 ///
-/// Brackets sign changes on a grid finer than the expected root spacing, refines each with Brent's
-/// method, and accepts the set only if the j-th root's radial function has j − 1 interior zeros;
-/// otherwise the grid is halved (a pair of close roots hid in one step).
-pub fn frequencies(eye: &Eye, material: &Material, n: usize, count: usize) -> Result<Vec<f64>> {
+/// Brackets sign changes on a grid, refines each with Brent's method, and accepts the set only if
+/// the j-th root's radial function has j − 1 interior zeros (Sturm); otherwise the grid is halved
+/// (a pair of close roots hid in one step, or a root lay below `lower_bound`). `lower_bound` may be
+/// any ω ≤ ω_n1, e.g. ω_(n−1)1: raising n raises ξn²/r² in the attached equation and leaves the
+/// detached one and the interface unchanged, so by Sturm comparison ω_n1 ≥ ω_(n−1)1.
+pub fn frequencies(eye: &Eye, material: &Material, n: usize, count: usize, lower_bound: f64) -> Result<Vec<f64>> {
     let slowness = (material.rho1 / material.g1).sqrt().max((material.rho2 / material.g2).sqrt());
-    // A quarter of the typical root spacing; the zero counts catch a pair hidden in one step.
-    let mut step = std::f64::consts::PI / (eye.max_radius * slowness) / 4.0;
+    // Half the typical root spacing π/(R0 · slowness); the zero counts catch a pair hidden in one step.
+    let mut step = std::f64::consts::PI / (eye.max_radius * slowness) / 2.0;
+    let mut start = lower_bound.max(0.0);
     for _ in 0..8 {
-        let roots = scan_roots(eye, material, n, count, step)?;
+        let roots = scan_roots(eye, material, n, count, start.max(step), step)?;
         let mut consistent = roots.len() == count;
         if consistent {
             for (j, &omega) in roots.iter().enumerate() {
@@ -136,18 +139,19 @@ pub fn frequencies(eye: &Eye, material: &Material, n: usize, count: usize) -> Re
             return Ok(roots);
         }
         step *= 0.5;
+        start = 0.0;
     }
     Err(VitreousError::NonConvergence(format!(
         "frequency search for n = {n}: could not find {count} roots whose radial functions have 0, 1, 2, … interior zeros"
     )))
 }
 
-fn scan_roots(eye: &Eye, material: &Material, n: usize, count: usize, step: f64) -> Result<Vec<f64>> {
+fn scan_roots(eye: &Eye, material: &Material, n: usize, count: usize, start: f64, step: f64) -> Result<Vec<f64>> {
     let f = |omega: f64| frequency_function(eye, material, n, omega);
     let mut roots = Vec::with_capacity(count);
-    let mut lo = step;
+    let mut lo = start;
     let mut f_lo = f(lo)?;
-    let limit = 4000.0 * step + 1000.0;
+    let limit = start + 4000.0 * step + 1000.0;
     while roots.len() < count && lo < limit {
         let hi = lo + step;
         let f_hi = f(hi)?;
@@ -172,7 +176,7 @@ fn scan_roots(eye: &Eye, material: &Material, n: usize, count: usize, step: f64)
 pub fn constrained_basis(eye: &Eye, material: &Material, n_max: usize, j_max: usize, order: QuadratureOrder) -> Result<ModalBasis> {
     let (trials, omegas) = constrained_trials(eye, material, n_max, j_max)?;
     let mut trials = trials;
-    let mut matrices = assemble(eye, material, &trials, order)?;
+    let mut matrices = assemble(eye, material, &trials, order, Coupling::Diagonal)?;
     normalise(&mut trials, &mut matrices);
     let mut modes: Vec<Mode> = trials
         .iter()
@@ -207,7 +211,9 @@ pub fn constrained_trials(eye: &Eye, material: &Material, n_max: usize, j_max: u
     let mut trials = Vec::with_capacity(n_max * j_max);
     let mut omegas = Vec::with_capacity(n_max * j_max);
     for n in 1..=n_max {
-        for (j0, omega) in frequencies(eye, material, n, j_max)?.into_iter().enumerate() {
+        // ω_n1 ≥ ω_(n−1)1 (see `frequencies`); a little below it, so that root is not the scan's first point.
+        let lower_bound = omegas.get(omegas.len().wrapping_sub(j_max)).map_or(0.0, |&w| 0.999 * w);
+        for (j0, omega) in frequencies(eye, material, n, j_max, lower_bound)?.into_iter().enumerate() {
             trials.push(Trial {
                 component: Component::Circumferential,
                 n,

@@ -123,18 +123,19 @@ impl FieldGrid {
         let angles: Vec<f64> = (0..angular_nodes).map(|k| -half_pi + std::f64::consts::PI * k as f64 / (angular_nodes - 1) as f64).collect();
         let n_max = basis.trials.iter().map(|t| t.n).max().unwrap_or(0);
         let angular = angles.iter().map(|&x| (0..=n_max).map(|n| Angular { n }.eval(x)).collect()).collect();
-        let rings: Vec<Ring> = (0..radial_nodes)
-            .map(|i| {
-                let r = (eye.max_radius * i as f64 / (radial_nodes - 1) as f64).clamp(1e-6 * eye.max_radius, eye.max_radius * (1.0 - 1e-6));
-                let region = eye.region(r);
-                let radial = basis
-                    .trials
-                    .iter()
-                    .map(|t| t.radial.eval(eye, r, region).map(|v| RadialValue { value: v.value * t.scale, slope: v.slope * t.scale }))
-                    .collect::<Result<_>>()?;
-                Ok(Ring { r, region, scale: eye.angle_scale(r), radial })
-            })
-            .collect::<Result<_>>()?;
+        let radii: Vec<f64> = (0..radial_nodes)
+            .map(|i| (eye.max_radius * i as f64 / (radial_nodes - 1) as f64).clamp(1e-6 * eye.max_radius, eye.max_radius * (1.0 - 1e-6)))
+            .collect();
+        let mut rings: Vec<Ring> = radii.iter().map(|&r| Ring { r, region: eye.region(r), scale: eye.angle_scale(r), radial: Vec::new() }).collect();
+        // Radial parts region by region, each trial marched along the ascending radii.
+        let attached = rings.iter().take_while(|ring| ring.region == Region::Attached).count();
+        for (range, region) in [(0..attached, Region::Attached), (attached..radial_nodes, Region::Detached)] {
+            for t in &basis.trials {
+                for (ring, v) in rings[range.clone()].iter_mut().zip(t.radial.eval_along(eye, &radii[range.clone()], region)?) {
+                    ring.radial.push(RadialValue { value: v.value * t.scale, slope: v.slope * t.scale });
+                }
+            }
+        }
         let positions = rings.iter().flat_map(|ring: &Ring| angles.iter().map(move |&x| Eye::position(ring.r, x / ring.scale.s))).collect();
         Ok(Self { radial_nodes, angular_nodes, rings, angles, angular, positions })
     }

@@ -5,7 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
-use crate::assembly::{Matrices, assemble, normalise};
+use crate::assembly::{Coupling, Matrices, assemble, normalise};
 use crate::constrained::constrained_trials;
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, QuadratureOrder};
@@ -60,7 +60,7 @@ fn submatrix(m: &DMatrix<f64>, idx: &[usize]) -> DMatrix<f64> {
 /// c̃ = μ1 k̃1 + μ2 k̃2 (Eq. 4.30c), P = cᵀ P (Eq. 4.30d, both load components).
 pub fn ritz_basis(eye: &Eye, material: &Material, basis: BasisSize, model: ModelKind, order: QuadratureOrder) -> Result<ModalBasis> {
     let mut trials = ritz_trials(eye, material, basis, model == ModelKind::Vonly)?;
-    let mut matrices = assemble(eye, material, &trials, order)?;
+    let mut matrices = assemble(eye, material, &trials, order, Coupling::All)?;
     normalise(&mut trials, &mut matrices);
     let modes = ritz_modes(&trials, &matrices, material)?;
     Ok(ModalBasis { model, eye: *eye, material: *material, trials, modes })

@@ -136,6 +136,9 @@ pub struct ModalResponse {
     pub frame: FrameMotion,
     oscillators: Vec<Oscillator>,
     pulses: Vec<CubicPulse>,
+    /// Each mode's state at the end of the saccade, from which it decays freely (cached: most
+    /// samples of a response lie after the saccade).
+    end_states: Vec<State>,
 }
 
 impl ModalResponse {
@@ -152,15 +155,27 @@ impl ModalResponse {
                 CubicPulse { coefficients: frame.acceleration.map(|q| -p * q), duration: frame.duration }
             })
             .collect();
-        Self { frame, oscillators: basis.oscillators(), pulses }
+        let oscillators = basis.oscillators();
+        let end_states = oscillators.iter().zip(&pulses).map(|(o, p)| o.response(p, frame.duration)).collect();
+        Self { frame, oscillators, pulses, end_states }
     }
 
     /// (η, η̇) of every mode at nondimensional time t.
     pub fn states(&self, t: f64) -> Vec<State> {
+        let after = t - self.frame.duration;
         self.oscillators
             .iter()
             .zip(&self.pulses)
-            .map(|(o, p)| if p.coefficients.iter().all(|&c| c == 0.0) { State::default() } else { o.response(p, t) })
+            .zip(&self.end_states)
+            .map(|((o, p), &end)| {
+                if p.coefficients.iter().all(|&c| c == 0.0) {
+                    State::default()
+                } else if after > 0.0 {
+                    o.free(end, after)
+                } else {
+                    o.response(p, t)
+                }
+            })
             .collect()
     }
 

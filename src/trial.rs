@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::error::Result;
 use crate::geometry::{AngleScale, Eye, Region};
 use crate::params::Material;
-use crate::special::{Cylinder, bessel_j, bessel_jy};
+use crate::special::{Cylinder, ValueAndSlope, bessel_j, bessel_jy, march_cylinder};
 
 /// Displacement component a trial function describes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -73,6 +73,32 @@ pub fn detached_bessel(alpha2: f64, j1_r0: f64, y1_r0: f64, r: f64) -> Result<Ra
 }
 
 impl Radial {
+    /// R and R′ at each of `radii` (ascending for speed: the Bessel functions are then marched
+    /// along them, see [`march_cylinder`]) on the side `region` of C4.
+    pub fn eval_along(&self, eye: &Eye, radii: &[f64], region: Region) -> Result<Vec<RadialValue>> {
+        match *self {
+            Radial::Bessel { order, alpha1, alpha2, a1, a2, j1_r0, y1_r0 } => match region {
+                Region::Attached => {
+                    let j = march_cylinder(order, None, radii.iter().map(|r| alpha1 * r), |x| bessel_j(order, x))?;
+                    Ok(j.iter().map(|c| RadialValue { value: a1 * c.value, slope: a1 * alpha1 * c.slope }).collect())
+                }
+                Region::Detached => {
+                    // W(R0) = 0 and dW/dx = −2/(π α2 R0) there (the Wronskian, DLMF 10.5.2); marched inwards.
+                    let end = alpha2 * eye.max_radius;
+                    let start = ValueAndSlope { value: 0.0, slope: -2.0 / (std::f64::consts::PI * end) };
+                    let direct = |x: f64| {
+                        let w = detached_bessel(alpha2, j1_r0, y1_r0, x / alpha2)?;
+                        Ok(ValueAndSlope { value: w.value, slope: w.slope / alpha2 })
+                    };
+                    let mut w = march_cylinder(1.0, Some((end, start)), radii.iter().rev().map(|r| alpha2 * r), direct)?;
+                    w.reverse();
+                    Ok(w.iter().map(|c| RadialValue { value: a2 * c.value, slope: a2 * alpha2 * c.slope }).collect())
+                }
+            },
+            Radial::Sine { .. } => radii.iter().map(|&r| self.eval(eye, r, region)).collect(),
+        }
+    }
+
     /// R and R′ at r on the side `region` of C4 (both sides matter only at r = Rd).
     pub fn eval(&self, eye: &Eye, r: f64, region: Region) -> Result<RadialValue> {
         match *self {

@@ -2,7 +2,7 @@
 //! the energy densities, evaluating every trial function pointwise through `Trial::eval`.
 
 use nalgebra::{DMatrix, DVector};
-use vitreous::assembly::assemble;
+use vitreous::assembly::{Coupling, assemble};
 use vitreous::full::ritz_trials;
 use vitreous::geometry::{Eye, QuadratureOrder, Region, region_quadrature};
 use vitreous::params::{BasisSize, DetachedLaw, Inputs, Metric};
@@ -57,7 +57,7 @@ fn separable_assembly_matches_plain_quadrature() {
         let p = Inputs { detachment: delta, detached_law: law, ..Default::default() }.problem().unwrap();
         let eye = Eye::new(p.lens_distance, delta, metric).unwrap();
         let trials = ritz_trials(&eye, &p.material, BasisSize { v_n: 4, v_j: 2, u_n: 4, u_j: 3 }, false).unwrap();
-        let fast = assemble(&eye, &p.material, &trials, QuadratureOrder::default()).unwrap();
+        let fast = assemble(&eye, &p.material, &trials, QuadratureOrder::default(), Coupling::All).unwrap();
         let [k1, k2, m] = oracle(&eye, &p.material, &trials);
         for (name, a, b) in [("K1", &fast.stiffness_attached, &k1), ("K2", &fast.stiffness_detached, &k2), ("M", &fast.mass, &m)] {
             let err = (a - b).amax() / b.amax();
@@ -65,5 +65,14 @@ fn separable_assembly_matches_plain_quadrature() {
         }
         let load = oracle_load(&eye, &p.material, &trials);
         assert!((&fast.load - &load).amax() <= 1e-10 * load.amax(), "δ {delta}: load");
+        // Coupling::Diagonal: the same diagonal and load, nothing off it.
+        let diagonal = assemble(&eye, &p.material, &trials, QuadratureOrder::default(), Coupling::Diagonal).unwrap();
+        for (name, d, a) in [("K1", &diagonal.stiffness_attached, &k1), ("K2", &diagonal.stiffness_detached, &k2), ("M", &diagonal.mass, &m)] {
+            let off = DMatrix::from_fn(d.nrows(), d.ncols(), |i, j| if i == j { 0.0 } else { d[(i, j)] });
+            assert_eq!(off.amax(), 0.0, "δ {delta}: diagonal-only {name} has off-diagonal entries");
+            let err = (d.diagonal() - a.diagonal()).amax() / a.amax();
+            assert!(err <= 1e-10, "δ {delta}: diagonal-only {name} differs by {err:e}");
+        }
+        assert_eq!(diagonal.load, fast.load, "δ {delta}: diagonal-only load");
     }
 }

@@ -18,7 +18,7 @@ fn roots_are_sign_changes_of_the_frequency_function() {
     for delta in DELTAS {
         let (eye, m) = setup(delta, Metric::True);
         for n in 1..=6 {
-            for omega in frequencies(&eye, &m, n, 3).unwrap() {
+            for omega in frequencies(&eye, &m, n, 3, 0.0).unwrap() {
                 // A sign change within ±1e-12 ω, and |F| small against its values 1e-4 ω away.
                 let f = |w: f64| frequency_function(&eye, &m, n, w).unwrap();
                 let h = 1e-12 * omega;
@@ -35,7 +35,7 @@ fn jth_radial_function_has_j_minus_one_interior_zeros() {
     for delta in DELTAS {
         let (eye, m) = setup(delta, Metric::True);
         for n in 1..=6 {
-            for (j, omega) in frequencies(&eye, &m, n, 3).unwrap().into_iter().enumerate() {
+            for (j, omega) in frequencies(&eye, &m, n, 3, 0.0).unwrap().into_iter().enumerate() {
                 let radial = radial_function(&eye, &m, n, omega).unwrap();
                 // Fine independent sampling (the solver's own check uses 240 points).
                 let mut signs = Vec::new();
@@ -57,7 +57,7 @@ fn no_root_is_missed_where_orders_crowd_together() {
     // a brute-force scan with a tiny step must find exactly the same roots below the third.
     let (eye, m) = setup(0.436, Metric::True);
     for n in 1..=6 {
-        let found = frequencies(&eye, &m, n, 3).unwrap();
+        let found = frequencies(&eye, &m, n, 3, 0.0).unwrap();
         let step = 2e-3;
         let mut brute = Vec::new();
         let mut w = step;
@@ -81,7 +81,7 @@ fn lowest_frequency_falls_as_the_detachment_grows() {
     for k in 0..=24 {
         let delta = 0.02 + 0.02 * k as f64;
         let (eye, m) = setup(delta, Metric::True);
-        let w = frequencies(&eye, &m, 1, 1).unwrap()[0];
+        let w = frequencies(&eye, &m, 1, 1, 0.0).unwrap()[0];
         assert!(w < last, "ω11 rose at δ = {delta}: {w} after {last}");
         last = w;
     }
@@ -125,5 +125,38 @@ fn separable_modes_have_rayleigh_quotients_above_omega_squared_on_the_true_domai
     for mode in &basis.modes {
         assert!(mode.rayleigh_quotient > mode.omega * mode.omega, "{:?}", mode.dominant);
         assert!((mode.stiffness_attached + mode.stiffness_detached - mode.omega.powi(2)).abs() < 1e-9 * mode.omega.powi(2));
+    }
+}
+
+#[test]
+fn marched_radial_functions_match_direct_evaluation_on_the_quadrature_nodes() {
+    // Radial::eval_along steps Bessel's equation from node to node; Radial::eval evaluates each
+    // node directly (checked against mpmath in special_functions.rs). Both regions, every mode of
+    // a large basis, across δ and a material whose detached region is much softer (larger α2).
+    use vitreous::constrained::constrained_trials;
+    use vitreous::geometry::{Region, radial_rule};
+    for (delta, g2) in [(0.036, None), (0.236, None), (0.436, None), (0.236, Some(0.05))] {
+        let mut inputs = Inputs { detachment: delta, ..Default::default() };
+        if let Some(g) = g2 {
+            inputs.detached_shear_modulus_pa = g * inputs.shear_modulus_pa;
+        }
+        let p = inputs.problem().unwrap();
+        let eye = Eye::new(p.lens_distance, delta, Metric::True).unwrap();
+        let (trials, _) = constrained_trials(&eye, &p.material, 8, 5).unwrap();
+        for region in [Region::Attached, Region::Detached] {
+            for points in [16, 32, 64] {
+                let radii: Vec<f64> = radial_rule(&eye, region, points).iter().map(|&(r, _)| r).collect();
+                for t in &trials {
+                    let marched = t.radial.eval_along(&eye, &radii, region).unwrap();
+                    let direct: Vec<_> = radii.iter().map(|&r| t.radial.eval(&eye, r, region).unwrap()).collect();
+                    let scale = direct.iter().map(|d| d.value.abs()).fold(0.0, f64::max);
+                    let slope_scale = direct.iter().map(|d| d.slope.abs()).fold(0.0, f64::max);
+                    for (k, (m, d)) in marched.iter().zip(&direct).enumerate() {
+                        let (ev, es) = ((m.value - d.value).abs() / scale, (m.slope - d.slope).abs() / slope_scale);
+                        assert!(ev <= 1e-12 && es <= 1e-12, "δ {delta} G2 {g2:?} {region:?} {points} pts n {} j {} node {k} r {}: value err {ev:e}, slope err {es:e}", t.n, t.j, radii[k]);
+                    }
+                }
+            }
+        }
     }
 }

@@ -2,7 +2,7 @@
 //! symmetry families, and Courant–Fischer against the v-only model.
 
 use nalgebra::DVector;
-use vitreous::assembly::{assemble, normalise};
+use vitreous::assembly::{Coupling, assemble, normalise};
 use vitreous::full::{families, ritz_basis, ritz_trials};
 use vitreous::geometry::{Eye, QuadratureOrder};
 use vitreous::params::{BasisSize, Inputs, Metric, ModelKind};
@@ -17,7 +17,7 @@ fn eigenpairs_solve_the_generalised_problem_and_are_mass_orthonormal() {
     for delta in [0.036, 0.236, 0.436] {
         let (eye, m) = setup(delta);
         let mut trials = ritz_trials(&eye, &m, BasisSize::default(), false).unwrap();
-        let mut mats = assemble(&eye, &m, &trials, QuadratureOrder::default()).unwrap();
+        let mut mats = assemble(&eye, &m, &trials, QuadratureOrder::default(), Coupling::All).unwrap();
         normalise(&mut trials, &mut mats);
         let k = mats.stiffness();
         let basis = ritz_basis(&eye, &m, BasisSize::default(), ModelKind::Full, QuadratureOrder::default()).unwrap();
@@ -40,7 +40,7 @@ fn eigenpairs_solve_the_generalised_problem_and_are_mass_orthonormal() {
 fn symmetry_families_decouple() {
     let (eye, m) = setup(0.236);
     let trials = ritz_trials(&eye, &m, BasisSize::default(), false).unwrap();
-    let mats = assemble(&eye, &m, &trials, QuadratureOrder::default()).unwrap();
+    let mats = assemble(&eye, &m, &trials, QuadratureOrder::default(), Coupling::All).unwrap();
     let (excited, other) = families(&trials);
     assert_eq!(excited.len() + other.len(), 42);
     for matrix in [mats.stiffness(), mats.mass.clone()] {
@@ -77,8 +77,8 @@ fn quadrature_has_converged() {
     // Doubling both rules changes K, M and P by less than 1e-10 relative to their norms.
     let (eye, m) = setup(0.236);
     let mut trials = ritz_trials(&eye, &m, BasisSize::default(), false).unwrap();
-    let base = assemble(&eye, &m, &trials, QuadratureOrder::default()).unwrap();
-    let fine = assemble(&eye, &m, &trials, QuadratureOrder { radial: 64, angular: 64 }).unwrap();
+    let base = assemble(&eye, &m, &trials, QuadratureOrder::default(), Coupling::All).unwrap();
+    let fine = assemble(&eye, &m, &trials, QuadratureOrder { radial: 64, angular: 64 }, Coupling::All).unwrap();
     let _ = &mut trials;
     assert!((base.stiffness() - fine.stiffness()).norm() <= 1e-10 * fine.stiffness().norm(), "K {:e}", (base.stiffness() - fine.stiffness()).norm() / fine.stiffness().norm());
     assert!((&base.mass - &fine.mass).norm() <= 1e-10 * fine.mass.norm());
