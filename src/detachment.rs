@@ -35,6 +35,8 @@ pub struct EnergyReleaseProbe {
     /// Q_mn = ∫_C4 σ_rr[m] ∂u[n]/∂r ds (S1 side, per unit modal amplitudes), so that
     /// ∫ σ_rr^(T) ∂u1/∂r ds = Σ (η_m + μ1 η̇_m) Q_mn η_n. Zero without radial trials.
     interface_form: DMatrix<f64>,
+    /// Loading direction f at [a, b].
+    loading: [(f64, f64); 2],
     radius: f64,
     tangent_projection: f64,
 }
@@ -80,7 +82,9 @@ impl EnergyReleaseProbe {
                 }
             }
         }
-        Ok(Self { points, interface_form, radius: rd, tangent_projection: eye.wall_tangent_projection() })
+        let phi_a = eye.detachment_point_angle();
+        let loading = [eye.loading_direction(rd, phi_a), eye.loading_direction(rd, -phi_a)];
+        Ok(Self { points, interface_form, loading, radius: rd, tangent_projection: eye.wall_tangent_projection() })
     }
 
     /// G(t) in its general form (2.38)/(3.11)/(4.15): at a and b,
@@ -89,15 +93,12 @@ impl EnergyReleaseProbe {
     /// [e_t·(−e_r)]_a ∫_C4 σ_rr^(T;1) ∂u1/∂r ds. Stresses are total: elastic law of ε + μ ε̇.
     pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame: &FrameMotion, t: f64) -> EnergyRelease {
         let m = &basis.material;
-        let eye = &basis.eye;
         let r = self.radius;
         let frame_velocity = frame.velocity_at(t);
         let eta = || states.iter().map(|s| s.displacement);
         let eta_dot = || states.iter().map(|s| s.velocity);
         let mut at = [0.0; 2];
-        for (k, sides) in self.points.iter().enumerate() {
-            let phi = if k == 0 { eye.detachment_point_angle() } else { -eye.detachment_point_angle() };
-            let f = eye.loading_direction(r, phi);
+        for (k, (sides, f)) in self.points.iter().zip(self.loading).enumerate() {
             let mut value = 0.0;
             for (side, region, sign) in [(0, Region::Attached, 1.0), (1, Region::Detached, -1.0)] {
                 let d = superpose(&sides[side], eta());
@@ -115,9 +116,8 @@ impl EnergyReleaseProbe {
         for (m_index, a) in states.iter().enumerate() {
             let weight = a.displacement + mu1 * a.velocity;
             if weight != 0.0 {
-                for (n_index, b) in states.iter().enumerate() {
-                    integral += weight * self.interface_form[(m_index, n_index)] * b.displacement;
-                }
+                let row: f64 = states.iter().enumerate().filter(|(_, b)| b.displacement != 0.0).map(|(n_index, b)| self.interface_form[(m_index, n_index)] * b.displacement).sum();
+                integral += weight * row;
             }
         }
         let interface = self.tangent_projection * integral;
@@ -162,7 +162,7 @@ pub fn energy_release_curve(
     let g_at = |t: f64| probe.evaluate(basis, &response.states(t), &response.frame, t).total;
     let samples = samples.max(16);
     let time: Vec<f64> = (0..samples).map(|k| t_end * k as f64 / (samples - 1) as f64).collect();
-    let g: Vec<f64> = time.iter().map(|&t| g_at(t)).collect();
+    let g: Vec<f64> = time.iter().zip(response.states_along(&time)).map(|(&t, states)| probe.evaluate(basis, &states, &response.frame, t).total).collect();
     if g.iter().any(|v| !v.is_finite()) {
         return Err(VitreousError::NonConvergence("the energy release rate is not finite".into()));
     }
@@ -171,7 +171,8 @@ pub fn energy_release_curve(
     let ratio = 0.5 * (5f64.sqrt() - 1.0);
     let (mut x1, mut x2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
     let (mut f1, mut f2) = (g_at(x1), g_at(x2));
-    for _ in 0..60 {
+    // To 1e-9 of the window in t: G_max, flat at its maximum, is then exact to rounding.
+    while hi - lo > 1e-9 * t_end {
         if f1 > f2 {
             hi = x2;
             x2 = x1;

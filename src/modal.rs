@@ -4,7 +4,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::geometry::{Eye, Region};
-use crate::oscillator::{CubicPulse, Oscillator, State};
+use crate::oscillator::{CubicPulse, Oscillator, State, Transition};
 use crate::params::{Material, ModelKind};
 use crate::saccade::FrameMotion;
 use crate::trial::{Angular, Component, Trial, TrialValue, damping, elastic_stress, strains};
@@ -177,6 +177,42 @@ impl ModalResponse {
                 }
             })
             .collect()
+    }
+
+    /// (η, η̇) of every mode at each of `times`: result[k][mode]. After the saccade, steps equal to
+    /// the previous one reuse its transition matrix (the free response is a semigroup,
+    /// Φ(τ + h) = Φ(h) Φ(τ)), so a uniform grid costs a 2 × 2 product per mode and sample instead of
+    /// exponentials; tests/energy.rs checks it against [`Self::states`] at every sample.
+    pub fn states_along(&self, times: &[f64]) -> Vec<Vec<State>> {
+        let mut out: Vec<Vec<State>> = times.iter().map(|_| Vec::with_capacity(self.oscillators.len())).collect();
+        let duration = self.frame.duration;
+        for ((o, p), &end) in self.oscillators.iter().zip(&self.pulses).zip(&self.end_states) {
+            let at_rest = p.coefficients.iter().all(|&c| c == 0.0);
+            let mut previous: Option<(f64, State)> = None;
+            let mut step: Option<(f64, Transition)> = None;
+            for (k, &t) in times.iter().enumerate() {
+                let state = match previous {
+                    _ if at_rest => State::default(),
+                    Some((t0, s0)) if t0 > duration && t > t0 => {
+                        let h = t - t0;
+                        let transition = match step {
+                            Some((h0, phi)) if (h - h0).abs() <= 1e-12 * h0 => phi,
+                            _ => {
+                                let phi = o.transition(h);
+                                step = Some((h, phi));
+                                phi
+                            }
+                        };
+                        transition.apply(s0)
+                    }
+                    _ if t > duration => o.free(end, t - duration),
+                    _ => o.response(p, t),
+                };
+                out[k].push(state);
+                previous = Some((t, state));
+            }
+        }
+        out
     }
 
     /// Time after which every excited mode has decayed by e^{−decades·ln 10} from its state at ts.

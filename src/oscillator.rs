@@ -32,6 +32,18 @@ pub struct State {
     pub velocity: f64,
 }
 
+/// Transition matrix Φ(τ) of the free response (see [`Oscillator::transition`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transition(pub [[f64; 2]; 2]);
+
+impl Transition {
+    /// Φ (η, η̇).
+    pub fn apply(&self, s: State) -> State {
+        let [[a, b], [c, d]] = self.0;
+        State { displacement: a * s.displacement + b * s.velocity, velocity: c * s.displacement + d * s.velocity }
+    }
+}
+
 /// Piecewise-cubic forcing: g(t) = Σ q_k t^k for 0 ≤ t ≤ duration, zero afterwards.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CubicPulse {
@@ -72,18 +84,19 @@ impl Oscillator {
         }
     }
 
-    /// Free response from `start` after time τ ≥ 0: η = η0 h0 + v0 h1, η̇ = −ω² η0 h1 + v0 h1′,
-    /// with h1 = E·S, h1′ = E·C − ζω E·S, h0 = h1′ + 2ζω h1.
-    pub fn free(&self, start: State, tau: f64) -> State {
+    /// The free response's transition matrix over τ ≥ 0, (η, η̇)(τ) = Φ(τ) (η, η̇)(0):
+    /// Φ = [[h0, h1], [−ω² h1, h1′]] with h1 = E·S, h1′ = E·C − ζω E·S, h0 = h1′ + 2ζω h1.
+    pub fn transition(&self, tau: f64) -> Transition {
         let (ec, es) = self.kernels(tau);
         let zw = self.zeta * self.omega;
         let h1 = es;
         let dh1 = ec - zw * es;
-        let h0 = dh1 + 2.0 * zw * h1;
-        State {
-            displacement: start.displacement * h0 + start.velocity * h1,
-            velocity: -self.omega * self.omega * start.displacement * h1 + start.velocity * dh1,
-        }
+        Transition([[dh1 + 2.0 * zw * h1, h1], [-self.omega * self.omega * h1, dh1]])
+    }
+
+    /// Free response from `start` after time τ ≥ 0.
+    pub fn free(&self, start: State, tau: f64) -> State {
+        self.transition(tau).apply(start)
     }
 
     /// Cubic particular solution p(t) = Σ p_k t^k of p̈ + 2ζω ṗ + ω² p = Σ q_k t^k.

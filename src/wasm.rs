@@ -180,8 +180,8 @@ impl WasmSolver {
         let times: Vec<f64> = (0..=300).map(|k| t_end * k as f64 / 300.0).collect();
         let n = self.inner.basis.modes.len();
         let mut eta = vec![0.0; n * times.len()];
-        for (k, &t) in times.iter().enumerate() {
-            for (m, s) in response.states(t).iter().enumerate() {
+        for (k, states) in response.states_along(&times).iter().enumerate() {
+            for (m, s) in states.iter().enumerate() {
                 eta[m * times.len() + k] = s.displacement;
             }
         }

@@ -85,3 +85,34 @@ fn energy_release_grows_with_amplitude_and_dies_out() {
         assert!(curve.g_max >= curve.g.iter().copied().fold(f64::MIN, f64::max));
     }
 }
+
+#[test]
+fn sampled_states_and_curve_match_direct_evaluation() {
+    // ModalResponse::states_along propagates uniform steps after the saccade by one transition
+    // matrix; states(t) evaluates the closed form at each t. The curve's samples use the former.
+    for model in [ModelKind::Constrained, ModelKind::Full] {
+        for detachment in [0.036, 0.236, 0.436] {
+            let solver = Solver::new(&Inputs { model, detachment, ..Default::default() }).unwrap();
+            let response = solver.response(20.0).unwrap();
+            let t_end = response.settling_time(6.0);
+            let times: Vec<f64> = (0..400).map(|k| t_end * k as f64 / 399.0).collect();
+            let along = response.states_along(&times);
+            for (m, _) in solver.basis.modes.iter().enumerate() {
+                let direct: Vec<_> = times.iter().map(|&t| response.states(t)[m]).collect();
+                let scale = direct.iter().map(|s| s.displacement.abs()).fold(0.0, f64::max);
+                let rate_scale = direct.iter().map(|s| s.velocity.abs()).fold(0.0, f64::max);
+                for (k, d) in direct.iter().enumerate() {
+                    let a = along[k][m];
+                    assert!((a.displacement - d.displacement).abs() <= 1e-12 * scale, "{model:?} δ {detachment} mode {m} t {}: η {:e} vs {:e}", times[k], a.displacement, d.displacement);
+                    assert!((a.velocity - d.velocity).abs() <= 1e-12 * rate_scale, "{model:?} δ {detachment} mode {m} t {}: η̇ {:e} vs {:e}", times[k], a.velocity, d.velocity);
+                }
+            }
+            let curve = solver.energy_release(20.0).unwrap();
+            let probe = EnergyReleaseProbe::new(&solver.basis).unwrap();
+            for (&t, &g) in curve.time.iter().zip(&curve.g) {
+                let direct = probe.evaluate(&solver.basis, &response.states(t), &response.frame, t).total;
+                assert!((g - direct).abs() <= 1e-12 * curve.g_max, "{model:?} δ {detachment} t {t}: G {g:e} vs {direct:e}");
+            }
+        }
+    }
+}
