@@ -35,6 +35,7 @@ pub struct EnergyReleaseProbe {
     /// Q_mn = ∫_C4 σ_rr[m] ∂u[n]/∂r ds (S1 side, per unit modal amplitudes), so that
     /// ∫ σ_rr^(T) ∂u1/∂r ds = Σ (η_m + μ1 η̇_m) Q_mn η_n. Zero without radial trials.
     interface_form: DMatrix<f64>,
+    has_radial_trials: bool,
     /// Loading direction f at [a, b].
     loading: [(f64, f64); 2],
     radius: f64,
@@ -68,7 +69,8 @@ impl EnergyReleaseProbe {
         let points = [at(half_pi)?, at(-half_pi)?];
         let count = basis.modes.len();
         let mut interface_form = DMatrix::<f64>::zeros(count, count);
-        if basis.trials.iter().any(|t| t.component == Component::Radial) {
+        let has_radial_trials = basis.trials.iter().any(|t| t.component == Component::Radial);
+        if has_radial_trials {
             let s = eye.angle_scale(rd).s;
             let rule = gauss_legendre(48, -half_pi, half_pi);
             let angles: Vec<f64> = rule.iter().map(|p| p.0).collect();
@@ -84,7 +86,7 @@ impl EnergyReleaseProbe {
         }
         let phi_a = eye.detachment_point_angle();
         let loading = [eye.loading_direction(rd, phi_a), eye.loading_direction(rd, -phi_a)];
-        Ok(Self { points, interface_form, loading, radius: rd, tangent_projection: eye.wall_tangent_projection() })
+        Ok(Self { points, interface_form, has_radial_trials, loading, radius: rd, tangent_projection: eye.wall_tangent_projection() })
     }
 
     /// G(t) in its general form (2.38)/(3.11)/(4.15): at a and b,
@@ -111,17 +113,22 @@ impl EnergyReleaseProbe {
             }
             at[k] = value;
         }
-        let mu1 = damping(m, Region::Attached);
-        let mut integral = 0.0;
-        for (m_index, a) in states.iter().enumerate() {
-            let weight = a.displacement + mu1 * a.velocity;
-            if weight != 0.0 {
-                let row: f64 = states.iter().enumerate().filter(|(_, b)| b.displacement != 0.0).map(|(n_index, b)| self.interface_form[(m_index, n_index)] * b.displacement).sum();
-                integral += weight * row;
-            }
-        }
-        let interface = self.tangent_projection * integral;
+        let interface = self.tangent_projection * self.interface_integral(states, damping(m, Region::Attached));
         EnergyRelease { at_a: at[0], at_b: at[1], interface, total: at[0] + at[1] + interface }
+    }
+
+    /// Σ (η_m + μ1 η̇_m) Q_mn η_n over the modes in motion (zero without radial trials).
+    fn interface_integral(&self, states: &[State], mu1: f64) -> f64 {
+        if !self.has_radial_trials {
+            return 0.0;
+        }
+        let moving: Vec<usize> = (0..states.len()).filter(|&i| states[i] != State::default()).collect();
+        let mut integral = 0.0;
+        for &m_index in &moving {
+            let row: f64 = moving.iter().map(|&n_index| self.interface_form[(m_index, n_index)] * states[n_index].displacement).sum();
+            integral += (states[m_index].displacement + mu1 * states[m_index].velocity) * row;
+        }
+        integral
     }
 
     /// The seed's reduced form (3.30)/(4.36), valid for ρ1 = ρ2, G1 = G2, μ1 = μ2:
