@@ -111,6 +111,14 @@ const fmt = ms => {
   return `${(ms * 1000).toFixed(2)} µs`;
 };
 const yes = ok => (ok == null ? '—' : ok ? '✓' : '✗');
+// opt-level of a [profile.<name>] section of Cargo.toml (following `inherits`)
+const cargoToml = readFileSync('Cargo.toml', 'utf8');
+const optLevel = name => {
+  const section = (cargoToml.split(`[profile.${name}]`)[1] || '').split(/\n\[/)[0];
+  const level = (section.match(/^opt-level\s*=\s*(.+)$/m) || [])[1];
+  const parent = (section.match(/^inherits\s*=\s*"(.+)"$/m) || [])[1];
+  return level ? level.trim() : parent ? optLevel(parent) : '?';
+};
 
 // operation, native ms, wasm ms, budget ms (wasm), budget text
 const rows = [
@@ -164,8 +172,8 @@ const cpu = (cpus()[0] || {}).model || '?';
 const m = wasm.meta || {};
 const machine = [
   `- CPU: ${cpu}, ${cpus().length} cores (${m.hardwareConcurrency ?? '?'} seen by the browser); ${sh('uname -sr')}.`,
-  `- Native: ${nativeMeta.rustc || sh('rustc -V')}, \`cargo bench\` (profile \`bench\` = release: opt-level 3, LTO, 1 codegen unit)${nativeMeta.cargo_bench_args ? `, args \`${nativeMeta.cargo_bench_args}\`` : ''}; run ${nativeMeta.date || '?'}.`,
-  `- WebAssembly: profile \`wasm-release\` (opt-level "s") + wasm-bindgen${m.wasm_bytes ? `, ${(m.wasm_bytes / 1024).toFixed(0)} KiB .wasm` : ''}; Chromium ${m.browser || '?'} headless (\`--disable-gpu\`); run ${m.date || '?'}, ${m.reps ?? '?'} repetitions (${m.slow_reps ?? '?'} for the slow operations), wasm init ${fmt(m.wasm_init_ms)}, crossOriginIsolated ${m.cross_origin_isolated}.`,
+  `- Native: ${nativeMeta.rustc || sh('rustc -V')}, \`cargo bench\` (profile \`bench\` = release: opt-level ${optLevel('release')}, LTO, 1 codegen unit)${nativeMeta.cargo_bench_args ? `, args \`${nativeMeta.cargo_bench_args}\`` : ''}; run ${nativeMeta.date || '?'}.`,
+  `- WebAssembly: profile \`wasm-release\` (opt-level ${optLevel('wasm-release')}) + wasm-bindgen${m.wasm_bytes ? `, ${(m.wasm_bytes / 1024).toFixed(0)} KiB .wasm` : ''}; Chromium ${m.browser || '?'} headless (\`--disable-gpu\`); run ${m.date || '?'}, ${m.reps ?? '?'} repetitions (${m.slow_reps ?? '?'} for the slow operations), wasm init ${fmt(m.wasm_init_ms)}, crossOriginIsolated ${m.cross_origin_isolated}.`,
   `- Load during the native run: before \`${nativeMeta.uptime_before || '?'}\`; after \`${nativeMeta.uptime_after || '?'}\`.`,
   `- Load during the wasm run: 1/5/15-min load average ${JSON.stringify(m.loadavg_before || [])} before, ${JSON.stringify(m.loadavg_after || [])} after (\`${m.uptime || '?'}\`).`,
   `- Source (fingerprint of src/, benches/, Cargo.toml, Cargo.lock): wasm built from ${wasmBuild.src_hash_before || '?'}${wasmBuild.src_hash_after && wasmBuild.src_hash_after !== wasmBuild.src_hash_before ? ` → ${wasmBuild.src_hash_after}` : ''} (git ${wasmBuild.git || '?'}, ${wasmBuild.date || '?'}); native benchmarks from ${nativeMeta.src_hash_before || '?'}${nativeMeta.src_hash_after && nativeMeta.src_hash_after !== nativeMeta.src_hash_before ? ` → ${nativeMeta.src_hash_after}` : ''} (git ${nativeMeta.git || '?'}).`,
