@@ -44,10 +44,17 @@ export async function openPage(browser, query = '', { waitReady = true } = {}) {
 
 export const shot = (page, name, opts = {}) => page.screenshot({ path: path.join(SHOTS, name + '.png'), ...opts });
 
-/** Pixel statistics of a canvas inside `selector` (all of its canvases' union is not taken: the first). */
+/**
+ * Pixel statistics of the chart inside `selector` as shown: its uPlot canvas with the layers over
+ * it (js/charts.js Layer) composited, or of one canvas when `selector` is a canvas.
+ */
 export async function canvasStats(page, selector) {
-  return page.$eval(selector, c => {
+  return page.$eval(selector, el => {
+    const layers = el instanceof HTMLCanvasElement ? [el] : [...el.querySelector('.u-wrap').querySelectorAll(':scope > canvas')];
+    const c = document.createElement('canvas');
+    c.width = layers[0].width; c.height = layers[0].height;
     const ctx = c.getContext('2d');
+    for (const l of layers) ctx.drawImage(l, 0, 0);
     const { data } = ctx.getImageData(0, 0, c.width, c.height);
     const colours = new Set();
     let dark = 0, coloured = 0, opaque = 0;

@@ -8,7 +8,7 @@ before(async () => { browser = await launch(); });
 after(async () => { if (browser) await browser.close(); });
 
 const SMALL_SWEEP = 'n=5';
-const eyeCanvas = '#eye-views .eye-view:nth-child(1) .eye-plot canvas';
+const eyePlot = '#eye-views .eye-view:nth-child(1) .eye-plot';
 const energyData = page => page.evaluate(() => Array.from(window.__app.charts.energy.u.data[1]));
 const perfCount = page => page.evaluate(() => window.__app.perf.count);
 const noProblems = (problems, what) => assert.deepEqual(problems, [], `${what}: console errors / exceptions / failed requests`);
@@ -29,22 +29,41 @@ test('the page loads with no console error', async () => {
 
 test('the field canvas shows the eye outline and a non-uniform field', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP);
-  const st = await canvasStats(page, eyeCanvas);
+  const st = await canvasStats(page, eyePlot);
   // the outline and labels are dark; the heat map covers many distinct colours
   assert.ok(st.dark > 500, `dark outline pixels: ${st.dark}`);
   assert.ok(st.distinctColours > 30, `distinct heat-map colours: ${st.distinctColours}`);
   const f = await page.evaluate(() => {
-    const v = window.__app.eyeViews[0];
+    const v = window.__app.eyeViews[0], u = v.u;
     let lo = Infinity, hi = -Infinity, n = 0;
-    for (const x of v.raster.values) if (x === x) { n++; lo = Math.min(lo, x); hi = Math.max(hi, x); }
+    // the hover read-out's value under every pixel of the plot
+    for (let y = 0; y < u.bbox.height / devicePixelRatio; y++) {
+      for (let x = 0; x < u.bbox.width / devicePixelRatio; x++) {
+        const val = v.valueAt(u.posToVal(x, 'x'), u.posToVal(y, 'y'));
+        if (val === val) { n++; lo = Math.min(lo, val); hi = Math.max(hi, val); }
+      }
+    }
     return { lo, hi, n, min: v.c.field.min, max: v.c.field.max, outline: v.c.geometry.outline.x_mm.length };
   });
   assert.ok(f.n > 10000, `raster pixels inside the eye: ${f.n}`);
   assert.ok(f.hi > f.lo, `field is not uniform: ${f.lo}…${f.hi}`);
   assert.ok(f.max > f.min);
   assert.ok(f.outline > 10, 'geometry outline has points');
+  // the PNG export has the heat map and the outline (they are layers over uPlot's canvas)
+  const exported = await page.evaluate(() => {
+    const c = window.__app.eyeViews[0].canvases()[0];
+    const { data } = c.getContext('2d').getImageData(0, 0, c.width, c.height);
+    let dark = 0, coloured = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const lo = Math.min(data[i], data[i + 1], data[i + 2]), hi = Math.max(data[i], data[i + 1], data[i + 2]);
+      if (data[i + 3] > 200 && hi < 60) dark++;
+      if (data[i + 3] > 200 && hi - lo > 40) coloured++;
+    }
+    return { dark, coloured };
+  });
+  assert.ok(exported.dark > 500 && exported.coloured > 10000, `exported eye section: ${JSON.stringify(exported)}`);
   // hover read-out shows the value under the cursor
-  const box = await (await page.$(eyeCanvas)).boundingBox();
+  const box = await (await page.$(eyePlot)).boundingBox();
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
   const txt = await page.$eval('#eye-views .readout', e => e.textContent);
   assert.match(txt, /x = .* mm, y = .* mm/);
@@ -59,7 +78,7 @@ test('changing the amplitude changes the energy-release plot without recomputing
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
   await page.waitForTimeout(3000);
   const before = await energyData(page);
-  const px0 = await canvasStats(page, '#plot-energy canvas');
+  const px0 = await canvasStats(page, '#plot-energy');
   const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
   const times = [];
   for (const A of [40, 25, 45, 15, 35, 30, 45]) {
@@ -71,7 +90,7 @@ test('changing the amplitude changes the energy-release plot without recomputing
   }
   const after = await energyData(page);
   assert.notDeepEqual(after, before, 'energy release data changed');
-  const px1 = await canvasStats(page, '#plot-energy canvas');
+  const px1 = await canvasStats(page, '#plot-energy');
   assert.notEqual(px1.hash, px0.hash, 'energy release pixels changed');
   assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'no new Solver for an amplitude change');
   for (const t of times) assert.equal(t.level, 2, 'amplitude-level update');
@@ -91,17 +110,66 @@ test('changing the amplitude changes the energy-release plot without recomputing
   await page.close();
 });
 
+test('a new amplitude moves the current-point markers and repaints only the charts whose data changed', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=30');
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  await page.waitForFunction(() => /Predicted progression/.test(document.getElementById('progression-text').textContent), null, { timeout: 60000 });
+  // count uPlot's repaints of each chart (its draw hook), and keep the instances to see none is replaced
+  await page.evaluate(() => {
+    window.__draws = {};
+    window.__plots = {};
+    for (const [k, c] of Object.entries(window.__app.charts)) { window.__draws[k] = 0; window.__plots[k] = c.u; c.u.hooks.draw.push(() => window.__draws[k]++); }
+  });
+  const layer = k => canvasStats(page, `#plot-${k} canvas.layer`);
+  const layers0 = { freq: await layer('freq'), gmax: await layer('gmax'), threshold: await layer('threshold') };
+  let n = await perfCount(page);
+  await setValue(page, '#amp', 45);
+  await waitUpdate(page, n);
+  const draws = await page.evaluate(() => window.__draws);
+  for (const k of ['freq', 'gmax', 'threshold']) {
+    assert.equal(draws[k], 0, `${k}: uPlot not repainted (its data did not change)`);
+    assert.ok(await page.evaluate(k => window.__plots[k] === window.__app.charts[k].u, k), `${k}: same uPlot instance`);
+  }
+  for (const k of ['saccade', 'modal', 'energy']) assert.ok(draws[k] > 0, `${k}: repainted with its new data`);
+  assert.equal((await layer('freq')).hash, layers0.freq.hash, 'the frequencies do not depend on the amplitude');
+  assert.notEqual((await layer('gmax')).hash, layers0.gmax.hash, 'G max marker moved');
+  assert.notEqual((await layer('threshold')).hash, layers0.threshold.hash, 'threshold marker moved');
+  // the "now" marker's ring (radius 8 px) sits at the new amplitude, nothing at the old one, and the PNG export has it
+  const ring = await page.evaluate(() => {
+    const c = window.__app.charts.threshold, u = c.u;
+    const x = Math.round(u.valToPos(window.__app.state.inputs.detachment, 'x', true) + 8 * devicePixelRatio);
+    const at = (canvas, A, dx = 0, dy = 0) => Array.from(canvas.getContext('2d').getImageData(x + dx, Math.round(u.valToPos(A, 'y', true)) + dy, 1, 1).data);
+    const layerCanvas = u.root.querySelector('canvas.layer');
+    // compose() (js/export.js) draws the chart 12 px in, below a 28 px title and a 20 px subtitle
+    return { now: at(layerCanvas, 45), before: at(layerCanvas, 30), exported: at(c.pngCanvas(), 45, 12, 60) };
+  });
+  const dark = ([r, g, b, a]) => a > 200 && Math.max(r, g, b) < 80;
+  assert.ok(dark(ring.now), `marker ring at A = 45°: ${ring.now}`);
+  assert.equal(ring.before[3], 0, `nothing left at A = 30°: ${ring.before}`);
+  assert.ok(dark(ring.exported), `marker ring in the PNG export: ${ring.exported}`);
+  // a new time moves the time lines only
+  await page.evaluate(() => { for (const k of Object.keys(window.__draws)) window.__draws[k] = 0; });
+  const timeLayers0 = { saccade: await layer('saccade'), modal: await layer('modal'), energy: await layer('energy') };
+  n = await perfCount(page);
+  await page.$eval('#time-range', e => { e.value = '300'; e.dispatchEvent(new Event('input', { bubbles: true })); });
+  await waitUpdate(page, n);
+  assert.deepEqual(await page.evaluate(() => window.__draws), { saccade: 0, modal: 0, energy: 0, freq: 0, gmax: 0, threshold: 0 }, 'no uPlot repaint for a new time');
+  for (const k of ['saccade', 'modal', 'energy']) assert.notEqual((await layer(k)).hash, timeLayers0[k].hash, `${k}: time line moved`);
+  noProblems(problems, 'markers');
+  await page.close();
+});
+
 test('switching the model changes the field', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&t=40');
   const fieldOf = () => page.evaluate(() => Array.from(window.__app.eyeViews[0].c.field.values));
   const c0 = await fieldOf();
-  const h0 = (await canvasStats(page, eyeCanvas)).hash;
+  const h0 = (await canvasStats(page, eyePlot)).hash;
   let n = await perfCount(page);
   await page.check('input[name=model][value=full]');
   await waitUpdate(page, n);
   const c1 = await fieldOf();
   assert.notDeepEqual(c1, c0, 'field values differ between constrained and full');
-  assert.notEqual((await canvasStats(page, eyeCanvas)).hash, h0, 'heat map pixels differ');
+  assert.notEqual((await canvasStats(page, eyePlot)).hash, h0, 'heat map pixels differ');
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/04-eye-full-model.png` });
   n = await perfCount(page);
   await page.check('input[name=model][value=both]');

@@ -1,5 +1,7 @@
 // Line charts on uPlot (vendored in www/vendor/uplot): axes, ticks, legends with hover
-// read-out, zoom by dragging (double-click resets) and PNG/CSV/JSON export.
+// read-out, zoom by dragging (double-click resets) and PNG/CSV/JSON export. Marks that move while
+// the data stay (the current time, amplitude, δ) sit on a Layer over the chart, so moving them
+// repaints only that layer.
 import uPlot from '../vendor/uplot/uPlot.esm.js';
 import { compose, toCsv, toJson, download, downloadCanvas } from './export.js';
 
@@ -45,16 +47,50 @@ export function tickValues(u, splits, axisIdx, space, incr) {
   return splits.map(v => (Math.abs(v) < step * 1e-6 ? '0' : v.toFixed(dec)));
 }
 
+/**
+ * A transparent canvas over a uPlot chart, with the same size and pixel grid as the chart's own
+ * canvas (so valToPos(…, true) and u.bbox address it too). Layers stack in the order made.
+ */
+export class Layer {
+  constructor(u) {
+    this.u = u;
+    this.canvas = document.createElement('canvas');
+    this.canvas.className = 'layer';
+    this.ctx = this.canvas.getContext('2d');
+    u.over.before(this.canvas);  // under u.over, which keeps the cursor and the mouse
+  }
+
+  /** The cleared layer, resized to the chart's canvas. */
+  begin() {
+    const { width, height } = this.u.ctx.canvas;
+    if (this.canvas.width !== width || this.canvas.height !== height) { this.canvas.width = width; this.canvas.height = height; }
+    else this.ctx.clearRect(0, 0, width, height);
+    return this.ctx;
+  }
+}
+
+/** Chart u with its layers on top, as one canvas (for export). */
+export function flatten(u) {
+  const base = u.ctx.canvas;
+  const out = document.createElement('canvas');
+  out.width = base.width; out.height = base.height;
+  const ctx = out.getContext('2d');
+  for (const c of base.parentNode.querySelectorAll(':scope > canvas')) ctx.drawImage(c, 0, 0);
+  return out;
+}
+
 const nullify = arr => Array.from(arr, x => (x === null || x === undefined || Number.isNaN(x) ? null : x));
 
 export class LineChart {
   /**
-   * el: container; cfg: {title, xLabel, yLabel, y2Label, height, overlay(u, chart), yRange, xRange, filename}
+   * el: container; cfg: {title, xLabel, yLabel, y2Label, height, overlay(u, ctx) on the layer,
+   * underlay(u) under the series, yRange, xRange, filename}
    */
   constructor(el, cfg) {
     this.el = el;
     this.cfg = cfg;
     this.u = null;
+    this.layer = null;
     this.spec = null;
     this.sig = '';
     // resize on the next frame: resizing inside the observer's callback would re-trigger it
@@ -89,7 +125,12 @@ export class LineChart {
     this.u = new uPlot(this.options(spec), data, this.el);
   }
 
-  redraw() { if (this.u) this.u.redraw(false, false); }
+  /** Repaint the overlay only (its marks moved, the data and scales did not). */
+  redrawOverlay() {
+    if (!this.layer) return;
+    const ctx = this.layer.begin();
+    if (this.cfg.overlay) this.cfg.overlay(this.layer.u, ctx);
+  }
 
   options(spec) {
     const f = fontPx(), ls = lineScale();
@@ -136,8 +177,9 @@ export class LineChart {
       legend: { live: true },
       cursor: { drag: { x: true, y: false, setScale: true }, points: { size: 8 * ls } },
       hooks: {
-        drawClear: [u => { if (cfg.underlay) cfg.underlay(u, this); }],
-        draw: [u => { if (cfg.overlay) cfg.overlay(u, this); }],
+        init: [u => { this.layer = new Layer(u); }],
+        drawClear: [u => { if (cfg.underlay) cfg.underlay(u); }],
+        draw: [() => this.redrawOverlay()],
       },
     };
   }
@@ -148,7 +190,7 @@ export class LineChart {
     return compose({
       title: this.cfg.title,
       subtitle: this.cfg.subtitle ? this.cfg.subtitle() : '',
-      rows: [[this.u.ctx.canvas]],
+      rows: [[flatten(this.u)]],
       legend: s.series.map(x => ({ label: x.label, color: x.color, dash: x.dash })),
     });
   }
@@ -174,13 +216,20 @@ export class LineChart {
   }
 }
 
-// ---- overlay drawing helpers (canvas px; call inside a draw hook) ----
-export function vline(u, x, { color = '#000', dash = [6, 4], width = 1.5, label } = {}) {
+// ---- overlay drawing helpers: on ctx (a chart's canvas or its Layer), in canvas px of chart u ----
+
+// Text beside canvas x `cx`, `gap` to its right, or to its left where it would leave the plot.
+function sideLabel(ctx, u, text, cx, y, gap) {
+  const tw = ctx.measureText(text).width;
+  ctx.textAlign = 'left'; ctx.textBaseline = 'alphabetic';
+  ctx.fillText(text, cx + gap + tw > u.bbox.left + u.bbox.width ? cx - gap - tw : cx + gap, y);
+}
+
+export function vline(ctx, u, x, { color = '#000', dash = [6, 4], width = 1.5, label } = {}) {
   if (x === null || x === undefined || !Number.isFinite(x)) return;
   const cx = u.valToPos(x, 'x', true);
   const { left, top, width: w, height: h } = u.bbox;
   if (cx < left - 1 || cx > left + w + 1) return;
-  const ctx = u.ctx;
   ctx.save();
   ctx.strokeStyle = color; ctx.lineWidth = width * devicePixelRatio * lineScale();
   ctx.setLineDash(dash.map(d => d * devicePixelRatio));
@@ -189,17 +238,15 @@ export function vline(u, x, { color = '#000', dash = [6, 4], width = 1.5, label 
     ctx.setLineDash([]);
     ctx.fillStyle = color;
     ctx.font = `${fontPx() * devicePixelRatio}px system-ui, sans-serif`;
-    const tw = ctx.measureText(label).width;
-    const tx = cx + 4 * devicePixelRatio + tw > left + w ? cx - 4 * devicePixelRatio - tw : cx + 4 * devicePixelRatio;
-    ctx.fillText(label, tx, top + (fontPx() + 2) * devicePixelRatio);
+    sideLabel(ctx, u, label, cx, top + (fontPx() + 2) * devicePixelRatio, 4 * devicePixelRatio);
   }
   ctx.restore();
 }
 
-export function marker(u, x, y, { color = '#000', fill = true, size = 8, scale = 'y', label } = {}) {
+export function marker(ctx, u, x, y, { color = '#000', fill = true, size = 8, scale = 'y', label } = {}) {
   if (![x, y].every(Number.isFinite)) return;
   const cx = u.valToPos(x, 'x', true), cy = u.valToPos(y, scale, true);
-  const ctx = u.ctx, d = devicePixelRatio * lineScale();
+  const d = devicePixelRatio * lineScale();
   ctx.save();
   ctx.beginPath(); ctx.arc(cx, cy, size * d, 0, 2 * Math.PI);
   ctx.lineWidth = 2.5 * d; ctx.strokeStyle = color;
@@ -208,16 +255,15 @@ export function marker(u, x, y, { color = '#000', fill = true, size = 8, scale =
   if (label) {
     ctx.fillStyle = '#111';
     ctx.font = `bold ${fontPx() * devicePixelRatio}px system-ui, sans-serif`;
-    ctx.fillText(label, cx + (size + 4) * d, cy - (size + 2) * d);
+    sideLabel(ctx, u, label, cx, cy - (size + 2) * d, (size + 4) * d);
   }
   ctx.restore();
 }
 
-export function arrow(u, x0, y0, x1, y1, { color = '#000', width = 2.5, scale = 'y', dash = [] } = {}) {
+export function arrow(ctx, u, x0, y0, x1, y1, { color = '#000', width = 2.5, scale = 'y', dash = [] } = {}) {
   const ax = u.valToPos(x0, 'x', true), ay = u.valToPos(y0, scale, true);
   const bx = u.valToPos(x1, 'x', true), by = u.valToPos(y1, scale, true);
   const d = devicePixelRatio * lineScale();
-  const ctx = u.ctx;
   const len = Math.hypot(bx - ax, by - ay);
   if (!(len > 2)) return;
   const ux = (bx - ax) / len, uy = (by - ay) / len, hl = Math.min(14 * d, len * 0.6);

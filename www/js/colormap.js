@@ -11,24 +11,28 @@ function hex(h) {
   return [parseInt(h.slice(1, 3), 16), parseInt(h.slice(3, 5), 16), parseInt(h.slice(5, 7), 16)];
 }
 
+// 256 opaque colours as ImageData pixels (RGBA bytes, read as one Int32 each: written through a
+// byte view, so the platform's byte order does not matter).
 function buildLut(stops, n = 256) {
   const rgb = stops.map(hex);
-  const lut = new Uint8ClampedArray(n * 3);
+  const lut = new Int32Array(n);
+  const bytes = new Uint8Array(lut.buffer);
   for (let i = 0; i < n; i++) {
     const f = (i / (n - 1)) * (rgb.length - 1);
     const k = Math.min(rgb.length - 2, Math.floor(f));
     const w = f - k;
-    for (let c = 0; c < 3; c++) lut[i * 3 + c] = Math.round(rgb[k][c] * (1 - w) + rgb[k + 1][c] * w);
+    for (let c = 0; c < 3; c++) bytes[i * 4 + c] = Math.round(rgb[k][c] * (1 - w) + rgb[k + 1][c] * w);
+    bytes[i * 4 + 3] = 255;
   }
   return lut;
 }
 
 export const MAPS = {
-  diverging: { name: 'RdBu (diverging, centred on 0)', lut: buildLut(RDBU) },
-  sequential: { name: 'viridis (sequential)', lut: buildLut(VIRIDIS) },
+  diverging: { name: 'RdBu (diverging, centred on 0)', rgba: buildLut(RDBU) },
+  sequential: { name: 'viridis (sequential)', rgba: buildLut(VIRIDIS) },
 };
 
-/** A colour scale: value -> LUT index; `lo`/`hi` are the ends of the bar. */
+/** A colour scale: the ends `lo`/`hi` of the bar, which the first and last colour of `rgba` show. */
 export function makeScale(kind, min, max) {
   let lo, hi;
   if (kind === 'diverging') {
@@ -37,20 +41,7 @@ export function makeScale(kind, min, max) {
   } else {
     lo = Math.min(0, min); hi = max > lo ? max : lo + 1;
   }
-  const lut = MAPS[kind].lut;
-  const n = lut.length / 3;
-  return {
-    kind, lo, hi, lut,
-    index(v) {
-      let f = (v - lo) / (hi - lo);
-      if (!(f >= 0)) f = 0; else if (f > 1) f = 1;
-      return Math.round(f * (n - 1));
-    },
-    css(v) {
-      const i = this.index(v) * 3;
-      return `rgb(${lut[i]},${lut[i + 1]},${lut[i + 2]})`;
-    },
-  };
+  return { kind, lo, hi, rgba: MAPS[kind].rgba };
 }
 
 /** Which map a quantity uses. */

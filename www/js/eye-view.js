@@ -1,7 +1,9 @@
 // The eye section with a heat map of one field. Axes, ticks and the hover cursor come from
 // uPlot; the heat map itself is rasterised here (barycentric interpolation over the solver's
-// (r, φ) grid, drawn as ImageData) and the colour bar is a slim uPlot whose only axis is the value.
-import { uPlot, theme, fmt, tickValues } from './charts.js';
+// (r, φ) grid, drawn as ImageData) on a Layer over the plot, and the outline and labels on another
+// above it, so a new field repaints the heat map only. The colour bar is a slim uPlot whose only
+// axis is the value.
+import { uPlot, Layer, flatten, theme, fmt, tickValues } from './charts.js';
 import { makeScale } from './colormap.js';
 import { compose, toCsv, toJson, download, downloadCanvas } from './export.js';
 
@@ -14,8 +16,11 @@ export class EyeView {
     this.cfg = cfg;
     this.c = null;            // content
     this.u = null;            // eye plot
+    this.heat = null;         // Layer over it: the heat map
+    this.marks = null;        // Layer over that: arrows, outline, labels, probe
     this.bar = null;          // colour bar
-    this.raster = null;       // {canvas, ctx, img, values, W, H, left, top}
+    this.ramp = null;         // the bar's colours {kind, height, canvas}
+    this.raster = null;       // {img, px, aff: the field per triangle, cov, W, H, left, top}
     this.dirty = true;        // values or colour scale changed since the last raster
     this.probe = null;        // keyboard probe {x, y} in mm
     this.scale = null;
@@ -39,7 +44,7 @@ export class EyeView {
     this.note.className = 'eye-note';
     el.append(this.titleEl, row, this.readout, this.note);
     this.plotEl.addEventListener('keydown', e => this.onKey(e));
-    this.plotEl.addEventListener('blur', () => { this.probe = null; if (this.u) this.u.redraw(false, false); });
+    this.plotEl.addEventListener('blur', () => { this.probe = null; this.drawMarks(); });
     this.ro = new ResizeObserver(() => { if (!this.rf) this.rf = requestAnimationFrame(() => { this.rf = 0; this.layout(); }); });
     this.ro.observe(el);
   }
@@ -49,6 +54,7 @@ export class EyeView {
    * or {error: message, title}
    */
   set(content) {
+    const prev = this.c;
     this.c = content;
     this.titleEl.textContent = content.title || '';
     if (content.error) {
@@ -69,7 +75,9 @@ export class EyeView {
       this.ext = ext;
       this.build();
     } else {
-      this.u.redraw(false, false);
+      this.drawHeat();
+      // the outline and labels stay while the geometry does; arrows follow the field
+      if (prev.geometry !== content.geometry || content.arrows || prev.arrows) this.drawMarks();
     }
     this.updateBar();
     this.plotEl.setAttribute('aria-label', `Eye section, heat map of ${content.label}${content.unit === '1' ? ' (normalised mode shape)' : ' in ' + content.unit}; range ${fmt(f.min)} to ${fmt(f.max)}. Arrow keys move a probe.`);
@@ -131,7 +139,8 @@ export class EyeView {
         // (setScale inside these hooks would re-enter uPlot's commit: defer it)
         ready: [u => queueMicrotask(() => this.fitAspect(u))],
         setSize: [u => queueMicrotask(() => this.fitAspect(u))],
-        draw: [u => this.draw(u)],
+        init: [u => { this.heat = new Layer(u); this.marks = new Layer(u); }],
+        draw: [() => { this.drawHeat(); this.drawMarks(); }],
         setCursor: [u => this.hover(u)],
       },
     };
@@ -166,9 +175,11 @@ export class EyeView {
   }
 
   // ---------- heat map ----------
-  // Which triangle of the (r, φ) grid covers each pixel, with its barycentric weights. It depends
-  // on the node positions and the view only, not on the values, so a new time or amplitude
-  // re-shades the pixels without rasterising again.
+  // Which triangle of the (r, φ) grid covers each pixel. It depends on the node positions and the
+  // view only, not on the values, so a new time or amplitude re-shades the pixels without
+  // rasterising again. The field is affine in the pixel position inside a triangle, so shading
+  // walks each triangle's row runs adding one step per pixel, rather than reading a triangle and
+  // weights for every pixel (the shading runs on every new time or amplitude).
   coverage(u, f, W, H) {
     const xs = u.scales.x, ys = u.scales.y;
     const n = f.nr * f.nphi;
@@ -177,9 +188,15 @@ export class EyeView {
     const ax = W / (xs.max - xs.min), ay = H / (ys.max - ys.min);
     const px = new Float32Array(n), py = new Float32Array(n);
     for (let i = 0; i < n; i++) { px[i] = (f.x_mm[i] - xs.min) * ax; py[i] = (ys.max - f.y_mm[i]) * ay; }
-    const node = new Int32Array(W * H * 3).fill(-1);
-    const wts = new Float32Array(W * H * 2);
-    const tri = (a, b, c) => {
+    const ntri = 2 * (f.nr - 1) * (f.nphi - 1);
+    const tri = new Int32Array(W * H).fill(-1);  // the triangle under each pixel, -1 outside
+    const corners = new Int32Array(ntri * 3);
+    // per triangle: corner 2 (x2, y2) and the barycentric weights' gradients (a0x, a0y, a1x, a1y)
+    const geo = new Float64Array(ntri * 6);
+    let nt = 0;
+    const addTri = (a, b, c) => {
+      const t = nt++;
+      corners[t * 3] = a; corners[t * 3 + 1] = b; corners[t * 3 + 2] = c;
       const x0 = px[a], y0 = py[a], x1 = px[b], y1 = py[b], x2 = px[c], y2 = py[c];
       const det = (y1 - y2) * (x0 - x2) + (x2 - x1) * (y0 - y2);
       if (Math.abs(det) < 1e-9) return;
@@ -188,14 +205,13 @@ export class EyeView {
       const inv = 1 / det, eps = -1e-4;
       // w0, w1 are affine in the pixel position: step them by addition along a row
       const a0x = (y1 - y2) * inv, a0y = (x2 - x1) * inv, a1x = (y2 - y0) * inv, a1y = (x0 - x2) * inv;
+      geo.set([x2, y2, a0x, a0y, a1x, a1y], t * 6);
       for (let yy = minY; yy <= maxY; yy++) {
         const cy = yy + 0.5 - y2, cx0 = minX + 0.5 - x2;
         let w0 = a0x * cx0 + a0y * cy, w1 = a1x * cx0 + a1y * cy;
         for (let xx = minX; xx <= maxX; xx++, w0 += a0x, w1 += a1x) {
           if (w0 < eps || w1 < eps || 1 - w0 - w1 < eps) continue;
-          const p = yy * W + xx;
-          node[p * 3] = a; node[p * 3 + 1] = b; node[p * 3 + 2] = c;
-          wts[p * 2] = w0; wts[p * 2 + 1] = w1;
+          tri[yy * W + xx] = t;
         }
       }
     };
@@ -203,18 +219,17 @@ export class EyeView {
     for (let i = 0; i + 1 < f.nr; i++) {
       for (let k = 0; k + 1 < np; k++) {
         const a = i * np + k, b = (i + 1) * np + k, c = (i + 1) * np + k + 1, d = i * np + k + 1;
-        tri(a, b, c); tri(a, c, d);
+        addTri(a, b, c); addTri(a, c, d);
       }
     }
-    this.fillRim(node, wts, W, H, xs, ys, ax, ay);
-    this.cov = { key, node, wts };
+    this.cov = { key, W, tri, corners, geo, ...rowRuns(tri, W, ntri), rim: this.rim(tri, W, H, xs, ys, ax, ay) };
     return this.cov;
   }
 
   // The grid's chords cut slightly inside the curved retina (most near the posterior pole, where
-  // the rings shrink to a point): give the pixels between the chords and the outline their nearest
-  // covered neighbour's triangle and weights, so the colour reaches the drawn outline.
-  fillRim(node, wts, W, H, xs, ys, ax, ay) {
+  // the rings shrink to a point): the pixels between the chords and the outline show their nearest
+  // covered neighbour, so the colour reaches the drawn outline. Pairs [pixel, its neighbour, …].
+  rim(tri, W, H, xs, ys, ax, ay) {
     const g = this.c.geometry;
     const mask = document.createElement('canvas');
     mask.width = W; mask.height = H;
@@ -228,65 +243,72 @@ export class EyeView {
     mc.fill();
     const alpha = mc.getImageData(0, 0, W, H).data;
     const R = Math.ceil(10 * devicePixelRatio);
-    const src = node.slice();
+    const pairs = [];
     for (let y = 0; y < H; y++) {
       for (let x = 0; x < W; x++) {
         const p = y * W + x;
-        if (src[p * 3] >= 0 || alpha[p * 4 + 3] < 100) continue;
+        if (tri[p] >= 0 || alpha[p * 4 + 3] < 100) continue;
         let best = -1;
         for (let d = 1; d <= R && best < 0; d++) {
           for (const [qx, qy] of [[x - d, y], [x + d, y], [x, y - d], [x, y + d], [x - d, y - d], [x + d, y - d], [x - d, y + d], [x + d, y + d]]) {
             if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
             const q = qy * W + qx;
-            if (src[q * 3] >= 0) { best = q; break; }
+            if (tri[q] >= 0) { best = q; break; }
           }
         }
-        if (best < 0) continue;
-        node[p * 3] = src[best * 3]; node[p * 3 + 1] = src[best * 3 + 1]; node[p * 3 + 2] = src[best * 3 + 2];
-        wts[p * 2] = wts[best * 2]; wts[p * 2 + 1] = wts[best * 2 + 1];
+        if (best >= 0) pairs.push(p, best);
       }
     }
+    return Int32Array.from(pairs);
   }
 
   rasterize(u) {
     const { left, top, width, height } = u.bbox;
     const W = Math.max(1, Math.floor(width)), H = Math.max(1, Math.floor(height));
     const f = this.c.field;
-    const { node, wts } = this.coverage(u, f, W, H);
-    const val = f.values;
+    const cov = this.coverage(u, f, W, H);
     let r = this.raster;
-    if (!r || r.W !== W || r.H !== H) {
-      const canvas = document.createElement('canvas');
-      canvas.width = W; canvas.height = H;
-      r = { canvas, ctx: canvas.getContext('2d'), img: new ImageData(W, H), values: new Float32Array(W * H), W, H };
+    if (!r || r.cov !== cov) {
+      // pixels outside the vitreous stay transparent: only covered ones are written below
+      const img = new ImageData(W, H);
+      r = { img, px: new Int32Array(img.data.buffer), aff: new Float64Array(cov.corners.length), cov, W, H };
     }
     r.left = left; r.top = top;
-    const vals = r.values, data = r.img.data;
-    const lut = this.scale.lut, lo = this.scale.lo, k = (lut.length / 3 - 1) / (this.scale.hi - this.scale.lo);
-    const last = lut.length / 3 - 1;
-    for (let p = 0, N = W * H; p < N; p++) {
-      const a = node[p * 3];
-      if (a < 0) { vals[p] = NaN; data[p * 4 + 3] = 0; continue; }
-      const w0 = wts[p * 2], w1 = wts[p * 2 + 1];
-      const v = w0 * val[a] + w1 * val[node[p * 3 + 1]] + (1 - w0 - w1) * val[node[p * 3 + 2]];
-      vals[p] = v;
-      let li = Math.round((v - lo) * k);
-      li = li < 0 ? 0 : li > last ? last : li;
-      li *= 3;
-      data[p * 4] = lut[li]; data[p * 4 + 1] = lut[li + 1]; data[p * 4 + 2] = lut[li + 2]; data[p * 4 + 3] = 255;
+    const { corners, geo, start, runs, rim } = cov, { px, aff } = r, val = f.values;
+    const { rgba, lo, hi } = this.scale, last = rgba.length - 1, k = last / (hi - lo);
+    for (let t = 0, g = 0; t + 1 < start.length; t++, g += 6) {
+      // the field in the triangle, affine in the pixel centre (x, y): c + bx·x + by·y
+      const C = val[corners[t * 3 + 2]], dA = val[corners[t * 3]] - C, dB = val[corners[t * 3 + 1]] - C;
+      const bx = dA * geo[g + 2] + dB * geo[g + 4], by = dA * geo[g + 3] + dB * geo[g + 5];
+      const c = C - bx * geo[g] - by * geo[g + 1], step = bx * k;
+      aff[t * 3] = c; aff[t * 3 + 1] = bx; aff[t * 3 + 2] = by;
+      for (let j = start[t]; j < start[t + 1]; j++) {
+        const p0 = runs[j * 2], y = (p0 / W) | 0;
+        let ci = (c + bx * (p0 - y * W + 0.5) + by * (y + 0.5) - lo) * k;  // the colour index, unrounded
+        for (let p = p0, end = p0 + runs[j * 2 + 1]; p < end; p++, ci += step) {
+          // round(ci) clamped to the bar (Math.round is slow here)
+          px[p] = rgba[ci > 0 ? (ci < last ? (ci + 0.5) | 0 : last) : 0];
+        }
+      }
     }
-    r.ctx.putImageData(r.img, 0, 0);
+    for (let i = 0; i < rim.length; i += 2) px[rim[i]] = px[rim[i + 1]];
     this.raster = r;
   }
 
-  draw(u) {
-    if (!this.c || this.c.error) return;
+  drawHeat() {
+    if (!this.heat || !this.c || this.c.error) return;
+    const u = this.heat.u;
     if (this.dirty || !this.raster || this.raster.left !== u.bbox.left || this.raster.top !== u.bbox.top) { this.rasterize(u); this.dirty = false; }
-    const ctx = u.ctx, dpr = devicePixelRatio, big = theme.big ? 1.4 : 1;
+    this.heat.begin().putImageData(this.raster.img, u.bbox.left, u.bbox.top);
+  }
+
+  drawMarks() {
+    if (!this.marks || !this.c || this.c.error) return;
+    const u = this.marks.u;
+    const ctx = this.marks.begin(), dpr = devicePixelRatio, big = theme.big ? 1.4 : 1;
     const { left, top, width, height } = u.bbox;
     ctx.save();
     ctx.beginPath(); ctx.rect(left, top, width, height); ctx.clip();
-    ctx.drawImage(this.raster.canvas, left, top);
     const X = x => u.valToPos(x, 'x', true), Y = y => u.valToPos(y, 'y', true);
     const g = this.c.geometry;
     const path = (xs, ys) => { ctx.beginPath(); for (let i = 0; i < xs.length; i++) { const a = X(xs[i]), b = Y(ys[i]); i ? ctx.lineTo(a, b) : ctx.moveTo(a, b); } };
@@ -379,7 +401,7 @@ export class EyeView {
     const u = this.u;
     const cx = Math.floor(u.valToPos(x, 'x', true) - this.raster.left), cy = Math.floor(u.valToPos(y, 'y', true) - this.raster.top);
     if (cx < 0 || cy < 0 || cx >= this.raster.W || cy >= this.raster.H) return NaN;
-    return this.raster.values[cy * this.raster.W + cx];
+    return pixelValue(this.raster, cy * this.raster.W + cx);
   }
 
   describe(x, y) {
@@ -410,7 +432,7 @@ export class EyeView {
     if (!this.probe) this.probe = { x: this.c.geometry.detachment_radius_mm * 0.6, y: 0 };
     this.probe.x += d[0]; this.probe.y += d[1];
     this.readout.textContent = this.describe(this.probe.x, this.probe.y);
-    this.u.redraw(false, false);
+    this.drawMarks();
   }
 
   // ---------- colour bar ----------
@@ -451,18 +473,31 @@ export class EyeView {
   drawBar(u) {
     if (!this.scale) return;
     const { left, top, width, height } = u.bbox;
-    const ctx = u.ctx;
-    for (let row = 0; row < height; row++) {
-      const v = u.posToVal(row / devicePixelRatio, 'y');
-      ctx.fillStyle = this.scale.css(v);
-      ctx.fillRect(left, top + row, width, 1);
-    }
+    const ctx = u.ctx, ramp = this.rampCanvas(height);
+    ctx.save();
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(ramp, left, top, width, ramp.height);
     ctx.strokeStyle = '#222'; ctx.lineWidth = 1;
     ctx.strokeRect(left + 0.5, top + 0.5, width - 1, height - 1);
+    ctx.restore();
+  }
+
+  // The bar's colours as a one-pixel column, top = hi to bottom = lo. The same for any limits
+  // (they are the bar's own ends), so a new field reuses it.
+  rampCanvas(height) {
+    const { kind, rgba } = this.scale;
+    if (this.ramp && this.ramp.kind === kind && this.ramp.height === height) return this.ramp.canvas;
+    const canvas = document.createElement('canvas');
+    canvas.width = 1; canvas.height = Math.ceil(height);
+    const img = new ImageData(1, canvas.height), px = new Int32Array(img.data.buffer), last = rgba.length - 1;
+    for (let row = 0; row < canvas.height; row++) px[row] = rgba[Math.round((1 - row / height) * last)];
+    canvas.getContext('2d').putImageData(img, 0, 0);
+    this.ramp = { kind, height, canvas };
+    return canvas;
   }
 
   // ---------- export ----------
-  canvases() { return this.u ? [this.u.ctx.canvas, this.bar.ctx.canvas] : []; }
+  canvases() { return this.u ? [flatten(this.u), this.bar.ctx.canvas] : []; }
 
   csvColumns() {
     const f = this.c.field;
@@ -472,6 +507,38 @@ export class EyeView {
       { name: 'u_um', values: Array.from(f.u_um || []) }, { name: 'v_um', values: Array.from(f.v_um || []) },
     ];
   }
+}
+
+// A coverage's row runs grouped by triangle: triangle t's runs are j = start[t] … start[t+1] − 1,
+// run j the pixels runs[2j] … runs[2j] + runs[2j+1] − 1 of one row.
+function rowRuns(tri, W, ntri) {
+  const start = new Int32Array(ntri + 1), list = [];
+  for (let p = 0; p < tri.length; p++) {
+    const t = tri[p];
+    if (t < 0 || (p % W && tri[p - 1] === t)) continue;
+    let n = 1;
+    while ((p + n) % W && tri[p + n] === t) n++;
+    start[t + 1]++;
+    list.push(p, n);
+  }
+  for (let t = 0; t < ntri; t++) start[t + 1] += start[t];
+  const runs = new Int32Array(list.length), next = start.slice(0, ntri);
+  for (let i = 0; i < list.length; i += 2) { const j = next[tri[list[i]]]++ * 2; runs[j] = list[i]; runs[j + 1] = list[i + 1]; }
+  return { start, runs };
+}
+
+/** The field at pixel p of a raster (a rim pixel shows its neighbour's), NaN outside the vitreous. */
+function pixelValue({ cov, aff }, p) {
+  if (cov.tri[p] < 0) {
+    // the rim's pairs are in pixel order
+    const rim = cov.rim;
+    let lo = 0, hi = rim.length / 2;
+    while (lo < hi) { const m = (lo + hi) >> 1; if (rim[m * 2] < p) lo = m + 1; else hi = m; }
+    if (rim[lo * 2] !== p) return NaN;
+    p = rim[lo * 2 + 1];
+  }
+  const t = cov.tri[p] * 3, y = Math.floor(p / cov.W);
+  return aff[t] + aff[t + 1] * (p - y * cov.W + 0.5) + aff[t + 2] * (y + 0.5);
 }
 
 export function exportEyeViews(views, { title, subtitle, filename, kind, extra }) {

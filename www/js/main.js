@@ -404,14 +404,14 @@ function update(level) {
     mark('compute');
     drawSaccade(); drawModal(); drawEnergy(); drawSummary();
     if (solverChanged || sweep.drawnVersion !== sweep.version || sweep.drawnPrefix !== energyPrefix().unit) drawSweepCharts();
-    else { charts.freq.redraw(); charts.gmax.redraw(); charts.threshold.redraw(); }
+    else { charts.gmax.redrawOverlay(); charts.threshold.redrawOverlay(); }  // the frequencies do not depend on A
     scheduleProgression();
     mark('charts');
   }
   updateTimeUi();
   drawEye();
   mark('eye');
-  if (level < LEVEL.AMPLITUDE) { charts.saccade.redraw(); charts.modal.redraw(); charts.energy.redraw(); }
+  if (level < LEVEL.AMPLITUDE) { charts.saccade.redrawOverlay(); charts.modal.redrawOverlay(); charts.energy.redrawOverlay(); }
   markStale(false);
   scheduleSweep();
   writeUrl();
@@ -504,43 +504,43 @@ function makeCharts() {
   charts.saccade = new LineChart($('plot-saccade'), {
     title: 'Saccade: angle and angular velocity', filename: 'saccade', subtitle,
     xLabel: 't (ms)', yLabel: 'angle (°)', y2Label: 'velocity (°/s)', height: 250,
-    overlay: u => {
+    overlay: (u, ctx) => {
       const r = cur.results[0]; if (!r) return;
-      vline(u, ms(r.sac.duration_s), { color: '#888', dash: [2, 3], label: 'saccade ends' });
-      vline(u, ms(currentTime()), { color: '#000', label: 't' });
+      vline(ctx, u, ms(r.sac.duration_s), { color: '#888', dash: [2, 3], label: 'saccade ends' });
+      vline(ctx, u, ms(currentTime()), { color: '#000', label: 't' });
     },
   });
   charts.modal = new LineChart($('plot-modal'), {
     title: 'Modal contributions η(t)', filename: 'modal-contributions', subtitle,
     xLabel: 't (ms)', yLabel: 'η (nondimensional)', height: 270,
-    overlay: u => { if (cur.results[0]) vline(u, ms(currentTime()), { color: '#000', label: 't' }); },
+    overlay: (u, ctx) => { if (cur.results[0]) vline(ctx, u, ms(currentTime()), { color: '#000', label: 't' }); },
   });
   charts.energy = new LineChart($('plot-energy'), {
     title: 'Energy release rate G(t)', filename: 'energy-release', subtitle,
     xLabel: 't (ms)', yLabel: 'G', height: 270,
-    overlay: u => {
+    overlay: (u, ctx) => {
       if (!cur.results[0]) return;
-      vline(u, ms(currentTime()), { color: '#000', label: 't' });
+      vline(ctx, u, ms(currentTime()), { color: '#000', label: 't' });
       const pf = energyPrefix();
-      cur.results.forEach((r, i) => marker(u, ms(r.energy.time_of_max_s), r.energy.g_max_j_m2 * pf.factor,
+      cur.results.forEach((r, i) => marker(ctx, u, ms(r.energy.time_of_max_s), r.energy.g_max_j_m2 * pf.factor,
         { color: MODEL_COLOR[cur.models[i]], size: 5, label: i === 0 ? 'G max' : '' }));
     },
   });
   charts.freq = new LineChart($('plot-freq'), {
     title: 'Natural frequencies against δ', filename: 'frequencies-vs-delta', subtitle,
     xLabel: 'δ', yLabel: 'f (Hz)', height: 280,
-    overlay: u => {
-      vline(u, cur.inputs.detachment, { color: '#000', label: 'now' });
-      cur.modes.forEach((m, i) => { for (let k = 0; k < Math.min(m.count, 8); k++) marker(u, cur.inputs.detachment, m.frequency_hz[k], { color: MODEL_COLOR[cur.models[i]], size: 4 }); });
+    overlay: (u, ctx) => {
+      vline(ctx, u, cur.inputs.detachment, { color: '#000', label: 'now' });
+      cur.modes.forEach((m, i) => { for (let k = 0; k < Math.min(m.count, 8); k++) marker(ctx, u, cur.inputs.detachment, m.frequency_hz[k], { color: MODEL_COLOR[cur.models[i]], size: 4 }); });
     },
   });
   charts.gmax = new LineChart($('plot-gmax'), {
     title: 'Peak energy release rate against δ', filename: 'gmax-vs-delta', subtitle,
     xLabel: 'δ', yLabel: 'G max', height: 280,
-    overlay: u => {
-      vline(u, cur.inputs.detachment, { color: '#000', label: 'now' });
+    overlay: (u, ctx) => {
+      vline(ctx, u, cur.inputs.detachment, { color: '#000', label: 'now' });
       const pf = energyPrefix();
-      cur.results.forEach((r, i) => marker(u, cur.inputs.detachment, r.energy.g_max_j_m2 * pf.factor,
+      cur.results.forEach((r, i) => marker(ctx, u, cur.inputs.detachment, r.energy.g_max_j_m2 * pf.factor,
         { color: MODEL_COLOR[cur.models[i]], size: 6, fill: r.energy.propagates, label: i === 0 ? `${cur.inputs.amplitude_deg}°` : '' }));
     },
   });
@@ -548,7 +548,7 @@ function makeCharts() {
     title: 'Threshold path: critical saccade amplitude against detachment size', filename: 'threshold-path', subtitle,
     xLabel: 'δ (detachment size)', yLabel: 'A_cr (°)', height: 330,
     yRange: (u, lo, hi) => [0, Math.max(55, (cur.inputs.amplitude_deg || 0) + 5, Number.isFinite(hi) ? hi + 3 : 0)],
-    overlay: u => drawThresholdOverlay(u),
+    overlay: drawThresholdOverlay,
     underlay: u => drawGrowthRegion(u),
   });
 }
@@ -921,7 +921,7 @@ function drawGrowthRegion(u) {
   ctx.restore();
 }
 
-function drawThresholdOverlay(u) {
+function drawThresholdOverlay(u, ctx) {
   const d = cur.inputs.detachment, A = cur.inputs.amplitude_deg;
   // predicted progression
   (sweep.models.length ? sweep.models : cur.models).forEach((m, i) => {
@@ -930,13 +930,13 @@ function drawThresholdOverlay(u) {
     if (p.error) return;
     const r = p.result, yy = A + i * 1.2, col = i ? '#666' : '#222';
     if (r.reason !== 'no growth' && r.stopped_at !== d) {
-      arrow(u, d, yy, r.stopped_at, yy, { color: col, width: 3, dash: i ? [6, 4] : [] });
-      for (const x of r.detachment) marker(u, x, yy, { color: col, size: 2.5 });
-      marker(u, r.stopped_at, yy, { color: col, size: 3, label: (sweep.models.length > 1 ? MODEL_NAME[m] + ': ' : '') + r.reason });
+      arrow(ctx, u, d, yy, r.stopped_at, yy, { color: col, width: 3, dash: i ? [6, 4] : [] });
+      for (const x of r.detachment) marker(ctx, u, x, yy, { color: col, size: 2.5 });
+      marker(ctx, u, r.stopped_at, yy, { color: col, size: 3, label: (sweep.models.length > 1 ? MODEL_NAME[m] + ': ' : '') + r.reason });
     }
   });
   const grows = cur.results.some(r => r.energy.propagates);
-  marker(u, d, A, { color: '#000', fill: grows, size: 8, label: `now (δ ${fmt(d, 3)}, ${fmt(A, 3)}°)` });
+  marker(ctx, u, d, A, { color: '#000', fill: grows, size: 8, label: `now (δ ${fmt(d, 3)}, ${fmt(A, 3)}°)` });
 }
 
 // ---------------------------------------------------------------- progression (worker)
@@ -967,7 +967,7 @@ function runProgression() {
     } else if (msg.type === 'done' || msg.type === 'error') {
       progression.busy = false;
       progressionText(ms_, key, msg.type === 'error' ? msg.error.message : null);
-      charts.threshold.redraw();
+      charts.threshold.redrawOverlay();
     }
   };
   progression.worker.onerror = e => { progression.busy = false; $('progression-text').textContent = 'Progression worker failed: ' + (e.message || 'could not load'); };
