@@ -102,7 +102,9 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
     let mut coefficients = vec![[[0.0; 3]; 3]; count];
     let mut stressed = vec![[[0.0; 3]; 3]; count];
     let mut loads = vec![[0.0; 2]; n_max + 1];
-    let mut directions = vec![(0.0, 0.0); angular.len()];
+    // angular_rule is symmetric about φ* = 0.
+    let upper_half: Vec<usize> = (0..angular.len()).filter(|&k| angular[k].0 > 0.0).collect();
+    let mut directions = vec![(0.0, 0.0); upper_half.len()];
     for (slot, region) in [Region::Attached, Region::Detached].into_iter().enumerate() {
         let rho = density(material, region);
         let law = |strain: [f64; 3]| elastic_stress(material, region, strain);
@@ -112,16 +114,17 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
         for (ring, &(r, wr)) in rule.iter().enumerate() {
             let scale = eye.angle_scale(r);
             let weight = wr * r / scale.s;
-            // ∫ f_r Φn dφ*, ∫ f_φ Φn dφ* on this ring.
-            for (direction, &(x, _)) in directions.iter_mut().zip(&angular) {
-                *direction = eye.loading_direction(r, x / scale.s);
+            // ∫ f_r Φn dφ*, ∫ f_φ Φn dφ* on this ring. The loading field is mirror-symmetric,
+            // f(r, −φ) = (−f_r, f_φ)(r, φ), and Φn is even for odd n, odd for even n: so ∫ f_r Φn
+            // vanishes for odd n, ∫ f_φ Φn for even n, and the other is twice the integral over φ* > 0.
+            for (direction, &k) in directions.iter_mut().zip(&upper_half) {
+                let (f_r, f_phi) = eye.loading_direction(r, angular[k].0 / scale.s);
+                let w = 2.0 * angular[k].1;
+                *direction = (w * f_r, w * f_phi);
             }
             for (n, slot_load) in loads.iter_mut().enumerate().skip(1) {
-                *slot_load = [0.0; 2];
-                for (k, (&(_, w), &(f_r, f_phi))) in angular.iter().zip(&directions).enumerate() {
-                    slot_load[0] += w * f_r * factors[n][k][0];
-                    slot_load[1] += w * f_phi * factors[n][k][0];
-                }
+                let projection = upper_half.iter().zip(&directions).map(|(&k, &(f_r, f_phi))| (if n % 2 == 0 { f_r } else { f_phi }) * factors[n][k][0]).sum();
+                *slot_load = if n % 2 == 0 { [projection, 0.0] } else { [0.0, projection] };
             }
             let mut values = Vec::with_capacity(count);
             for (a, trial) in trials.iter().enumerate() {

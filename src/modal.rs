@@ -144,8 +144,8 @@ pub struct ModalResponse {
 impl ModalResponse {
     /// η̈ + 2ζω η̇ + ω² η = −P ü_o(t) for every mode (Eq. 3.23 with m̃ = 1).
     pub fn new(basis: &ModalBasis, frame: FrameMotion) -> Self {
-        // Modes whose participation is rounding noise (the antisymmetric family, |P| ~ 1e-18) are
-        // left at rest, so downstream sums can skip them.
+        // Modes without participation (the antisymmetric family: zero by the load's mirror symmetry,
+        // see assembly.rs) or with rounding noise only are left at rest, so downstream sums can skip them.
         let largest = basis.modes.iter().fold(0.0_f64, |m, mode| m.max(mode.participation.abs()));
         let pulses = basis
             .modes

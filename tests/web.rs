@@ -45,7 +45,7 @@ fn both_models_match_native() {
             assert_rel(m.omega, w.as_f64().unwrap(), 1e-11, "omega");
         }
         for (m, p) in solver.basis.modes.iter().zip(native["participation"].as_array().unwrap()) {
-            // Antisymmetric participations are rounding noise (~1e-18): compare on the symmetric scale.
+            // Antisymmetric participations are zero: compare on the symmetric modes' scale.
             assert!((m.participation - p.as_f64().unwrap()).abs() <= 1e-10, "participation");
         }
         let curve = solver.energy_release(20.0).unwrap();
