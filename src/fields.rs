@@ -10,7 +10,7 @@ use crate::geometry::{AngleScale, Eye, Region};
 use crate::modal::{Displacement, ModalBasis, total_stress};
 use crate::oscillator::State;
 use crate::params::{ModelKind, Scales};
-use crate::trial::{Angular, RadialValue, TrialValue, damping, density};
+use crate::trial::{Angular, Component, RadialValue, TrialValue, damping, density};
 
 /// A field quantity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -162,21 +162,37 @@ impl FieldGrid {
                 }
             }
         }
-        let active: Vec<usize> = (0..a.len()).filter(|&i| a[i] != 0.0 || b[i] != 0.0).collect();
+        // TrialValue::combine is linear in the radial part, so on each ring the trials of one
+        // (component, n) are summed first: a node then costs one combination per group, not per trial.
+        let mut groups: Vec<(Component, usize)> = Vec::new();
+        let mut members: Vec<Vec<usize>> = Vec::new();
+        for (i, trial) in basis.trials.iter().enumerate().filter(|&(i, _)| a[i] != 0.0 || b[i] != 0.0) {
+            let key = (trial.component, trial.n);
+            match groups.iter().position(|&g| g == key) {
+                Some(g) => members[g].push(i),
+                None => {
+                    groups.push(key);
+                    members.push(vec![i]);
+                }
+            }
+        }
         let m = &basis.material;
         let count = self.rings.len() * self.angles.len();
         let mut values = Vec::with_capacity(count);
         let mut displacement = Vec::with_capacity(count);
+        let sum = |radial: &[RadialValue], indices: &[usize], weights: &[f64]| {
+            indices.iter().fold(RadialValue::default(), |acc, &i| RadialValue { value: acc.value + weights[i] * radial[i].value, slope: acc.slope + weights[i] * radial[i].slope })
+        };
         for ring in &self.rings {
             let r = ring.r;
+            let sums: Vec<(RadialValue, RadialValue)> = members.iter().map(|idx| (sum(&ring.radial, idx, &a), sum(&ring.radial, idx, &b))).collect();
             for (k, &x) in self.angles.iter().enumerate() {
                 let mut d = Displacement::default();
                 let mut rate = Displacement::default();
-                for &i in &active {
-                    let trial = &basis.trials[i];
-                    let w = TrialValue::combine(ring.radial[i], self.angular[k][trial.n], ring.scale, x);
-                    d.add_trial(trial.component, &w, a[i]);
-                    rate.add_trial(trial.component, &w, b[i]);
+                for (&(component, n), &(radial_a, radial_b)) in groups.iter().zip(&sums) {
+                    let angular = self.angular[k][n];
+                    d.add_trial(component, &TrialValue::combine(radial_a, angular, ring.scale, x), 1.0);
+                    rate.add_trial(component, &TrialValue::combine(radial_b, angular, ring.scale, x), 1.0);
                 }
                 let stress = || total_stress(m, ring.region, r, &d, &rate);
                 let value = match quantity {
