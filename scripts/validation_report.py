@@ -747,7 +747,7 @@ def main():
     pa = max(abs(m["participation"]) for dd in (c_modes, f_modes, v_modes) for d in DELTAS4 for m in asym_modes(dd[d]))
     verdicts.append(("Anti-symmetric modes are not excited", "P = 0 for even n",
                      f"max |P| over antisymmetric modes (all models, 4 δ) = {f(pa, 2)}", "agree" if pa < 1e-10 else "disagree",
-                     "f_φ is even in φ, the modes odd"))
+                     "f_φ is even in φ, the modes odd (exactly 0: the assembly integrates the load by this mirror symmetry; tests/assembly_oracle.rs checks the load against quadrature over the whole grid)"))
     # dominance proxy: |P|/ω² (quasi-static amplitude)
     dom_rows = []
     for name, dd in (("constrained", c_modes), ("full", f_modes)):
