@@ -88,20 +88,12 @@ pub fn radial_zero_count(eye: &Eye, radial: &Radial) -> Result<usize> {
     let start = (order / alpha1).min(rd);
     let attached = ((alpha1 * (rd - start)) / step).ceil().max(1.0) as usize;
     let detached = ((alpha2 * (eye.max_radius - rd)) / step).ceil().max(2.0) as usize;
-    let mut samples = Vec::with_capacity(attached + detached + 1);
-    for k in 0..=attached {
-        samples.push((start + (rd - start) * k as f64 / attached as f64, Region::Attached));
-    }
-    for k in 1..detached {
-        samples.push((rd + (eye.max_radius - rd) * k as f64 / detached as f64, Region::Detached));
-    }
+    let inner: Vec<f64> = (0..=attached).map(|k| start + (rd - start) * k as f64 / attached as f64).filter(|&r| r > 0.0).collect();
+    let outer: Vec<f64> = (1..detached).map(|k| rd + (eye.max_radius - rd) * k as f64 / detached as f64).collect();
+    let values = radial.eval_along(eye, &inner, Region::Attached)?.into_iter().chain(radial.eval_along(eye, &outer, Region::Detached)?);
     let mut count = 0;
     let mut last = 0.0_f64;
-    for (r, region) in samples {
-        if r <= 0.0 {
-            continue;
-        }
-        let value = radial.eval(eye, r, region)?.value;
+    for value in values.map(|v| v.value) {
         if value != 0.0 {
             if last != 0.0 && value.signum() != last.signum() {
                 count += 1;
