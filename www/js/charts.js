@@ -60,11 +60,14 @@ export class Layer {
     u.over.before(this.canvas);  // under u.over, which keeps the cursor and the mouse
   }
 
-  /** The cleared layer, resized to the chart's canvas. */
-  begin() {
+  /**
+   * The layer's context, resized to the chart's canvas, and cleared unless `keep` (when the caller
+   * paints over every pixel it painted last time: clearing costs a noticeable part of a frame).
+   */
+  begin(keep = false) {
     const { width, height } = this.u.ctx.canvas;
     if (this.canvas.width !== width || this.canvas.height !== height) { this.canvas.width = width; this.canvas.height = height; }
-    else this.ctx.clearRect(0, 0, width, height);
+    else if (!keep) this.ctx.clearRect(0, 0, width, height);
     return this.ctx;
   }
 }
@@ -79,7 +82,13 @@ export function flatten(u) {
   return out;
 }
 
-const nullify = arr => Array.from(arr, x => (x === null || x === undefined || Number.isNaN(x) ? null : x));
+// A plain array for uPlot's data, gaps (NaN, undefined) as null. A loop: Array.from(typedArray, f)
+// goes through the iterator protocol, several times slower, and this runs on every redraw.
+function plotColumn(arr) {
+  const out = new Array(arr.length);
+  for (let i = 0; i < arr.length; i++) { const x = arr[i]; out[i] = x === null || x === undefined || Number.isNaN(x) ? null : x; }
+  return out;
+}
 
 export class LineChart {
   /**
@@ -114,7 +123,7 @@ export class LineChart {
     this.spec = spec;
     const sig = JSON.stringify([spec.series.map(s => [s.label, s.color, s.dash, s.width, s.scale, !!s.points, !!s.pointsOnly]),
       spec.xLabel, spec.yLabel, spec.y2Label, theme.big]);
-    const data = [Array.from(spec.x), ...spec.series.map(s => nullify(s.values))];
+    const data = [plotColumn(spec.x), ...spec.series.map(s => plotColumn(s.values))];
     if (this.u && sig === this.sig) {
       this.u.setData(data);
       return;

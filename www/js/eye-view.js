@@ -19,6 +19,7 @@ export class EyeView {
     this.heat = null;         // Layer over it: the heat map
     this.marks = null;        // Layer over that: arrows, outline, labels, probe
     this.bar = null;          // colour bar
+    this.heatPut = null;      // where the heat layer's image is: {img, left, top}
     this.ramp = null;         // the bar's colours {kind, height, canvas}
     this.raster = null;       // {img, px, aff: the field per triangle, cov, W, H, left, top}
     this.dirty = true;        // values or colour scale changed since the last raster
@@ -282,10 +283,10 @@ export class EyeView {
       const bx = dA * geo[g + 2] + dB * geo[g + 4], by = dA * geo[g + 3] + dB * geo[g + 5];
       const c = C - bx * geo[g] - by * geo[g + 1], step = bx * k;
       aff[t * 3] = c; aff[t * 3 + 1] = bx; aff[t * 3 + 2] = by;
-      for (let j = start[t]; j < start[t + 1]; j++) {
-        const p0 = runs[j * 2], y = (p0 / W) | 0;
-        let ci = (c + bx * (p0 - y * W + 0.5) + by * (y + 0.5) - lo) * k;  // the colour index, unrounded
-        for (let p = p0, end = p0 + runs[j * 2 + 1]; p < end; p++, ci += step) {
+      for (let j = start[t] * 3, e = start[t + 1] * 3; j < e; j += 3) {
+        const x = runs[j], y = runs[j + 1], p0 = y * W + x;
+        let ci = (c + bx * (x + 0.5) + by * (y + 0.5) - lo) * k;  // the colour index, unrounded
+        for (let p = p0, end = p0 + runs[j + 2]; p < end; p++, ci += step) {
           // round(ci) clamped to the bar (Math.round is slow here)
           px[p] = rgba[ci > 0 ? (ci < last ? (ci + 0.5) | 0 : last) : 0];
         }
@@ -299,7 +300,10 @@ export class EyeView {
     if (!this.heat || !this.c || this.c.error) return;
     const u = this.heat.u;
     if (this.dirty || !this.raster || this.raster.left !== u.bbox.left || this.raster.top !== u.bbox.top) { this.rasterize(u); this.dirty = false; }
-    this.heat.begin().putImageData(this.raster.img, u.bbox.left, u.bbox.top);
+    const { img, left, top } = this.raster, last = this.heatPut;
+    // the image replaces every pixel of its rectangle: where it was put last time needs no clearing
+    this.heat.begin(!!last && last.img === img && last.left === left && last.top === top).putImageData(img, left, top);
+    this.heatPut = { img, left, top };
   }
 
   drawMarks() {
@@ -510,7 +514,7 @@ export class EyeView {
 }
 
 // A coverage's row runs grouped by triangle: triangle t's runs are j = start[t] … start[t+1] − 1,
-// run j the pixels runs[2j] … runs[2j] + runs[2j+1] − 1 of one row.
+// run j the pixels x = runs[3j] … runs[3j] + runs[3j+2] − 1 of row y = runs[3j+1].
 function rowRuns(tri, W, ntri) {
   const start = new Int32Array(ntri + 1), list = [];
   for (let p = 0; p < tri.length; p++) {
@@ -522,8 +526,11 @@ function rowRuns(tri, W, ntri) {
     list.push(p, n);
   }
   for (let t = 0; t < ntri; t++) start[t + 1] += start[t];
-  const runs = new Int32Array(list.length), next = start.slice(0, ntri);
-  for (let i = 0; i < list.length; i += 2) { const j = next[tri[list[i]]]++ * 2; runs[j] = list[i]; runs[j + 1] = list[i + 1]; }
+  const runs = new Uint16Array(list.length / 2 * 3), next = start.slice(0, ntri);
+  for (let i = 0; i < list.length; i += 2) {
+    const p = list[i], j = next[tri[p]]++ * 3;
+    runs[j] = p % W; runs[j + 1] = Math.floor(p / W); runs[j + 2] = list[i + 1];
+  }
   return { start, runs };
 }
 

@@ -563,7 +563,7 @@ function energyPrefix() {
 function drawSaccade() {
   const s = cur.results[0].sac;
   charts.saccade.update({
-    x: Array.from(s.time_s, ms),
+    x: s.time_s.map(ms),
     series: [
       { label: 'angle (°)', color: PALETTE[0], values: s.angle_deg, width: 2.5 },
       { label: 'velocity (°/s)', color: PALETTE[3], values: s.velocity_deg_s, scale: 'y2', dash: [8, 4], width: 2 },
@@ -594,7 +594,7 @@ function drawModal() {
   const chosen = (r.n_modes > 16 ? peaks.sort((a, b) => b[0] - a[0]).slice(0, LIMIT) : peaks).map(p => p[1]).sort((a, b) => a - b);
   charts.modal.cfg.yLabel = 'η (nondimensional)';
   charts.modal.update({
-    x: Array.from(r.time_s, ms),
+    x: r.time_s.map(ms),
     series: chosen.map((k, i) => ({
       label: `η${k + 1} (${m.frequency_hz[k] !== undefined ? m.frequency_hz[k].toFixed(2) + ' Hz' : ''})`,
       color: PALETTE[i % PALETTE.length], dash: DASHES[Math.floor(i / PALETTE.length) % DASHES.length],
@@ -611,11 +611,11 @@ function drawEnergy() {
   const series = cur.results.map((r, i) => ({
     label: `G ${cur.models.length > 1 ? MODEL_NAME[cur.models[i]] : ''} (${pf.unit})`.replace('  ', ' '),
     color: MODEL_COLOR[cur.models[i]], width: 2.5, dash: DASHES[i],
-    values: Array.from(r.energy.g_j_m2, x => x * pf.factor),
+    values: r.energy.g_j_m2.map(x => x * pf.factor),
   }));
-  series.push({ label: `critical 4γ (${pf.unit})`, color: '#000', dash: [6, 4], width: 1.5, values: Array.from(r0.energy.g_j_m2, () => r0.energy.critical_j_m2 * pf.factor) });
+  series.push({ label: `critical 4γ (${pf.unit})`, color: '#000', dash: [6, 4], width: 1.5, values: r0.energy.g_j_m2.map(() => r0.energy.critical_j_m2 * pf.factor) });
   charts.energy.update({
-    x: Array.from(r0.energy.time_s, ms), yLabel: `G (${pf.unit})`, series,
+    x: r0.energy.time_s.map(ms), yLabel: `G (${pf.unit})`, series,
     meta: cur.results.map((r, i) => ({ model: cur.models[i], g_max_j_m2: r.energy.g_max_j_m2, time_of_max_s: r.energy.time_of_max_s, critical_j_m2: r.energy.critical_j_m2, propagates: r.energy.propagates })),
   });
 }
