@@ -177,10 +177,9 @@ export class EyeView {
 
   // ---------- heat map ----------
   // Which triangle of the (r, φ) grid covers each pixel. It depends on the node positions and the
-  // view only, not on the values, so a new time or amplitude re-shades the pixels without
-  // rasterising again. The field is affine in the pixel position inside a triangle, so shading
-  // walks each triangle's row runs adding one step per pixel, rather than reading a triangle and
-  // weights for every pixel (the shading runs on every new time or amplitude).
+  // view only, not on the values, so a new time or amplitude only re-shades. Inside a triangle the
+  // field is affine in the pixel position, so shading walks the triangle's row runs adding one
+  // step per pixel instead of reading a triangle and weights for every pixel.
   coverage(u, f, W, H) {
     const xs = u.scales.x, ys = u.scales.y;
     const n = f.nr * f.nphi;
