@@ -121,6 +121,25 @@ async function benchApi(page, { reps, slowReps }) {
     const free = s => { try { s.free(); } catch { /* already freed */ } };
     const MODELS = ['constrained', 'full'];
 
+    // Warm-up round: V8 runs wasm first in its baseline compiler (Liftoff) and tiers hot functions
+    // up to TurboFan in the background. Exercise every operation until the timings settle, so the
+    // medians are the steady state a page reaches after a few interactions, whichever model is first.
+    for (let round = 0; round < 3; round++) {
+      for (const m of MODELS) {
+        const inp = inputsFor(m);
+        const t0 = performance.now();
+        while (performance.now() - t0 < 400) {
+          const s = new v.Solver(inp);
+          s.energyRelease(20);
+          s.field(20, 0.03, 'sigma_phiphi', 128, 128);
+          s.field(20, 0.04, 'v', 64, 64);
+          v.thresholdRow(inp, 0.236, [10, 30, 50]);
+          free(s);
+        }
+      }
+      await new Promise(resolve => setTimeout(resolve, 200)); // let background compilation finish
+    }
+
     for (const m of MODELS) {
       const inp = inputsFor(m);
       time(`basis_${m}`, reps, () => new v.Solver(inp), { teardown: free, batch: 'auto' });
