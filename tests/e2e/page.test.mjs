@@ -147,6 +147,15 @@ test('a new amplitude moves the current-point markers and repaints only the char
   assert.ok(dark(ring.now), `marker ring at A = 45°: ${ring.now}`);
   assert.equal(ring.before[3], 0, `nothing left at A = 30°: ${ring.before}`);
   assert.ok(dark(ring.exported), `marker ring in the PNG export: ${ring.exported}`);
+  // above 50° the threshold chart rescales so that the marker stays on the plot
+  n = await perfCount(page);
+  await setValue(page, '#amp', 60);
+  await waitUpdate(page, n);
+  const top = await page.evaluate(() => window.__app.charts.threshold.u.scales.y.max);
+  assert.ok(top >= 65, `threshold y-range reaches A + 5 = 65°: ${top}`);
+  n = await perfCount(page);
+  await setValue(page, '#amp', 45);
+  await waitUpdate(page, n);
   // a new time moves the time lines only
   await page.evaluate(() => { for (const k of Object.keys(window.__draws)) window.__draws[k] = 0; });
   const timeLayers0 = { saccade: await layer('saccade'), modal: await layer('modal'), energy: await layer('energy') };

@@ -404,7 +404,13 @@ function update(level) {
     mark('compute');
     drawSaccade(); drawModal(); drawEnergy(); drawSummary();
     if (solverChanged || sweep.drawnVersion !== sweep.version || sweep.drawnPrefix !== energyPrefix().unit) drawSweepCharts();
-    else { charts.gmax.redrawOverlay(); charts.threshold.redrawOverlay(); }  // the frequencies do not depend on A
+    else {  // the frequencies do not depend on A
+      charts.gmax.redrawOverlay();
+      // the threshold chart's y-range grows with A above 50° (its yRange): rescale when that changes it
+      const y = charts.threshold.u && charts.threshold.u.scales.y;
+      if (y && Math.max(55, state.inputs.amplitude_deg + 5) !== Math.max(55, y.max)) charts.threshold.u.setData(charts.threshold.u.data);
+      else charts.threshold.redrawOverlay();
+    }
     scheduleProgression();
     mark('charts');
   }
