@@ -204,7 +204,7 @@ pub fn constrained_trials(eye: &Eye, material: &Material, n_max: usize, j_max: u
     let mut omegas = Vec::with_capacity(n_max * j_max);
     for n in 1..=n_max {
         // ω_n1 ≥ ω_(n−1)1 (see `frequencies`); a little below it, so that root is not the scan's first point.
-        let lower_bound = omegas.get(omegas.len().wrapping_sub(j_max)).map_or(0.0, |&w| 0.999 * w);
+        let lower_bound = if n > 1 { 0.999 * omegas[(n - 2) * j_max] } else { 0.0 };
         for (j0, omega) in frequencies(eye, material, n, j_max, lower_bound)?.into_iter().enumerate() {
             trials.push(Trial {
                 component: Component::Circumferential,
