@@ -89,7 +89,15 @@ pub fn js_detachment_range(inputs: JsValue) -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = Solver)]
 pub struct WasmSolver {
     inner: solver::Solver,
-    grid: RefCell<Option<FieldGrid>>,
+    grid: RefCell<Option<CachedGrid>>,
+}
+
+/// The last field grid with its node positions already in JavaScript: they depend on the grid only,
+/// so every field on it returns the same two arrays instead of copying them again.
+struct CachedGrid {
+    grid: FieldGrid,
+    x_mm: Float64Array,
+    y_mm: Float64Array,
 }
 
 #[wasm_bindgen(js_class = Solver)]
@@ -209,16 +217,21 @@ impl WasmSolver {
             .done())
     }
 
-    fn grid(&self, nr: usize, nphi: usize) -> Result<std::cell::Ref<'_, FieldGrid>, JsValue> {
-        let stale = self.grid.borrow().as_ref().is_none_or(|g| g.radial_nodes != nr || g.angular_nodes != nphi);
+    fn grid(&self, nr: usize, nphi: usize) -> Result<std::cell::Ref<'_, CachedGrid>, JsValue> {
+        let stale = self.grid.borrow().as_ref().is_none_or(|c| c.grid.radial_nodes != nr || c.grid.angular_nodes != nphi);
         if stale {
-            *self.grid.borrow_mut() = Some(FieldGrid::new(&self.inner.basis, nr, nphi).map_err(js_error)?);
+            let grid = FieldGrid::new(&self.inner.basis, nr, nphi).map_err(js_error)?;
+            let mm = self.mm();
+            let x_mm = Float64Array::from(&grid.positions().iter().map(|p| p.0 * mm).collect::<Vec<_>>()[..]);
+            let y_mm = Float64Array::from(&grid.positions().iter().map(|p| p.1 * mm).collect::<Vec<_>>()[..]);
+            *self.grid.borrow_mut() = Some(CachedGrid { grid, x_mm, y_mm });
         }
-        Ok(std::cell::Ref::map(self.grid.borrow(), |g| g.as_ref().expect("grid just built")))
+        Ok(std::cell::Ref::map(self.grid.borrow(), |c| c.as_ref().expect("grid just built")))
     }
 
-    fn field_object(&self, grid: &FieldGrid, states: &[State], acceleration: f64, quantity: &str, normalise: bool) -> Result<JsValue, JsValue> {
+    fn field_object(&self, cached: &CachedGrid, states: &[State], acceleration: f64, quantity: &str, normalise: bool) -> Result<JsValue, JsValue> {
         let q = Quantity::parse(quantity).map_err(js_error)?;
+        let grid = &cached.grid;
         let field = grid.evaluate(&self.inner.basis, states, acceleration, q).map_err(js_error)?;
         let scales = self.inner.problem.scales;
         let unit = match q.kind() {
@@ -232,15 +245,13 @@ impl WasmSolver {
         let (unit, factor, displacement_factor) = if normalise { ("1", 1.0 / peak.max(f64::MIN_POSITIVE), 1.0 / peak.max(f64::MIN_POSITIVE)) } else { (unit, factor, scales.displacement_um()) };
         let values: Vec<f64> = field.values.iter().map(|v| v * factor).collect();
         let (min, max) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
-        let mm = self.mm();
-        let positions = grid.positions();
         Ok(Obj::new()
             .set("quantity", q.name())
             .set("unit", unit)
             .set("nr", grid.radial_nodes as u32)
             .set("nphi", grid.angular_nodes as u32)
-            .array("x_mm", &positions.iter().map(|p| p.0 * mm).collect::<Vec<_>>())
-            .array("y_mm", &positions.iter().map(|p| p.1 * mm).collect::<Vec<_>>())
+            .set("x_mm", cached.x_mm.clone())
+            .set("y_mm", cached.y_mm.clone())
             .array("values", &values)
             .array("u_um", &field.displacement.iter().map(|d| d.0 * displacement_factor).collect::<Vec<_>>())
             .array("v_um", &field.displacement.iter().map(|d| d.1 * displacement_factor).collect::<Vec<_>>())

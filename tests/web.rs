@@ -64,6 +64,17 @@ fn js_boundary_builds_a_solver_and_reports_bad_fields() {
     let field = solver.field(20.0, 0.03, "sigma_phiphi", 17, 13).unwrap();
     let values: js_sys::Float64Array = js_sys::Reflect::get(&field, &"values".into()).unwrap().into();
     assert_eq!(values.length(), 17 * 13);
+    // Node positions are shared by the fields of one grid, and follow a new grid size.
+    let get = |o: &JsValue, k: &str| js_sys::Reflect::get(o, &k.into()).unwrap();
+    let later = solver.field(20.0, 0.05, "v", 17, 13).unwrap();
+    assert!(js_sys::Object::is(&get(&field, "x_mm"), &get(&later, "x_mm")), "same x_mm array for the same grid");
+    let mode = solver.mode_field(0, "v", 17, 13).unwrap();
+    assert!(js_sys::Object::is(&get(&field, "y_mm"), &get(&mode, "y_mm")), "same y_mm array for a mode shape on that grid");
+    let finer = solver.field(20.0, 0.05, "v", 21, 13).unwrap();
+    let x: js_sys::Float64Array = get(&finer, "x_mm").into();
+    assert_eq!(x.length(), 21 * 13, "a new grid size brings new positions");
+    let first: js_sys::Float64Array = get(&field, "x_mm").into();
+    assert_eq!(first.get_index(0), x.get_index(0), "both grids start at the eye centre");
     js_sys::Reflect::set(&inputs, &"poisson".into(), &JsValue::from(0.5)).unwrap();
     let err = vitreous::wasm::WasmSolver::new(inputs).err().expect("ν = 0.5 is rejected");
     assert_eq!(js_sys::Reflect::get(&err, &"field".into()).unwrap().as_string().as_deref(), Some("poisson"));
