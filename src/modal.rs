@@ -168,7 +168,7 @@ impl ModalResponse {
             .zip(&self.pulses)
             .zip(&self.end_states)
             .map(|((o, p), &end)| {
-                if p.coefficients.iter().all(|&c| c == 0.0) {
+                if p.is_zero() {
                     State::default()
                 } else if after > 0.0 {
                     o.free(end, after)
@@ -187,7 +187,7 @@ impl ModalResponse {
         let mut out: Vec<Vec<State>> = times.iter().map(|_| Vec::with_capacity(self.oscillators.len())).collect();
         let duration = self.frame.duration;
         for ((o, p), &end) in self.oscillators.iter().zip(&self.pulses).zip(&self.end_states) {
-            let at_rest = p.coefficients.iter().all(|&c| c == 0.0);
+            let at_rest = p.is_zero();
             let mut previous: Option<(f64, State)> = None;
             let mut step: Option<(f64, Transition)> = None;
             for (k, &t) in times.iter().enumerate() {
@@ -221,7 +221,7 @@ impl ModalResponse {
             .oscillators
             .iter()
             .zip(&self.pulses)
-            .filter(|(_, p)| p.coefficients.iter().any(|&c| c != 0.0))
+            .filter(|(_, p)| !p.is_zero())
             .map(|(o, _)| o.slowest_decay_rate())
             .fold(f64::INFINITY, f64::min);
         let decay = if slowest.is_finite() && slowest > 0.0 { decades * std::f64::consts::LN_10 / slowest } else { 0.0 };

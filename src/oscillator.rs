@@ -51,6 +51,13 @@ pub struct CubicPulse {
     pub duration: f64,
 }
 
+impl CubicPulse {
+    /// Whether the forcing vanishes (the mode stays at rest).
+    pub fn is_zero(&self) -> bool {
+        self.coefficients.iter().all(|&c| c == 0.0)
+    }
+}
+
 impl Oscillator {
     /// (e^{−ζωτ} C(τ), e^{−ζωτ} S(τ)) with C = cosh(√a τ), S = sinh(√a τ)/√a, a = ω²(ζ² − 1).
     fn kernels(&self, tau: f64) -> (f64, f64) {
