@@ -1,13 +1,12 @@
 //! The constrained model (Chapter 3): u ≡ 0, separable modes V = R(r) Φn(φ*) with Bessel radial
 //! functions, frequencies from the shear balance at C4.
 
-use roots::{SimpleConvergency, find_root_brent};
-
 use crate::assembly::{Coupling, assemble, normalise};
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, QuadratureOrder, Region};
 use crate::modal::{Dominant, ModalBasis, Mode};
 use crate::params::{Material, ModelKind};
+use crate::roots::{Tolerance, brent};
 use crate::special::{ValueAndSlope, bessel_j, bessel_jy};
 use crate::trial::{Component, Radial, Trial, damping, detached_bessel};
 
@@ -150,10 +149,8 @@ fn scan_roots(eye: &Eye, material: &Material, n: usize, count: usize, start: f64
         if f_lo == 0.0 {
             roots.push(lo);
         } else if f_lo.signum() != f_hi.signum() && f_hi != 0.0 {
-            let mut convergency = SimpleConvergency { eps: 1e-15 * hi, max_iter: 200 };
-            let root = find_root_brent(lo, hi, |w| f(w).unwrap_or(f64::NAN), &mut convergency)
-                .map_err(|e| VitreousError::NonConvergence(format!("Brent on F for n = {n}: {e:?}")))?;
-            roots.push(root);
+            // To rounding in ω: F is scaled to order one, but near a root its size says nothing.
+            roots.push(brent(&format!("frequency equation (3.20), n = {n}"), f, lo, hi, Tolerance::in_x(1e-15 * hi))?);
         }
         lo = hi;
         f_lo = f_hi;

@@ -14,7 +14,10 @@ pub enum VitreousError {
     /// A special function could not be evaluated to full accuracy.
     #[error("Bessel function of order {order} at {argument}: {message}")]
     SpecialFunction { order: f64, argument: f64, message: String },
-    /// A root search, eigen-solve or maximum search failed; the message says why.
+    /// A bracketed root search failed for the stated cause (src/roots.rs).
+    #[error("{what}: {cause}")]
+    RootSearch { what: String, cause: crate::roots::RootFailure },
+    /// An eigen-solve, maximum search or self-check failed; the message says why.
     #[error("{0}")]
     NonConvergence(String),
 }

@@ -32,6 +32,7 @@ pub mod geometry;
 pub mod modal;
 pub mod oscillator;
 pub mod params;
+pub mod roots;
 pub mod saccade;
 pub mod solver;
 pub mod special;

@@ -1,7 +1,6 @@
 //! One façade for the CLI and the wasm API: a validated problem with its cached modal basis, and
 //! the sweeps over detachment size (threshold path, progression).
 
-use roots::{SimpleConvergency, find_root_brent};
 use serde::Serialize;
 
 use crate::constrained::constrained_basis;
@@ -11,6 +10,7 @@ use crate::full::ritz_basis;
 use crate::geometry::{Eye, QuadratureOrder};
 use crate::modal::{ModalBasis, ModalResponse};
 use crate::params::{DetachedLaw, Inputs, ModelKind, Problem, detachment_range};
+use crate::roots::{Tolerance, brent};
 use crate::saccade::Saccade;
 
 /// Samples of G(t) per curve (the maximum is refined beyond the samples).
@@ -93,11 +93,8 @@ impl Solver {
             return Ok(None);
         };
         // Brent on G_max/4γ − 1 (order one), to 1e-10° in A.
-        let relative = |a: f64| self.excess(a).map(|e| e / level).unwrap_or(f64::NAN);
-        let mut convergency = SimpleConvergency { eps: 1e-10, max_iter: 100 };
-        let root = find_root_brent(pair[0].0, pair[1].0, relative, &mut convergency)
-            .map_err(|e| VitreousError::NonConvergence(format!("critical amplitude search: {e:?}")))?;
-        Ok(Some(root))
+        let relative = |a: f64| self.excess(a).map(|e| e / level);
+        Ok(Some(brent("critical amplitude search", relative, pair[0].0, pair[1].0, Tolerance::in_x(1e-10))?))
     }
 }
 
