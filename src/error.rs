@@ -28,6 +28,14 @@ impl VitreousError {
         Self::InvalidInput { field, message: message.into() }
     }
 
+    /// The message without the input's name in front (for wrapping it into another message).
+    pub fn detail(&self) -> String {
+        match self {
+            Self::InvalidInput { message, .. } => message.clone(),
+            other => other.to_string(),
+        }
+    }
+
     /// The input this error belongs to, if any.
     pub fn field(&self) -> Option<&'static str> {
         match self {

@@ -3,7 +3,8 @@
 //! Radial and angular parts of the trial functions are evaluated once per grid; a new time only
 //! recombines them with the trial coefficients of the modal state.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
+
 
 use crate::error::{Result, VitreousError};
 use crate::geometry::{AngleScale, Eye, Region};
@@ -12,51 +13,21 @@ use crate::oscillator::State;
 use crate::params::{ModelKind, Scales};
 use crate::trial::{Angular, Component, RadialValue, TrialValue, damping, density};
 
-/// A field quantity.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Quantity {
-    /// Circumferential displacement v.
-    V,
-    /// Radial displacement u.
-    U,
-    /// |(u, v)|.
-    Magnitude,
-    /// Total σ_φφ (elastic + viscous, without the IOP).
-    SigmaPhiphi,
-    /// Total σ_rr.
-    SigmaRr,
-    /// Total σ_rφ.
-    SigmaRphi,
-    /// Constraint body force λ of the constrained model (Eq. 3.9).
-    Lambda,
+crate::choices! {
+    /// A field quantity.
+    pub enum Quantity for "quantity" {
+        V = "v", "circumferential displacement v", "Displacement along e_φ, the direction of the saccade's rotation about O.";
+        U = "u", "radial displacement u", "Displacement along e_r, away from O (zero in the constrained model).";
+        Magnitude = "magnitude", "displacement magnitude |d|", "Length of the displacement vector (u, v).";
+        SigmaPhiphi = "sigma_phiphi", "hoop stress σφφ", "Total normal stress along e_φ (elastic + viscous, without the intraocular pressure).";
+        SigmaRr = "sigma_rr", "normal stress σrr", "Total normal stress along e_r (elastic + viscous, without the intraocular pressure).";
+        SigmaRphi = "sigma_rphi", "shear stress σrφ", "Total shear stress (elastic + viscous).";
+        Lambda = "lambda", "constraint force λ",
+            "Body force that keeps u ≡ 0 in the constrained model (Eq. 3.9): how far that assumption is from free motion.";
+    }
 }
 
 impl Quantity {
-    /// Every quantity, in display order.
-    pub const ALL: [Quantity; 7] = [Self::V, Self::U, Self::Magnitude, Self::SigmaPhiphi, Self::SigmaRr, Self::SigmaRphi, Self::Lambda];
-
-    /// Parses the CLI/JS name.
-    pub fn parse(name: &str) -> Result<Self> {
-        Self::ALL
-            .into_iter()
-            .find(|q| q.name() == name)
-            .ok_or_else(|| VitreousError::invalid("quantity", format!("unknown field '{name}'; use one of v, u, magnitude, sigma_phiphi, sigma_rr, sigma_rphi, lambda")))
-    }
-
-    /// The CLI/JS name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::V => "v",
-            Self::U => "u",
-            Self::Magnitude => "magnitude",
-            Self::SigmaPhiphi => "sigma_phiphi",
-            Self::SigmaRr => "sigma_rr",
-            Self::SigmaRphi => "sigma_rphi",
-            Self::Lambda => "lambda",
-        }
-    }
-
     /// Kind of unit: displacement, stress or body force.
     pub fn kind(self) -> QuantityKind {
         match self {
@@ -65,6 +36,64 @@ impl Quantity {
             _ => QuantityKind::Stress,
         }
     }
+
+    /// The symbol a chart or colour bar shows.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Self::V => "v",
+            Self::U => "u",
+            Self::Magnitude => "|d|",
+            Self::SigmaPhiphi => "σφφ",
+            Self::SigmaRr => "σrr",
+            Self::SigmaRphi => "σrφ",
+            Self::Lambda => "λ",
+        }
+    }
+
+    /// Whether the colour map is diverging (signed values around 0) or sequential (|d| ≥ 0).
+    pub fn colour_map(self) -> ColourMap {
+        if self == Self::Magnitude { ColourMap::Sequential } else { ColourMap::Diverging }
+    }
+
+    /// Whether `model` has this quantity (λ exists only where u ≡ 0 is a constraint).
+    pub fn available_in(self, model: ModelKind) -> bool {
+        self != Self::Lambda || model == ModelKind::Constrained
+    }
+
+    /// Everything the page shows about the quantity.
+    pub fn info(self) -> QuantityInfo {
+        QuantityInfo {
+            name: self.name(),
+            label: self.label(),
+            help: self.help(),
+            symbol: self.symbol(),
+            unit: self.kind().unit(),
+            colour_map: self.colour_map(),
+            models: ModelKind::ALL.iter().filter(|&&m| self.available_in(m)).map(|m| m.name()).collect(),
+        }
+    }
+}
+
+/// The colour map a quantity is drawn with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ColourMap {
+    Diverging,
+    Sequential,
+}
+
+/// A quantity as the catalog lists it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct QuantityInfo {
+    pub name: &'static str,
+    pub label: &'static str,
+    pub help: &'static str,
+    pub symbol: &'static str,
+    /// SI unit of its values.
+    pub unit: &'static str,
+    pub colour_map: ColourMap,
+    /// The models that have it.
+    pub models: Vec<&'static str>,
 }
 
 /// What a quantity measures (for units).
@@ -76,6 +105,15 @@ pub enum QuantityKind {
 }
 
 impl QuantityKind {
+    /// The SI unit its values are reported in.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::Displacement => "µm",
+            Self::Stress => "Pa",
+            Self::BodyForce => "N/m³",
+        }
+    }
+
     /// Factor from the nondimensional value to µm, Pa or N/m³.
     pub fn si_factor(self, scales: &Scales) -> f64 {
         match self {
@@ -148,8 +186,8 @@ impl FieldGrid {
     /// `quantity` at every node for modal states `states` (η, η̇) and frame acceleration `frame_acceleration`
     /// (nondimensional), with the displacement components (u, v) at every node for arrows.
     pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame_acceleration: f64, quantity: Quantity) -> Result<FieldValues> {
-        if quantity == Quantity::Lambda && basis.model != ModelKind::Constrained {
-            return Err(VitreousError::invalid("quantity", "the constraint force λ exists only in the constrained model (the full model has no constraint)"));
+        if !quantity.available_in(basis.model) {
+            return Err(VitreousError::invalid("quantity", format!("the {} exists only in the {} model(s), not in the {} model", quantity.label(), quantity.info().models.join(", "), basis.model.name())));
         }
         // Trial-space coefficients of displacement and rate: a_i = Σ_m c_mi η_m, b_i = Σ_m c_mi η̇_m.
         let mut a = vec![0.0; basis.trials.len()];

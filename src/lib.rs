@@ -21,6 +21,7 @@
 //!   [`error::VitreousError`]; nothing panics on user input.
 
 pub mod assembly;
+pub mod catalog;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod constrained;
@@ -32,6 +33,7 @@ pub mod geometry;
 pub mod modal;
 pub mod oscillator;
 pub mod params;
+pub mod report;
 pub mod roots;
 pub mod saccade;
 pub mod solver;

@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::catalog::input;
 use crate::error::{Result, VitreousError};
 
 /// Reference shear modulus Ḡ_ref = 10 Pa: Nickerson et al.'s storage modulus (§3.3.1). Moduli are
@@ -16,50 +17,47 @@ pub const REFERENCE_DENSITY_KG_M3: f64 = 1000.0;
 /// defaults (see docs/MODEL.md, "Bond energy"). It is a calibration, not a measurement.
 pub const DEFAULT_BOND_ENERGY_J_M2: f64 = 3.087e-3;
 
-/// Which model produces the modal basis.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum ModelKind {
-    /// Chapter 3: u ≡ 0, closed-form separable modes.
-    #[default]
-    Constrained,
-    /// Chapter 4: Rayleigh–Ritz with u- and v-trials.
-    Full,
-    /// Rayleigh–Ritz with the v-trials only: the constrained model made consistent on the true domain.
-    Vonly,
-}
-
-impl ModelKind {
-    /// The name used in the CLI and JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Constrained => "constrained",
-            Self::Full => "full",
-            Self::Vonly => "vonly",
-        }
+crate::choices! {
+    /// Which model produces the modal basis.
+    pub enum ModelKind for "model" {
+        Constrained = "constrained", "Constrained (Ch. 3)",
+            "u ≡ 0: circumferential motion only, closed-form separable modes (the seed's Chapter 3).";
+        Full = "full", "Full Ritz (Ch. 4)",
+            "Radial and circumferential motion by Rayleigh–Ritz over the seed's trial functions (Chapter 4).";
+        Vonly = "vonly", "v-only Ritz",
+            "Rayleigh–Ritz with the circumferential trials only: the constrained model made consistent on the true eye shape.";
     }
 }
 
-/// How derivatives and areas are measured for the Ritz models.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum Metric {
-    /// The eye's true shape: chain rule through φ*(r, φ), dA = r dr dφ (the seed's statement).
-    #[default]
-    True,
-    /// φ* treated as the polar angle on the half-disk r ≤ R0 (the problem the separable modes solve exactly).
-    Mapped,
+impl ModelKind {
+    /// Whether the trial-function counts (v_n, v_j, u_n, u_j) apply.
+    pub fn uses_basis(self) -> bool {
+        matches!(self, Self::Full | Self::Vonly)
+    }
+
+    /// Whether the model has radial displacement u.
+    pub fn radial_motion(self) -> bool {
+        matches!(self, Self::Full)
+    }
 }
 
-/// Constitutive law of the detached region S2.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum DetachedLaw {
-    /// Eq. (2.5): shear stiffness only.
-    #[default]
-    Shear,
-    /// The plane-strain law (2.4) with G2, ν2 (a variant, not the seed's model).
-    Isotropic,
+crate::choices! {
+    /// How derivatives and areas are measured for the Ritz models.
+    pub enum Metric for "metric" {
+        True = "true", "true eye shape",
+            "The eye's true shape: chain rule through φ*(r, φ), dA = r dr dφ (the seed's statement).";
+        Mapped = "mapped", "mapped half-disk",
+            "φ* treated as the polar angle on the half-disk r ≤ R0 (the problem the separable modes solve exactly; a diagnostic).";
+    }
+}
+
+crate::choices! {
+    /// Constitutive law of the detached region S2.
+    pub enum DetachedLaw for "detached_law" {
+        Shear = "shear", "shear only (Eq. 2.5)", "Eq. (2.5): the detached region resists shear only.";
+        Isotropic = "isotropic", "plane-strain isotropic",
+            "The plane-strain law (2.4) with G2, ν2: a variant, not the seed's model.";
+    }
 }
 
 /// Number of trial functions in each family (Eqs. 4.24–4.27).
@@ -207,19 +205,6 @@ pub struct Problem {
     pub critical_energy_release: f64,
 }
 
-fn finite_in(field: &'static str, value: f64, low: f64, high: f64, unit: &str) -> Result<f64> {
-    if !value.is_finite() {
-        return Err(VitreousError::invalid(field, format!("must be a finite number (got {value})")));
-    }
-    if value < low || value > high {
-        return Err(VitreousError::invalid(
-            field,
-            format!("must lie between {low} and {high}{unit} (got {value}{unit})"),
-        ));
-    }
-    Ok(value)
-}
-
 /// Range of detachment sizes δ for which points a and b lie on the retina: 0 < δ < R0 − r_c (§2.1).
 /// A margin of 1e-3 keeps both regions non-degenerate.
 pub fn detachment_range(lens_distance: f64) -> (f64, f64) {
@@ -230,63 +215,64 @@ pub fn detachment_range(lens_distance: f64) -> (f64, f64) {
 
 /// Validates the saccade amplitude (degrees). The seed's saccade law (2.7)–(2.8) is fitted on 10°–50°.
 pub fn validate_amplitude(amplitude_deg: f64) -> Result<f64> {
-    finite_in("amplitude_deg", amplitude_deg, 1.0, 90.0, "°")
+    input("amplitude_deg").check_number(amplitude_deg)
 }
 
 impl Inputs {
+    /// Sets the input `key` (a catalog key, dotted for nested ones) from text as a user typed it:
+    /// a number for number and count inputs ("auto" or "" leaves an optional one out), a name for
+    /// a choice. The value is checked by [`Inputs::problem`], not here.
+    pub fn apply(&mut self, key: &str, text: &str) -> Result<()> {
+        use crate::catalog::{InputKind, clip, inputs, suggestion};
+        let spec = inputs().iter().find(|s| s.key == key).ok_or_else(|| {
+            let keys: Vec<&str> = inputs().iter().map(|s| s.key).collect();
+            VitreousError::invalid("inputs", format!("unknown input '{}'{}", clip(key), suggestion(key, &keys)))
+        })?;
+        let text = text.trim();
+        let number = || -> Result<serde_json::Value> {
+            let x: f64 = text.parse().map_err(|_| VitreousError::invalid(spec.key, format!("'{}' is not a number", clip(text))))?;
+            serde_json::Number::from_f64(x)
+                .map(serde_json::Value::Number)
+                .ok_or_else(|| VitreousError::invalid(spec.key, format!("must be a finite number (got {})", clip(text))))
+        };
+        let value = match &spec.kind {
+            InputKind::Number { .. } => number()?,
+            InputKind::OptionalNumber { .. } if text.is_empty() || text == "auto" => serde_json::Value::Null,
+            InputKind::OptionalNumber { .. } => number()?,
+            InputKind::Count { .. } => {
+                let n: usize = text.parse().map_err(|_| VitreousError::invalid(spec.key, format!("'{}' is not a whole number", clip(text))))?;
+                serde_json::Value::from(n)
+            }
+            InputKind::Choice { .. } => serde_json::Value::from(text),
+        };
+        let mut tree = serde_json::to_value(&*self).expect("inputs serialise");
+        let mut node = &mut tree;
+        for part in spec.key.split('.') {
+            node = node.get_mut(part).expect("catalog keys are keys of Inputs");
+        }
+        *node = value;
+        *self = serde_json::from_value(tree).map_err(|e| VitreousError::invalid(spec.key, e.to_string()))?;
+        Ok(())
+    }
+
     /// Checks every input and returns the nondimensional problem, or the first broken rule.
     pub fn problem(&self) -> Result<Problem> {
-        let eye_radius = finite_in("eye_radius_mm", self.eye_radius_mm, 1.0, 50.0, " mm")?;
-        let lens = finite_in("lens_distance_mm", self.lens_distance_mm, 0.0, f64::MAX, " mm")?;
-        let lens_distance = lens / eye_radius;
-        if !(0.05..=0.9).contains(&lens_distance) {
-            return Err(VitreousError::invalid(
-                "lens_distance_mm",
-                format!(
-                    "must lie between 5% and 90% of the eye radius (got {lens} mm for a {eye_radius} mm eye)"
-                ),
-            ));
-        }
-        let g1 = finite_in("shear_modulus_pa", self.shear_modulus_pa, 1e-3, 1e6, " Pa")?;
-        let g2 = finite_in("detached_shear_modulus_pa", self.detached_shear_modulus_pa, 1e-3, 1e6, " Pa")?;
-        let density = finite_in("density_kg_m3", self.density_kg_m3, 1.0, 1e5, " kg/m³")?;
-        if !self.poisson.is_finite() || self.poisson < 0.0 {
-            return Err(VitreousError::invalid("poisson", format!("must be a number ≥ 0 (got {})", self.poisson)));
-        }
-        if self.poisson >= 0.5 {
-            return Err(VitreousError::invalid(
-                "poisson",
-                format!(
-                    "must be below 0.5 (got {}); the plane-strain law (2.4) divides by 1 − 2ν, and ν = 0.5 is incompressible",
-                    self.poisson
-                ),
-            ));
-        }
-        let poisson = finite_in("poisson", self.poisson, 0.0, 0.499, "")?;
-        let damping = finite_in("damping", self.damping, 0.0, 10.0, "")?;
-        let bond = finite_in("bond_energy_j_m2", self.bond_energy_j_m2, 1e-12, 1e3, " J/m²")?;
+        let number = |key: &str, value: f64| input(key).check_number(value);
+        let eye_radius = number("eye_radius_mm", self.eye_radius_mm)?;
+        let lens_distance = input("lens_distance_mm").check_between(self.lens_distance_mm, 0.05 * eye_radius, 0.9 * eye_radius)? / eye_radius;
+        let g1 = number("shear_modulus_pa", self.shear_modulus_pa)?;
+        let g2 = number("detached_shear_modulus_pa", self.detached_shear_modulus_pa)?;
+        let density = number("density_kg_m3", self.density_kg_m3)?;
+        let poisson = number("poisson", self.poisson)?;
+        let damping = number("damping", self.damping)?;
+        let bond = number("bond_energy_j_m2", self.bond_energy_j_m2)?;
         let (low, high) = detachment_range(lens_distance);
-        if !self.detachment.is_finite() || self.detachment < low || self.detachment > high {
-            return Err(VitreousError::invalid(
-                "detachment",
-                format!(
-                    "must lie between {low:.3} and {high:.3} for this eye (0 < δ < R0 − r_c keeps points a and b on the retina); got {}",
-                    self.detachment
-                ),
-            ));
-        }
-        for (field, count) in [
-            ("basis.v_n", self.basis.v_n),
-            ("basis.v_j", self.basis.v_j),
-            ("basis.u_n", self.basis.u_n),
-            ("basis.u_j", self.basis.u_j),
-        ] {
-            if !(1..=16).contains(&count) {
-                return Err(VitreousError::invalid(field, format!("must be a whole number from 1 to 16 (got {count})")));
-            }
+        input("detachment").check_between(self.detachment, low, high)?;
+        for (key, count) in [("basis.v_n", self.basis.v_n), ("basis.v_j", self.basis.v_j), ("basis.u_n", self.basis.u_n), ("basis.u_j", self.basis.u_j)] {
+            input(key).check_count(count)?;
         }
         if let Some(peak) = self.peak_velocity_deg_s {
-            finite_in("peak_velocity_deg_s", peak, 1.0, 5000.0, " °/s")?;
+            number("peak_velocity_deg_s", peak)?;
         }
         validate_amplitude(self.amplitude_deg)?;
         let scales = Scales::new(eye_radius);

@@ -17,6 +17,20 @@ use crate::saccade::Saccade;
 pub const CURVE_SAMPLES: usize = 400;
 /// Amplitude window in which critical amplitudes are sought: the saccade law's range (§2.4).
 pub const CRITICAL_AMPLITUDE_RANGE_DEG: (f64, f64) = (10.0, 50.0);
+/// Most amplitudes (or detachment sizes) one threshold call takes: each costs a G(t) curve.
+pub const MAX_LIST_LENGTH: usize = 400;
+/// Step sizes of the progression: below 0.001 the path would take over 500 bases per call.
+pub const PROGRESSION_STEP_RANGE: (f64, f64) = (1e-3, 0.2);
+/// The progression step the page uses.
+pub const DEFAULT_PROGRESSION_STEP: f64 = 0.01;
+
+/// `values` if it has 1..=[`MAX_LIST_LENGTH`] entries, else an error naming `field`.
+pub fn check_list_length(field: &'static str, values: &[f64]) -> Result<()> {
+    if values.is_empty() || values.len() > MAX_LIST_LENGTH {
+        return Err(VitreousError::invalid(field, format!("give from 1 to {MAX_LIST_LENGTH} values (got {})", values.len())));
+    }
+    Ok(())
+}
 
 /// A problem and its modal basis (which depends only on the inputs other than the amplitude).
 #[derive(Debug, Clone)]
@@ -27,20 +41,25 @@ pub struct Solver {
     probe: EnergyReleaseProbe,
 }
 
-/// The modal basis of a validated problem, by model.
+/// Checks every input and every rule that ties inputs to a model (e.g. the constrained model's
+/// closed-form modes need the shear-only law), and returns the nondimensional problem.
+pub fn check(inputs: &Inputs) -> Result<Problem> {
+    let problem = inputs.problem()?;
+    if problem.model == ModelKind::Constrained && problem.material.detached_law != DetachedLaw::Shear {
+        return Err(VitreousError::invalid(
+            "detached_law",
+            "the constrained model's closed-form modes assume the shear-only law (2.5) in S2; use the full or v-only model for the isotropic variant",
+        ));
+    }
+    Ok(problem)
+}
+
+/// The modal basis of a checked problem, by model.
 pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
     let eye = Eye::new(problem.lens_distance, problem.detachment, problem.metric)?;
     let order = QuadratureOrder::default();
     match problem.model {
-        ModelKind::Constrained => {
-            if problem.material.detached_law != DetachedLaw::Shear {
-                return Err(VitreousError::invalid(
-                    "detached_law",
-                    "the constrained model's closed-form modes assume the shear-only law (2.5) in S2; use the full or v-only model for the isotropic variant",
-                ));
-            }
-            constrained_basis(&eye, &problem.material, problem.basis.v_n, problem.basis.v_j, order)
-        }
+        ModelKind::Constrained => constrained_basis(&eye, &problem.material, problem.basis.v_n, problem.basis.v_j, order),
         ModelKind::Full | ModelKind::Vonly => ritz_basis(&eye, &problem.material, problem.basis, problem.model, order),
     }
 }
@@ -48,7 +67,7 @@ pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
 impl Solver {
     /// Validates `inputs` and computes the modal basis.
     pub fn new(inputs: &Inputs) -> Result<Self> {
-        let problem = inputs.problem()?;
+        let problem = check(inputs)?;
         let basis = modal_basis(&problem)?;
         let probe = EnergyReleaseProbe::new(&basis)?;
         Ok(Self { inputs: inputs.clone(), problem, basis, probe })
@@ -111,6 +130,7 @@ pub struct ThresholdRow {
 
 /// G_max over `amplitudes_deg` and A_cr at detachment size `detachment`.
 pub fn threshold_row(inputs: &Inputs, detachment: f64, amplitudes_deg: &[f64]) -> Result<ThresholdRow> {
+    check_list_length("amplitudes", amplitudes_deg)?;
     let solver = Solver::new(&Inputs { detachment, ..inputs.clone() })?;
     let g_max = amplitudes_deg.iter().map(|&a| Ok(solver.energy_release(a)?.g_max)).collect::<Result<Vec<_>>>()?;
     let table: Vec<(f64, f64)> = amplitudes_deg.iter().copied().zip(g_max.iter().copied()).collect();
@@ -125,9 +145,18 @@ pub fn threshold_row(inputs: &Inputs, detachment: f64, amplitudes_deg: &[f64]) -
 /// Stability of growth along the threshold path: "unstable" where A_cr falls with δ (the next step
 /// needs less than the current saccade: growth runs away), "stable" where it rises, "none" where
 /// A_cr is not in range. Central differences inside, one-sided at the ends.
-pub fn threshold_stability(detachments: &[f64], critical: &[Option<f64>]) -> Vec<&'static str> {
+pub fn threshold_stability(detachments: &[f64], critical: &[Option<f64>]) -> Result<Vec<&'static str>> {
+    if detachments.len() != critical.len() {
+        return Err(VitreousError::invalid(
+            "critical_amplitude_deg",
+            format!("needs one critical amplitude per detachment size ({} sizes, {} amplitudes)", detachments.len(), critical.len()),
+        ));
+    }
+    if detachments.iter().any(|d| !d.is_finite()) || detachments.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(VitreousError::invalid("detachments", "must be finite and strictly increasing"));
+    }
     let n = detachments.len();
-    (0..n)
+    Ok((0..n)
         .map(|k| {
             let (lo, hi) = (k.saturating_sub(1), (k + 1).min(n.saturating_sub(1)));
             match (critical.get(lo).copied().flatten(), critical.get(hi).copied().flatten(), critical[k]) {
@@ -138,7 +167,7 @@ pub fn threshold_stability(detachments: &[f64], critical: &[Option<f64>]) -> Vec
                 _ => "none",
             }
         })
-        .collect()
+        .collect())
 }
 
 /// Where a detachment grown by one saccade stops.
@@ -154,6 +183,10 @@ pub struct Progression {
 /// Steps δ forward by `step` from `inputs.detachment` while G_max(A, δ) ≥ 4γ (§3.3.6).
 pub fn progression(inputs: &Inputs, step: f64) -> Result<Progression> {
     let problem = inputs.problem()?;
+    let (low, high) = PROGRESSION_STEP_RANGE;
+    if !(step >= low && step <= high) {
+        return Err(VitreousError::invalid("step", format!("must lie between {low} and {high} (got {})", crate::catalog::number_text(step))));
+    }
     let (_, max) = detachment_range(problem.lens_distance);
     let mut delta = inputs.detachment;
     let mut path = vec![delta];

@@ -453,7 +453,8 @@ function updateModeSelect() {
   const m = cur.modes[0];
   const opts = ['<option value="response">response at time t</option>'];
   for (let k = 0; k < m.count; k++) {
-    opts.push(`<option value="${k}">mode ${k + 1}: ${m.frequency_hz[k].toFixed(2)} Hz (n=${m.n[k]}, j=${m.j[k]}, ${m.dominant_field[k]}, ${m.symmetric[k] ? 'symmetric' : 'antisymmetric'})</option>`);
+    const r = m.modes[k];
+    opts.push(`<option value="${k}">mode ${k + 1}: ${r.frequency_hz.toFixed(2)} Hz (n=${r.n}, j=${r.j}, ${r.dominant_field}, ${r.symmetric ? 'symmetric' : 'antisymmetric'})</option>`);
   }
   sel.innerHTML = opts.join('');
   if (state.show !== 'response' && !(state.show < m.count)) state.show = 'response';
@@ -537,7 +538,7 @@ function makeCharts() {
     xLabel: 'δ', yLabel: 'f (Hz)', height: 280,
     overlay: (u, ctx) => {
       vline(ctx, u, cur.inputs.detachment, { color: '#000', label: 'now' });
-      cur.modes.forEach((m, i) => { for (let k = 0; k < Math.min(m.count, 8); k++) marker(ctx, u, cur.inputs.detachment, m.frequency_hz[k], { color: MODEL_COLOR[cur.models[i]], size: 4 }); });
+      cur.modes.forEach((m, i) => { for (let k = 0; k < Math.min(m.count, 8); k++) marker(ctx, u, cur.inputs.detachment, m.modes[k].frequency_hz, { color: MODEL_COLOR[cur.models[i]], size: 4 }); });
     },
   });
   charts.gmax = new LineChart($('plot-gmax'), {
@@ -602,7 +603,7 @@ function drawModal() {
   charts.modal.update({
     x: r.time_s.map(ms),
     series: chosen.map((k, i) => ({
-      label: `η${k + 1} (${m.frequency_hz[k] !== undefined ? m.frequency_hz[k].toFixed(2) + ' Hz' : ''})`,
+      label: `η${k + 1} (${m.modes[k] ? m.modes[k].frequency_hz.toFixed(2) + ' Hz' : ''})`,
       color: PALETTE[i % PALETTE.length], dash: DASHES[Math.floor(i / PALETTE.length) % DASHES.length],
       values: r.eta.subarray(k * nt, (k + 1) * nt),
     })),
@@ -639,7 +640,7 @@ function drawSummary() {
       <dl>
         <dt>saccade</dt><dd>${fmtMs(r.sac.duration_s)}, peak ${fmt(r.sac.peak_velocity_deg_s, 3)} °/s at ${fmtMs(r.sac.peak_time_s)}</dd>
         <dt>G max at</dt><dd>t = ${fmtMs(e.time_of_max_s)}</dd>
-        <dt>modes</dt><dd>${md.count}; f₁ = ${fmt(md.frequency_hz[0], 3)} Hz, ζ₁ = ${fmt(md.zeta[0], 3)}</dd>
+        <dt>modes</dt><dd>${md.count}; f₁ = ${fmt(md.modes[0].frequency_hz, 3)} Hz, ζ₁ = ${fmt(md.modes[0].zeta, 3)}</dd>
         <dt>detachment</dt><dd>${cur.geometry.detachment_length_mm.toFixed(2)} mm (δ·R̄)</dd>
         <dt>A_cr at this δ</dt><dd>${acr}</dd>
       </dl></div>`;
@@ -687,7 +688,7 @@ function drawEye() {
   }
   fields.forEach((f, i) => {
     const m = cur.models[i];
-    const when = state.show === 'response' ? `t = ${fmtMs(t)}` : `mode ${state.show + 1}, ${fmt(cur.modes[i].frequency_hz[state.show], 3)} Hz (shape, normalised)`;
+    const when = state.show === 'response' ? `t = ${fmtMs(t)}` : `mode ${state.show + 1}, ${fmt(cur.modes[i].modes[state.show].frequency_hz, 3)} Hz (shape, normalised)`;
     const title = `${MODEL_NAME[m]} model — ${QUANT[q].name}, ${when}`;
     if (f.error) { eyeViews[i].set({ title, error: `Cannot show ${QUANT[q].name}: ${f.error}` }); return; }
     let note = `${MAPS[kind].name} colour map${state.hold ? ' (held)' : ''}${n > 1 ? ', shared by both panels' : ''}.`;
@@ -844,7 +845,7 @@ function drawSweepCharts() {
       });
     });
     if (!idx.length) {
-      charts.freq.update({ x: [cur.inputs.detachment], series: cur.modes[0] ? Array.from(cur.modes[0].frequency_hz.slice(0, 8), (f, k) => ({ label: `f${k + 1}`, color: PALETTE[k % PALETTE.length], values: [f], points: true })) : [] });
+      charts.freq.update({ x: [cur.inputs.detachment], series: cur.modes[0] ? cur.modes[0].modes.slice(0, 8).map(r => r.frequency_hz).map((f, k) => ({ label: `f${k + 1}`, color: PALETTE[k % PALETTE.length], values: [f], points: true })) : [] });
     } else charts.freq.update({ x: X, series });
   }
   // G max against δ

@@ -39,8 +39,8 @@ self.onmessage = async ev => {
         let row = null, error = null;
         try {
           const r = w.thresholdRow(job.inputs, ds[i], amps);
-          row = { detachment: r.detachment, g_max_j_m2: Array.from(r.g_max_j_m2), critical_amplitude_deg: r.critical_amplitude_deg, frequency_hz: Array.from(r.frequency_hz) };
-          acr[i] = r.critical_amplitude_deg;
+          row = { detachment: r.detachment, g_max_j_m2: Array.from(r.g_max_j_m2), critical_amplitude_deg: r.critical_amplitude_deg ?? NaN, frequency_hz: Array.from(r.frequency_hz) };
+          acr[i] = r.critical_amplitude_deg ?? NaN;
         } catch (e) {
           error = errInfo(e);
         }
@@ -62,7 +62,7 @@ self.onmessage = async ev => {
     for (const job of msg.jobs) {
       try {
         const r = w.thresholdRow(job.inputs, job.inputs.detachment, Float64Array.from(msg.amplitudes));
-        self.postMessage({ type: 'row-now', id: msg.id, model: job.model, row: { detachment: r.detachment, g_max_j_m2: Array.from(r.g_max_j_m2), critical_amplitude_deg: r.critical_amplitude_deg } });
+        self.postMessage({ type: 'row-now', id: msg.id, model: job.model, row: { detachment: r.detachment, g_max_j_m2: Array.from(r.g_max_j_m2), critical_amplitude_deg: r.critical_amplitude_deg ?? NaN } });
       } catch (e) {
         self.postMessage({ type: 'row-now', id: msg.id, model: job.model, error: errInfo(e) });
       }

@@ -1,0 +1,485 @@
+//! The results both front ends show, in SI units (plus the nondimensional values the CLI has
+//! always printed: `omega`, `G`, `G_max`), with their sampling grids named here once. The CLI's
+//! `--json` and the wasm API serialise these same structs; `src/wasm.rs` only turns [`Samples`]
+//! into `Float64Array`s (see [`Samples`]).
+
+use std::cell::Cell;
+use std::collections::BTreeMap;
+
+use serde::{Serialize, Serializer};
+
+use crate::error::{Result, VitreousError};
+use crate::fields::{FieldGrid, Quantity};
+use crate::geometry::Eye;
+use crate::modal::{Dominant, ModalResponse};
+use crate::oscillator::State;
+use crate::params::ModelKind;
+use crate::saccade::Saccade;
+use crate::solver::{Progression, Solver, ThresholdRow, threshold_stability};
+use crate::trial::Component;
+
+/// Samples of the saccade profile: over twice its duration.
+pub const SACCADE_SAMPLES: usize = 301;
+/// Samples of the modal response: up to the settling time (6 decades of the slowest decay).
+pub const RESPONSE_SAMPLES: usize = 301;
+/// Points on the retina's arc of the eye outline.
+pub const OUTLINE_POINTS: usize = 181;
+/// Points on the interface C4 of the eye outline.
+pub const INTERFACE_POINTS: usize = 91;
+
+thread_local! {
+    static TYPED_ARRAYS: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Runs `serialise` with [`Samples`] written as raw little-endian f64 bytes (for wasm.rs, which
+/// turns each such byte array into a `Float64Array`: one copy instead of one JS call per number).
+pub fn with_typed_arrays<T>(serialise: impl FnOnce() -> T) -> T {
+    TYPED_ARRAYS.with(|flag| flag.set(true));
+    let out = serialise();
+    TYPED_ARRAYS.with(|flag| flag.set(false));
+    out
+}
+
+/// A sampled curve or field: a JSON array, or a `Float64Array` in JavaScript.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Samples(pub Vec<f64>);
+
+impl Serialize for Samples {
+    fn serialize<S: Serializer>(&self, serializer: S) -> std::result::Result<S::Ok, S::Error> {
+        if TYPED_ARRAYS.with(Cell::get) {
+            let bytes: Vec<u8> = self.0.iter().flat_map(|x| x.to_le_bytes()).collect();
+            serializer.serialize_bytes(&bytes)
+        } else {
+            self.0.serialize(serializer)
+        }
+    }
+}
+
+impl From<Vec<f64>> for Samples {
+    fn from(v: Vec<f64>) -> Self {
+        Self(v)
+    }
+}
+
+/// `n` points from `start` to `end` inclusive.
+fn uniform(start: f64, end: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|k| start + (end - start) * k as f64 / (n - 1) as f64).collect()
+}
+
+/// The saccade (Eqs. 2.7–2.10), with its profile sampled over twice its duration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SaccadeReport {
+    pub amplitude_deg: f64,
+    pub duration_s: f64,
+    pub peak_time_s: f64,
+    pub peak_velocity_deg_s: f64,
+    /// [c0, …, c5] of ψ(t) = Σ c_k t^k (degrees, seconds).
+    pub coefficients: [f64; 6],
+    pub time_s: Samples,
+    pub angle_deg: Samples,
+    pub velocity_deg_s: Samples,
+}
+
+impl SaccadeReport {
+    pub fn new(s: &Saccade) -> Self {
+        let time = uniform(0.0, 2.0 * s.duration_s, SACCADE_SAMPLES);
+        Self {
+            amplitude_deg: s.amplitude_deg,
+            duration_s: s.duration_s,
+            peak_time_s: s.peak_time_s,
+            peak_velocity_deg_s: s.peak_velocity_deg_s(),
+            coefficients: s.coefficients,
+            angle_deg: time.iter().map(|&t| s.angle_deg(t)).collect::<Vec<_>>().into(),
+            velocity_deg_s: time.iter().map(|&t| s.velocity_deg_s(t)).collect::<Vec<_>>().into(),
+            time_s: time.into(),
+        }
+    }
+}
+
+/// One mode of a [`ModeTable`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeRow {
+    /// Orders (n, j) of the dominant trial.
+    pub n: usize,
+    pub j: usize,
+    /// ω, nondimensional (time scale T0).
+    pub omega: f64,
+    pub frequency_hz: f64,
+    pub zeta: f64,
+    pub modal_mass: f64,
+    /// Modal force per unit frame acceleration (nondimensional).
+    pub participation: f64,
+    pub rayleigh_quotient_true_domain: f64,
+    /// Whether v is even in φ (the family the saccade excites).
+    pub symmetric: bool,
+    /// "sym" (v even in φ) or "anti".
+    pub symmetry: &'static str,
+    /// "u" or "v": the component of the dominant trial.
+    pub dominant_field: Component,
+    pub dominant: Dominant,
+    /// Coefficients over the basis's trials, divided by the largest (Appendix A form).
+    pub coefficients: Vec<f64>,
+}
+
+/// A trial function of the basis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrialRow {
+    pub field: Component,
+    pub n: usize,
+    pub j: usize,
+}
+
+/// The modes of one basis, ascending in ω.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeTable {
+    pub model: ModelKind,
+    pub detachment: f64,
+    pub count: usize,
+    pub modes: Vec<ModeRow>,
+    pub trials: Vec<TrialRow>,
+}
+
+impl ModeTable {
+    pub fn new(solver: &Solver) -> Self {
+        let scales = solver.problem.scales;
+        let modes: Vec<ModeRow> = solver
+            .basis
+            .modes
+            .iter()
+            .map(|m| {
+                let largest = m.coefficients.iter().fold(0.0_f64, |a, c| a.max(c.abs()));
+                ModeRow {
+                    n: m.dominant.n,
+                    j: m.dominant.j,
+                    omega: m.omega,
+                    frequency_hz: scales.frequency_hz(m.omega),
+                    zeta: m.zeta,
+                    modal_mass: 1.0,
+                    participation: m.participation,
+                    rayleigh_quotient_true_domain: m.rayleigh_quotient,
+                    symmetric: m.symmetric,
+                    symmetry: if m.symmetric { "sym" } else { "anti" },
+                    dominant_field: m.dominant.field,
+                    dominant: m.dominant,
+                    coefficients: m.coefficients.iter().map(|c| c / largest).collect(),
+                }
+            })
+            .collect();
+        Self {
+            model: solver.problem.model,
+            detachment: solver.problem.detachment,
+            count: modes.len(),
+            modes,
+            trials: solver.basis.trials.iter().map(|t| TrialRow { field: t.component, n: t.n, j: t.j }).collect(),
+        }
+    }
+}
+
+/// The modal coordinates η(t) of every mode, sampled up to the settling time.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ResponseReport {
+    pub n_modes: usize,
+    pub time_s: Samples,
+    /// η, mode-major: eta[m·nt + k] is mode m at time_s[k].
+    pub eta: Samples,
+}
+
+impl ResponseReport {
+    pub fn new(solver: &Solver, response: &ModalResponse) -> Self {
+        let times = uniform(0.0, response.settling_time(6.0), RESPONSE_SAMPLES);
+        let n = solver.basis.modes.len();
+        let mut eta = vec![0.0; n * times.len()];
+        for (k, states) in response.states_along(&times).iter().enumerate() {
+            for (m, s) in states.iter().enumerate() {
+                eta[m * times.len() + k] = s.displacement;
+            }
+        }
+        let t0 = solver.problem.scales.time_s;
+        Self { n_modes: n, time_s: times.iter().map(|t| t * t0).collect::<Vec<_>>().into(), eta: eta.into() }
+    }
+}
+
+/// G(t) over the saccade and the decay after it, its maximum and the critical level 4γ.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[allow(non_snake_case)]
+pub struct EnergyReleaseReport {
+    pub model: ModelKind,
+    pub time_s: Samples,
+    /// G, nondimensional (× `G_scale_j_m2` for J/m²).
+    pub G: Samples,
+    pub g_j_m2: Samples,
+    pub G_max: f64,
+    pub g_max_j_m2: f64,
+    pub time_of_max_s: f64,
+    /// Ḡ_ref R̄: J/m² per nondimensional unit of G.
+    pub G_scale_j_m2: f64,
+    /// 4γ, nondimensional.
+    pub critical_G: f64,
+    pub critical_j_m2: f64,
+    /// G_max ≥ 4γ: the detachment grows.
+    pub propagates: bool,
+}
+
+impl EnergyReleaseReport {
+    pub fn new(solver: &Solver, amplitude_deg: f64) -> Result<Self> {
+        let curve = solver.energy_release(amplitude_deg)?;
+        let scales = solver.problem.scales;
+        let unit = scales.energy_release_j_m2;
+        let critical = solver.problem.critical_energy_release;
+        Ok(Self {
+            model: solver.problem.model,
+            time_s: curve.time.iter().map(|t| t * scales.time_s).collect::<Vec<_>>().into(),
+            g_j_m2: curve.g.iter().map(|g| g * unit).collect::<Vec<_>>().into(),
+            G: curve.g.into(),
+            G_max: curve.g_max,
+            g_max_j_m2: curve.g_max * unit,
+            time_of_max_s: curve.time_of_max * scales.time_s,
+            G_scale_j_m2: unit,
+            critical_G: critical,
+            critical_j_m2: critical * unit,
+            propagates: curve.g_max >= critical,
+        })
+    }
+}
+
+/// A point in mm.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PointMm {
+    pub x_mm: f64,
+    pub y_mm: f64,
+}
+
+/// A polyline in mm.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PolylineMm {
+    pub x_mm: Samples,
+    pub y_mm: Samples,
+}
+
+impl PolylineMm {
+    fn new(points: &[(f64, f64)], mm: f64) -> Self {
+        Self { x_mm: points.iter().map(|p| p.0 * mm).collect::<Vec<_>>().into(), y_mm: points.iter().map(|p| p.1 * mm).collect::<Vec<_>>().into() }
+    }
+}
+
+/// The eye's outline, the interface C4 and the points a, b, in mm. Origin O = the posterior lens
+/// point, x along the eye's axis towards the posterior pole, y lateral.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GeometryReport {
+    pub eye_radius_mm: f64,
+    pub lens_distance_mm: f64,
+    pub detachment_radius_mm: f64,
+    pub max_radius_mm: f64,
+    pub lens_edge_radius_mm: f64,
+    /// δ·R̄: the thickness of the detached layer at the posterior pole.
+    pub detachment_length_mm: f64,
+    pub point_a: PointMm,
+    pub point_b: PointMm,
+    /// The retina from the lens edge round the posterior pole to the other lens edge.
+    pub outline: PolylineMm,
+    /// C4, the arc r = Rd from b to a.
+    pub interface: PolylineMm,
+}
+
+impl GeometryReport {
+    pub fn new(eye: &Eye, eye_radius_mm: f64) -> Self {
+        let mm = eye_radius_mm;
+        let d0 = eye.lens_distance;
+        let rc = eye.lens_edge_radius;
+        // Angle about the centre of the lens edge (0, r_c).
+        let start = rc.atan2(-d0);
+        let arc: Vec<(f64, f64)> = uniform(start, -start, OUTLINE_POINTS).into_iter().map(|theta| (d0 + theta.cos(), theta.sin())).collect();
+        let phi_a = eye.detachment_point_angle();
+        let rd = eye.detachment_radius;
+        let interface: Vec<(f64, f64)> = uniform(-phi_a, phi_a, INTERFACE_POINTS).into_iter().map(|phi| Eye::position(rd, phi)).collect();
+        let (ax, ay) = Eye::position(rd, phi_a);
+        Self {
+            eye_radius_mm: mm,
+            lens_distance_mm: d0 * mm,
+            detachment_radius_mm: rd * mm,
+            max_radius_mm: eye.max_radius * mm,
+            lens_edge_radius_mm: rc * mm,
+            detachment_length_mm: eye.detachment() * mm,
+            point_a: PointMm { x_mm: ax * mm, y_mm: ay * mm },
+            point_b: PointMm { x_mm: ax * mm, y_mm: -ay * mm },
+            outline: PolylineMm::new(&arc, mm),
+            interface: PolylineMm::new(&interface, mm),
+        }
+    }
+}
+
+/// One quantity on a field grid, in SI units (or normalised to a largest |value| of 1 for mode shapes).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FieldValuesReport {
+    pub quantity: Quantity,
+    /// "µm", "Pa", "N/m³", or "1" for a normalised mode shape.
+    pub unit: &'static str,
+    pub values: Samples,
+    pub min: f64,
+    pub max: f64,
+}
+
+/// One quantity at one instant (or of one mode shape) on a grid, with the displacement
+/// components for arrows. Node positions are the grid's ([`GridPositions`]): the CLI writes them
+/// beside the fields, the wasm API hands out one cached pair of arrays per grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FieldFrame {
+    pub nr: usize,
+    pub nphi: usize,
+    #[serde(flatten)]
+    pub field: FieldValuesReport,
+    /// Displacement components at every node (µm, or with the shape's normalisation).
+    pub u_um: Samples,
+    pub v_um: Samples,
+}
+
+/// Node positions of a field grid in mm: node (i, k) at index i·nphi + k.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GridPositions {
+    pub nr: usize,
+    pub nphi: usize,
+    pub x_mm: Samples,
+    pub y_mm: Samples,
+}
+
+impl GridPositions {
+    pub fn new(grid: &FieldGrid, eye_radius_mm: f64) -> Self {
+        let p = grid.positions();
+        Self {
+            nr: grid.radial_nodes,
+            nphi: grid.angular_nodes,
+            x_mm: p.iter().map(|q| q.0 * eye_radius_mm).collect::<Vec<_>>().into(),
+            y_mm: p.iter().map(|q| q.1 * eye_radius_mm).collect::<Vec<_>>().into(),
+        }
+    }
+}
+
+/// What a field frame shows: the response at an instant or one mode's shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Snapshot {
+    /// The response to the saccade of this amplitude at this time (s).
+    Response { amplitude_deg: f64, time_s: f64 },
+    /// Mode `index` with η = 1, normalised to a largest |value| of 1.
+    Mode { index: usize },
+}
+
+/// `quantity` on `grid` for `snapshot`.
+pub fn field_frame(solver: &Solver, grid: &FieldGrid, snapshot: Snapshot, quantity: Quantity) -> Result<FieldFrame> {
+    let basis = &solver.basis;
+    let scales = solver.problem.scales;
+    let (states, acceleration, normalise) = match snapshot {
+        Snapshot::Response { amplitude_deg, time_s } => {
+            if !(time_s.is_finite() && time_s >= 0.0) {
+                return Err(VitreousError::invalid("time_s", "must be a time ≥ 0"));
+            }
+            let response = solver.response(amplitude_deg)?;
+            let t = time_s / scales.time_s;
+            (response.states(t), response.frame.acceleration_at(t), false)
+        }
+        Snapshot::Mode { index } => {
+            let count = basis.modes.len();
+            if index >= count {
+                return Err(VitreousError::invalid("mode", format!("must be from 0 to {} (got {index})", count - 1)));
+            }
+            let mut states = vec![State::default(); count];
+            states[index].displacement = 1.0;
+            (states, 0.0, true)
+        }
+    };
+    let field = grid.evaluate(basis, &states, acceleration, quantity)?;
+    let peak = field.values.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+    // Mode shapes are shown normalised to a largest |value| of 1, their arrows with the same factor.
+    let (unit, factor, displacement_factor) =
+        if normalise { ("1", 1.0 / peak, 1.0 / peak) } else { (quantity.kind().unit(), quantity.kind().si_factor(&scales), scales.displacement_um()) };
+    let values: Vec<f64> = field.values.iter().map(|v| v * factor).collect();
+    let (min, max) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+    Ok(FieldFrame {
+        nr: grid.radial_nodes,
+        nphi: grid.angular_nodes,
+        field: FieldValuesReport { quantity, unit, values: values.into(), min, max },
+        u_um: field.displacement.iter().map(|d| d.0 * displacement_factor).collect::<Vec<_>>().into(),
+        v_um: field.displacement.iter().map(|d| d.1 * displacement_factor).collect::<Vec<_>>().into(),
+    })
+}
+
+/// Several quantities at one instant with the grid's node positions (the CLI's `fields --json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FieldSnapshot {
+    pub model: ModelKind,
+    pub detachment: f64,
+    pub amplitude_deg: f64,
+    pub time_ms: f64,
+    #[serde(flatten)]
+    pub grid: GridPositions,
+    pub u_um: Samples,
+    pub v_um: Samples,
+    /// By quantity name.
+    pub fields: BTreeMap<&'static str, FieldValuesReport>,
+}
+
+/// One detachment size of the threshold path.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[allow(non_snake_case)]
+pub struct ThresholdRowReport {
+    pub detachment: f64,
+    pub amplitudes_deg: Vec<f64>,
+    /// G_max per amplitude, nondimensional.
+    pub G_max: Vec<f64>,
+    pub g_max_j_m2: Samples,
+    /// None when G_max stays on one side of 4γ over 10°–50°.
+    pub critical_amplitude_deg: Option<f64>,
+    pub omega: Vec<f64>,
+    pub frequency_hz: Samples,
+}
+
+impl ThresholdRowReport {
+    pub fn new(row: &ThresholdRow, amplitudes_deg: &[f64], scales: &crate::params::Scales) -> Self {
+        Self {
+            detachment: row.detachment,
+            amplitudes_deg: amplitudes_deg.to_vec(),
+            G_max: row.g_max.clone(),
+            g_max_j_m2: row.g_max.iter().map(|g| g * scales.energy_release_j_m2).collect::<Vec<_>>().into(),
+            critical_amplitude_deg: row.critical_amplitude_deg,
+            omega: row.omega.clone(),
+            frequency_hz: row.omega.iter().map(|&w| scales.frequency_hz(w)).collect::<Vec<_>>().into(),
+        }
+    }
+}
+
+/// The threshold path over detachment sizes (the CLI's `threshold --json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[allow(non_snake_case)]
+pub struct ThresholdTable {
+    pub model: ModelKind,
+    pub detachment: Vec<f64>,
+    pub amplitudes: Vec<f64>,
+    /// G_max[δ][A], nondimensional.
+    pub G_max: Vec<Vec<f64>>,
+    pub critical_amplitude: Vec<Option<f64>>,
+    /// Ã_cr = A_cr/(4γ) (Eq. 3.31), in °·m²/J.
+    pub critical_amplitude_per_bond_energy: Vec<Option<f64>>,
+    pub stability: Vec<&'static str>,
+    pub bond_energy_j_m2: f64,
+    pub rows: Vec<ThresholdRowReport>,
+}
+
+impl ThresholdTable {
+    pub fn new(model: ModelKind, bond_energy_j_m2: f64, detachments: &[f64], amplitudes: &[f64], rows: Vec<ThresholdRowReport>) -> Result<Self> {
+        let critical: Vec<Option<f64>> = rows.iter().map(|r| r.critical_amplitude_deg).collect();
+        let per_bond = 1.0 / (4.0 * bond_energy_j_m2);
+        Ok(Self {
+            model,
+            detachment: detachments.to_vec(),
+            amplitudes: amplitudes.to_vec(),
+            G_max: rows.iter().map(|r| r.G_max.clone()).collect(),
+            critical_amplitude_per_bond_energy: critical.iter().map(|c| c.map(|a| a * per_bond)).collect(),
+            stability: threshold_stability(detachments, &critical)?,
+            critical_amplitude: critical,
+            bond_energy_j_m2,
+            rows,
+        })
+    }
+}
+
+/// Where a growing detachment stops (δ is nondimensional; × R̄ for mm).
+pub type ProgressionReport = Progression;
