@@ -6,12 +6,24 @@ Usage (from anywhere; needs python3 + numpy and a built release binary):
     cargo build --release
     python3 scripts/validation_report.py            # writes docs/VALIDATION.md
     python3 scripts/validation_report.py --out /tmp/V.md
+    python3 scripts/validation_report.py --quick    # reduced grids, writes a temporary file
 
-Every number in the report comes from the `vitreous` CLI (`--json`), run here through
-subprocess, except one independent check: the roots of the constrained frequency equation
-(3.20) are recomputed with a Pruefer-angle shooting method written below in numpy (it shares no
-code with the solver). Nothing is tuned: the solver runs with its defaults unless a section says
-otherwise. The run takes a few minutes; progress goes to stderr.
+Every number in the report comes from the `vitreous` CLI (`--json`), run here through subprocess,
+except the independent roots of the constrained frequency equation (3.20), which are read from the
+committed fixture tests/fixtures/constrained_roots.json (numpy Pruefer shooting,
+tests/fixtures/gen_constrained_roots.py; it shares no code with the solver). Nothing is tuned: the
+solver runs with its defaults unless a section says otherwise.
+
+Structure: one function per report section (`section_*`), each returning its markdown and a list of
+verdict records (claim, seed value, our value, verdict, reason). Every verdict and every concluding
+sentence is computed from the numbers it summarises. Seed claims are tabulated in section 9, the
+report's own consistency checks after them, and failed checks become section 11's open findings.
+Hand-written text lives in docs/validation-notes.md (named blocks, included where `note()` is
+called); regeneration keeps it.
+
+`--quick` runs the same section functions on reduced grids (fewer δ, amplitudes, bases, shear
+moduli) in a few seconds, writes to a temporary file (never to docs/VALIDATION.md) and exits
+non-zero on any exception; scripts/test.sh runs it so this code cannot rot.
 """
 
 import argparse
@@ -21,75 +33,138 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "target", "release", "vitreous")
 OUT_DEFAULT = os.path.join(ROOT, "docs", "VALIDATION.md")
+NOTES = os.path.join(ROOT, "docs", "validation-notes.md")
 FE_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "fe", "fe_constrained.json")
+ROOTS_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "constrained_roots.json")
 
-# Model constants the independent check needs (the solver's defaults, MODEL.md §1).
+# Model constants the report's own arithmetic needs (the solver's defaults, MODEL.md §1).
 D0 = 4.8 / 11.0
 R0 = 1.0 + D0
 RC = math.sqrt(1.0 - D0 * D0)
-NU = 0.49
-KAPPA = 2.0 * (1.0 - NU) / (1.0 - 2.0 * NU)
 MU = 0.354
-T0 = 0.11  # s, time scale R·sqrt(rho/G_ref)
-
-DELTAS4 = [0.036, 0.136, 0.236, 0.436]
-AMPS = [10, 15, 20, 25, 30, 35, 40, 45, 50]
-AMPS_EXT = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 14, 16, 18, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65]
-GRID_C = "0.036:0.436:21"
-GRID_F = "0.036:0.436:11"
-DELTAS11 = [round(0.036 + 0.04 * i, 3) for i in range(11)]
-BASES = ["6,3,6,4", "6,4,6,6", "8,4,8,6", "8,5,8,8", "10,5,10,8"]
-SHEAR = [5.0, 10.0, 20.0]  # Pa -> G = 0.5, 1, 2
+DEFAULT_BASIS = "6,3,6,4"
 SEED_T_MAX = 0.051  # s, the seed's time of maximum response for (0.236, 20°)
+SEED_ACR = 28.08  # °, the seed's constrained A_cr at δ = 0.136 (the calibration of γ)
+D_REF, A_REF = 0.236, 20  # the seed's reference case
+D_CAL = 0.136  # the calibration detachment
+ROOT_FLOOR_REL = 1e-12  # as tests/constrained_roots.rs
+ROOT_SAFETY = 2.0  # × the fixture's per-root error estimate, as tests/constrained_roots.rs
+IDENTITY_TOL = 1e-6  # mapped-metric v-only vs constrained
+RITZ_RQ_TOL = 1e-9  # |RQ/ω² − 1| of Ritz modes
 
-T_START = time.time()
-LOG = []  # every CLI call: (args, seconds, ok)
+# Order of the seed's claims in section 9 (MODEL.md §10, then the numeric claims of the seed text).
+CLAIM_ORDER = ["fall", "bunch", "antisym", "dominant", "overdamped", "full-below", "u-over-v", "g-ratio",
+               "v-ratio", "constrained-path", "full-path", "shear-acr", "shear-omega", "t-max", "exact",
+               "acr-cal"]
 
 
-def progress(msg):
-    print(f"[{time.time() - T_START:6.1f} s] {msg}", file=sys.stderr, flush=True)
+@dataclass(frozen=True)
+class Grids:
+    deltas4: tuple  # the mode tables (must be δ of the roots fixture)
+    amps: tuple  # threshold amplitudes (the saccade law's window; must contain A_REF)
+    amps_ext: tuple  # extended amplitudes of the interpolated supplement
+    grid_c: str  # constrained threshold grid "lo:hi:count"
+    grid_f: str  # full / v-only threshold grid (a subset of grid_c), also the frequency sweeps
+    bases: tuple  # nested full-model bases (the first is the default)
+    shear: tuple  # shear moduli in Pa (must contain 10)
+    timing_amps: tuple  # saccade timing table
+    probe_amps: tuple  # amplitudes above the law's monotone range
+    progressions: tuple  # (model, δ0, A)
 
 
+FULL = Grids(
+    deltas4=(0.036, 0.136, 0.236, 0.436),
+    amps=(10, 15, 20, 25, 30, 35, 40, 45, 50),
+    amps_ext=(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 14, 16, 18, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65),
+    grid_c="0.036:0.436:21",
+    grid_f="0.036:0.436:11",
+    bases=(DEFAULT_BASIS, "6,4,6,6", "8,4,8,6", "8,5,8,8", "10,5,10,8"),
+    shear=(5.0, 10.0, 20.0),
+    timing_amps=(10, 20, 30, 40, 45, 50, 60, 65),
+    probe_amps=(60, 66, 67, 67.5, 68, 70, 80, 90),
+    progressions=(("constrained", 0.136, 30), ("constrained", 0.036, 30), ("constrained", 0.236, 10),
+                  ("full", 0.136, 30), ("full", 0.236, 50)),
+)
+QUICK = Grids(
+    deltas4=(0.136, 0.436),
+    amps=(10, 20, 45, 50),
+    amps_ext=(5, 10, 20, 45, 50, 60, 65),
+    grid_c="0.036:0.436:5",
+    grid_f="0.036:0.436:3",
+    bases=(DEFAULT_BASIS, "6,4,6,6"),
+    shear=(10.0, 20.0),
+    timing_amps=(20, 65),
+    probe_amps=(66, 70),
+    progressions=(("constrained", 0.136, 30), ("full", 0.236, 50)),
+)
+
+
+def grid_points(spec):
+    lo, hi, n = spec.split(":")
+    lo, hi, n = float(lo), float(hi), int(n)
+    return [round(lo + (hi - lo) * i / (n - 1), 3) for i in range(n)]
+
+
+# ---------------------------------------------------------------- CLI runner
 class CliError(Exception):
-    pass
+    def __init__(self, status, msg):
+        super().__init__(f"exit status {status}: {msg}")
+        self.status = status
 
 
-_CACHE = {}
+class Cli:
+    """Runs `vitreous ARGS --json`, caching every answer (and every error) by its arguments."""
+
+    def __init__(self, binary):
+        self.binary = binary
+        self.cache = {}
+        self.log = []  # (args, seconds, ok)
+
+    def __call__(self, *args):
+        key = tuple(str(a) for a in args)
+        if key not in self.cache:
+            t = time.time()
+            p = subprocess.run([self.binary, *key, "--json"], capture_output=True, text=True)
+            self.log.append((" ".join(key), time.time() - t, p.returncode == 0))
+            if p.returncode != 0:
+                msg = (p.stderr.strip() or p.stdout.strip() or f"exit status {p.returncode}").splitlines()
+                msg = " ".join(m.strip() for m in msg if m.strip())
+                msg = re.sub(r"thread '(\w+)' \(\d+\)", r"thread '\1'", msg)  # drop the OS thread id
+                self.cache[key] = CliError(p.returncode, msg)
+            else:
+                self.cache[key] = json.loads(p.stdout)
+        out = self.cache[key]
+        if isinstance(out, CliError):
+            raise out
+        return out
+
+    def attempt(self, *args):
+        """(answer, None) or (None, CliError)."""
+        try:
+            return self(*args), None
+        except CliError as e:
+            return None, e
 
 
-def cli(*args):
-    """Run `vitreous ARGS --json`; return the parsed JSON or raise CliError with the message."""
-    key = tuple(str(a) for a in args)
-    if key in _CACHE:
-        return _CACHE[key]
-    cmd = [BIN] + list(key) + ["--json"]
-    t = time.time()
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    LOG.append((" ".join(key), time.time() - t, p.returncode == 0))
-    if p.returncode != 0:
-        msg = (p.stderr.strip() or p.stdout.strip() or f"exit status {p.returncode}").splitlines()
-        msg = " ".join(m.strip() for m in msg if m.strip())
-        msg = re.sub(r"thread '(\w+)' \(\d+\)", r"thread '\1'", msg)  # drop the OS thread id
-        err = CliError(f"exit status {p.returncode}: {msg}")
-        _CACHE[key] = err
-        raise err
-    out = json.loads(p.stdout)
-    _CACHE[key] = out
-    return out
+class Ctx:
+    """What every section function needs: the grids, the CLI runner, the notes, the roots fixture."""
 
+    def __init__(self, grids, cli, notes, roots):
+        self.g, self.cli, self.notes, self.roots = grids, cli, notes, roots
+        self.deltas_f = grid_points(grids.grid_f)
+        self.t_start = time.time()
 
-def try_cli(*args):
-    try:
-        return cli(*args), None
-    except CliError as e:
-        return None, str(e)
+    def progress(self, msg):
+        print(f"[{time.time() - self.t_start:6.1f} s] {msg}", file=sys.stderr, flush=True)
 
 
 # ---------------------------------------------------------------- formatting
@@ -108,11 +183,36 @@ def f(x, sig=5):
     return f"{x:.{sig}g}"
 
 
+def fl(xs, sig=5, sep=", "):
+    return sep.join(f(x, sig) for x in xs)
+
+
+def rng(xs, sig=3, sep="–"):
+    xs = np.asarray(xs, float)
+    return f"{f(xs.min(), sig)}{sep}{f(xs.max(), sig)}"
+
+
+def cell(c):
+    """A table cell: numbers formatted, '|' escaped (GitHub would split the cell there)."""
+    return (c if isinstance(c, str) else f(c)).replace("|", "\\|")
+
+
 def table(headers, rows):
-    out = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
+    out = ["| " + " | ".join(map(cell, headers)) + " |", "|" + "|".join("---" for _ in headers) + "|"]
     for r in rows:
-        out.append("| " + " | ".join(f(c) if not isinstance(c, str) else c for c in r) + " |")
-    return "\n".join(out)
+        out.append("| " + " | ".join(map(cell, r)) + " |")
+    return "\n".join(out) + "\n"
+
+
+def sci(x):
+    """3.087e-3 (not 3.087e-03)."""
+    m, e = f"{x:.3e}".split("e")
+    return f"{float(m):g}e{int(e)}"
+
+
+def pm(x, sig=2):
+    """A signed number: −8.9 or +32."""
+    return ("+" if x > 0 else "−" if x < 0 else "") + f(abs(x), sig)
 
 
 def nj(m):
@@ -124,78 +224,68 @@ def dom(m):
     return f"{d.get('field', '?')}({d.get('n', '?')},{d.get('j', '?')})"
 
 
-# ---------------------------------------------------------------- independent root check
-# The constrained frequency equation (3.20) for G1 = G2, rho1 = rho2 (alpha = omega) says that the
-# radial functions V1 = J_xi(w r) (S1, 0 < r < Rd) and V2 (order-1 Bessel, V2(R0) = 0) and their
-# slopes match at r = Rd. In Pruefer form theta = atan2(V, r V') the j-th root is where the angle
-# shot forward from r = 0 and the angle shot backward from R0 differ by j*pi at Rd.
-def _rk4(fun, y, xs, *a):
-    for x0, x1 in zip(xs[:-1], xs[1:]):
-        h = x1 - x0
-        k1 = fun(x0, y, *a)
-        k2 = fun(x0 + h / 2, y + h / 2 * k1, *a)
-        k3 = fun(x0 + h / 2, y + h / 2 * k2, *a)
-        k4 = fun(x1, y + h * k3, *a)
-        y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return y
+def sym_label(m):
+    return "S" if m["symmetric"] else "A"
 
 
-def _prufer_s1(s, th, w, xi, sc):  # in s = ln r
-    r = np.exp(s)
-    c, sn = np.cos(th), np.sin(th)
-    return sc * c * c + (w * w * r * r - xi * xi) / sc * sn * sn
+def yes_no(ok):
+    return "yes" if ok else "**no**"
 
 
-def _prufer_s2(r, th, w, sc):
-    c, sn = np.cos(th), np.sin(th)
-    return sc / r * c * c + (w * w * r - 1.0 / r) / sc * sn * sn
+def list_or_none(xs):
+    return f"{xs}" if xs else "none"
 
 
-def _mismatch(w, xi, delta, steps=3000):
-    """(theta1 - theta2)/pi at Rd, modified Pruefer angle tan(theta) = sc V / (r V'), sc = max(w Rd, 1)."""
-    rd = R0 - delta
-    r0 = 1e-3 * rd
-    sc = np.maximum(w * rd, 1.0)
-    th0 = np.arctan2(sc, xi - w * w * r0 * r0 / (2 * (xi + 1)))  # V ~ r^xi (1 - (w r)^2/(4(xi+1)))
-    th1 = _rk4(_prufer_s1, th0, np.linspace(np.log(r0), np.log(rd), steps + 1), w, xi, sc)
-    th2 = _rk4(_prufer_s2, np.zeros_like(th1), np.linspace(R0, rd, steps + 1), w, sc)
-    return (th1 - th2) / np.pi
+# ---------------------------------------------------------------- notes (hand-written text)
+NOTE_RE = re.compile(r"<!-- note: ([\w-]+) -->\n(.*?)\n<!-- end note -->", re.S)
 
 
-def independent_roots(delta, N=6, J=3, wmax=60.0, ngrid=1200, sub=16, rounds=4):
-    """omega[n-1, j-1]: j-th root of (3.20) for mode number n (Pruefer shooting, RK4)."""
-    ns = np.arange(1, N + 1)
-    xi = np.sqrt(1 + KAPPA * ns * ns)
-    ws = np.linspace(0.05, wmax, ngrid)
-    D = _mismatch(np.tile(ws, (N, 1)), xi[:, None], delta)
-    lo = np.full((N, J), np.nan)
-    hi = np.full((N, J), np.nan)
-    for i in range(N):
-        for j in range(1, J + 1):
-            idx = np.nonzero((D[i, :-1] < j) & (D[i, 1:] >= j))[0]
-            if len(idx):
-                lo[i, j - 1], hi[i, j - 1] = ws[idx[0]], ws[idx[0] + 1]
-    ok = ~np.isnan(lo)
-    lv, hv = lo[ok], hi[ok]
-    xiv = np.repeat(xi[:, None], J, 1)[ok]
-    target = np.tile(np.arange(1, J + 1), (N, 1))[ok]
-    t = np.linspace(0, 1, sub)
-    rows = np.arange(len(lv))
-    for _ in range(rounds):
-        W = lv[:, None] + (hv - lv)[:, None] * t[None, :]
-        Dv = _mismatch(W, xiv[:, None], delta) - target[:, None]
-        k = np.array([min(sub - 2, max(0, np.argmax(row >= 0) - 1)) for row in Dv])
-        a, b = W[rows, k], W[rows, k + 1]
-        fa, fb = Dv[rows, k], Dv[rows, k + 1]
-        lv, hv = a, b
-    out = np.full((N, J), np.nan)
-    out[ok] = a - fa * (b - a) / (fb - fa)
-    return out
+def load_notes(path):
+    with open(path) as fh:
+        return dict(NOTE_RE.findall(fh.read()))
+
+
+def note(ctx, name):
+    if name not in ctx.notes:
+        raise KeyError(f"{NOTES} has no block '<!-- note: {name} -->'")
+    return ctx.notes[name].strip() + "\n"
+
+
+# ---------------------------------------------------------------- verdict records
+@dataclass
+class Verdict:
+    claim: str
+    seed: str  # the seed's value (seed claims) or what must hold (checks)
+    ours: str
+    verdict: str
+    reason: str
+    key: str = ""  # seed claims: position in CLAIM_ORDER
+    is_check: bool = False
+    ok: bool = True  # checks: whether it holds
+    reproduce: str = ""  # checks: a command that shows the numbers
+
+    def row(self):
+        return [self.claim, self.seed, self.ours, self.verdict, self.reason]
+
+
+def claim(key, text, seed, ours, verdict, reason):
+    assert key in CLAIM_ORDER, key
+    return Verdict(text, seed, ours, verdict, reason, key=key)
+
+
+def check(text, expected, ours, ok, reason, reproduce):
+    return Verdict(text, expected, ours, "holds" if ok else "**fails**", reason, is_check=True, ok=bool(ok),
+                   reproduce=reproduce)
+
+
+def grade(n_ok, n, all_="agree", some="partly", none_="disagree"):
+    """agree / partly / disagree by how many of n cases satisfy the claim."""
+    return all_ if n_ok == n else (none_ if n_ok == 0 else some)
 
 
 # ---------------------------------------------------------------- helpers on CLI output
-def modes(model, delta, *extra):
-    return cli("modes", "--model", model, "--detachment", delta, *extra)["modes"]
+def modes(ctx, model, delta, *extra):
+    return ctx.cli("modes", "--model", model, "--detachment", delta, *extra)["modes"]
 
 
 def sym_modes(ms):
@@ -206,13 +296,33 @@ def asym_modes(ms):
     return [m for m in ms if not m["symmetric"]]
 
 
-def threshold(model, grid, amps, *extra):
-    return cli("threshold", "--model", model, "--detachments", grid,
-               "--amplitudes", ",".join(str(a) for a in amps), *extra)
+def threshold(ctx, model, grid, amps, *extra):
+    return ctx.cli("threshold", "--model", model, "--detachments", grid,
+                   "--amplitudes", ",".join(str(a) for a in amps), *extra)
 
 
-def saccade_timing(amp):
-    s = cli("saccade", "--amplitude", amp)
+def thresholds(ctx, amps):
+    """The three models' threshold runs on the report's grids."""
+    g = ctx.g
+    return {"constrained": threshold(ctx, "constrained", g.grid_c, amps),
+            "full": threshold(ctx, "full", g.grid_f, amps),
+            "vonly": threshold(ctx, "vonly", g.grid_f, amps)}
+
+
+def err(ctx, model, delta, amp, *extra):
+    return ctx.cli("err", "--model", model, "--detachment", delta, "--amplitude", amp, *extra)
+
+
+def index_of(values, x, tol=1e-9):
+    """Index of x in a list of floats (tolerant), or None."""
+    for i, v in enumerate(values):
+        if abs(v - x) < tol:
+            return i
+    return None
+
+
+def saccade_timing(ctx, amp):
+    s = ctx.cli("saccade", "--amplitude", amp)
     c = s["coefficients"]
     ts = s["duration_s"]
     t = np.linspace(0.0, ts, 200001)
@@ -229,7 +339,15 @@ def interp_crossing(amps, g, level):
     return None
 
 
-def monotone_report(x, y):
+def crossing_rank(amps, g, level):
+    """The crossing as a comparable number: ±inf where G_max stays above/below `level` throughout."""
+    a = interp_crossing(amps, g, level)
+    if a is not None:
+        return a
+    return -math.inf if g[0] >= level else math.inf
+
+
+def monotone_report(y):
     d = np.diff(np.asarray(y, float))
     if np.all(d > 0):
         return "increasing"
@@ -238,123 +356,178 @@ def monotone_report(x, y):
     return "non-monotone"
 
 
-# ================================================================= main
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default=OUT_DEFAULT)
-    args = ap.parse_args()
-    if not os.path.exists(BIN):
-        sys.exit(f"{BIN} not found: run `cargo build --release` first")
-    version = subprocess.run([BIN, "--version"], capture_output=True, text=True).stdout.strip()
-    git = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "src"], capture_output=True, text=True).stdout.strip()
+def describe_runs(xs, ys, unit="°"):
+    """'rises 40°–45°, falls 45°–55°, rises 55°–65°' for a sampled curve."""
+    d = np.sign(np.diff(np.asarray(ys, float)))
+    runs, start = [], 0
+    for k in range(1, len(d) + 1):
+        if k == len(d) or d[k] != d[start]:
+            word = "rises" if d[start] > 0 else ("falls" if d[start] < 0 else "is flat")
+            runs.append(f"{word} {xs[start]:g}{unit}–{xs[k]:g}{unit}")
+            start = k
+    return ", ".join(runs)
 
-    S = []  # report sections (markdown strings)
-    verdicts = []  # (claim, seed, ours, verdict, reason)
-    anomalies = []  # (what, command)
 
-    # ------------------------------------------------------------ section 2: constrained modes
-    progress("constrained modes and independent root check")
-    sec = ["## 2. Constrained model: frequencies, damping, true-domain Rayleigh quotients\n",
-           "ω is nondimensional (time scale T0 = 0.11 s; f = ω/(2π T0)). ζ = c̃/(2ωm̃); with μ1 = μ2 = μ "
-           "this is ζ = μω/2 = 0.177 ω, so a mode is overdamped exactly when ω > 2/μ = 5.650. "
-           "P is the participation (modal force per unit frame acceleration, unit modal mass). "
-           "RQ/ω² is the Rayleigh quotient of the same separable shape on the true eye domain divided by ω² "
-           "(ω² is its Rayleigh quotient on the mapped domain): the excess is the error of the seed's "
-           "separable approximation. ω_indep is the j-th root of (3.20) for mode number n recomputed "
-           "independently (numpy Prüfer shooting in this script, ~1e-8 relative accuracy); "
-           "ω_vonly,mapped is the v-only Ritz model with `--metric mapped`, whose trial functions are these "
-           "very modes, so it must reproduce ω exactly if the modes are exact for the mapped problem.\n"]
-    c_modes = {}
-    root_bad = []
-    mapped_bad = []
-    overdamped_all = True
-    rq_ratio_rows = []
-    for d in DELTAS4:
-        ms = modes("constrained", d)
-        c_modes[d] = ms
-        ind = independent_roots(d)
-        vm = modes("vonly", d, "--metric", "mapped")
+def fe_reference(cases):
+    """(finest-level ω1, Richardson estimate from the three finest levels or None)."""
+    w_fe = cases[-1]["omega"][0]
+    if len(cases) >= 3:
+        w0, w1, w2 = (c["omega"][0] for c in cases[-3:])
+        d1, d2 = w0 - w1, w1 - w2
+        if d1 > 0 and d2 > 0 and d2 < d1:
+            p = math.log2(d1 / d2)
+            return w_fe, w2 - d2 / (2 ** p - 1)
+    return w_fe, None
+
+
+def load_roots(path):
+    """{δ: {(n, j): root}} and the fixture's header."""
+    with open(path) as fh:
+        fx = json.load(fh)
+    return {round(c["delta"], 6): {(r["n"], r["j"]): r for r in c["roots"]} for c in fx["cases"]}, fx
+
+
+# ================================================================= section 2: constrained modes
+def section_constrained(ctx):
+    g = ctx.g
+    roots, fx = ctx.roots
+    ctx.progress("constrained modes against the independent roots (fixture)")
+    md = ["## 2. Constrained model: frequencies, damping, true-domain Rayleigh quotients\n",
+          f"ω is nondimensional (time scale T0 = 0.11 s; f = ω/(2π T0)). ζ = c̃/(2ωm̃); with μ1 = μ2 = μ "
+          f"this is ζ = μω/2 = {MU / 2:.3f} ω, so a mode is overdamped exactly when ω > 2/μ = {2 / MU:.3f}. "
+          "P is the participation (modal force per unit frame acceleration, unit modal mass). "
+          "RQ/ω² is the Rayleigh quotient of the same separable shape on the true eye domain divided by ω² "
+          "(ω² is its Rayleigh quotient on the mapped domain): the excess is the error of the seed's "
+          "separable approximation. ω_indep is the j-th root of (3.20) for mode number n recomputed "
+          "independently (numpy Prüfer shooting, `tests/fixtures/gen_constrained_roots.py`, read from "
+          f"`tests/fixtures/constrained_roots.json`; its Richardson error estimate is at most "
+          f"{f(fx['accuracy_rel'], 2)} relative); "
+          "ω_vonly,mapped is the v-only Ritz model with `--metric mapped`, whose trial functions are these "
+          "very modes, so it must reproduce ω exactly if the modes are exact for the mapped problem.\n"]
+    verdicts = []
+    root_bad, mapped_bad, rq_rows, under, zeta_dev = [], [], [], [], []
+    root_rel, mapped_rel, n_modes = [], [], 0
+    for d in g.deltas4:
+        ms = modes(ctx, "constrained", d)
+        ind = roots[round(d, 6)]
+        vm = modes(ctx, "vonly", d, "--metric", "mapped")
         rows = []
         for k, m in enumerate(ms):
+            n_modes += 1
             w = m["omega"]
-            wi = ind[m["n"] - 1, m["j"] - 1]
+            r = ind[(m["n"], m["j"])]
+            wi = r["omega"]
             rel = (w - wi) / wi
             wv = vm[k]["omega"] if k < len(vm) else float("nan")
             relv = (wv - w) / w
             rq = m["rayleigh_quotient_true_domain"]
-            rows.append([k + 1, nj(m), "S" if m["symmetric"] else "A", w, m["frequency_hz"], m["zeta"],
-                         "yes" if m["zeta"] > 1 else "**no**", f(m["participation"], 4), rq / w ** 2,
-                         f(wi, 7), f(rel, 2), f(wv, 7), f(relv, 2)])
-            if m["zeta"] <= 1:
-                overdamped_all = False
-            if abs(rel) > 1e-6:
-                root_bad.append((d, nj(m), w, wi, rel))
-            if abs(relv) > 1e-6:
+            rows.append([k + 1, nj(m), sym_label(m), w, m["frequency_hz"], m["zeta"], yes_no(m["zeta"] > 1),
+                         f(m["participation"], 4), rq / w ** 2, f(wi, 7), f(rel, 2), f(wv, 7), f(relv, 2)])
+            root_rel.append(abs(rel))
+            mapped_rel.append(abs(relv))
+            if not abs(w - wi) <= max(ROOT_SAFETY * r["accuracy"], ROOT_FLOOR_REL * wi):
+                root_bad.append((d, nj(m), w, wi, rel, r["accuracy"]))
+            if not abs(relv) <= IDENTITY_TOL:
                 mapped_bad.append((d, k + 1, nj(m), w, wv, relv))
-            rq_ratio_rows.append((d, m["n"], m["j"], rq / w ** 2))
-        sec.append(f"### δ = {d}\n")
-        sec.append(table(["k", "(n,j)", "sym", "ω", "f [Hz]", "ζ", "ζ>1", "P", "RQ_true/ω²",
-                          "ω_indep", "rel. diff", "ω_vonly,mapped", "rel. diff"], rows) + "\n")
-    rq_all = np.array([r[3] for r in rq_ratio_rows])
-    rq11 = [r[3] for r in rq_ratio_rows if r[1] == 1 and r[2] == 1]
-    sec.append(f"**Rayleigh-quotient excess.** Over these 4×18 modes RQ_true/ω² ranges from {f(rq_all.min(), 4)} "
-               f"to {f(rq_all.max(), 4)} (median {f(np.median(rq_all), 4)}); for mode (1,1) it is "
-               + ", ".join(f"{f(x, 4)} (δ = {d})" for x, d in zip(rq11, DELTAS4))
-               + ". So the separable shapes are far from the true-domain modes: on the true domain "
-                 "the same shapes are √(RQ/ω²) stiffer in frequency terms.\n")
-    n_od = sum(1 for d in DELTAS4 for m in c_modes[d] if m["zeta"] > 1)
-    under = [(d, nj(m), m["omega"], m["zeta"]) for d in DELTAS4 for m in c_modes[d] if m["zeta"] <= 1]
-    sec.append(f"**Overdamping.** {n_od} of {4 * 18} modes have ζ > 1. "
-               + ("All are overdamped." if not under else
-                  "Not overdamped: " + "; ".join(f"δ = {d} mode {l} (ω = {f(w)}, ζ = {f(z, 4)})" for d, l, w, z in under)
-                  + ". These are the modes with ω < 2/μ = 5.650.") + "\n")
-    if root_bad:
-        sec.append("**Frequency-equation check: MISMATCH.** The solver's ω differs from the independent root of "
-                   "(3.20) for these modes (relative difference > 1e-6):\n")
-        sec.append(table(["δ", "(n,j)", "ω solver", "ω independent", "rel. diff"],
-                         [[d, l, f(w, 7), f(wi, 7), f(r, 3)] for d, l, w, wi, r in root_bad]) + "\n")
-        sec.append("The affected modes are high n (large ξ_n), where J_ξ(α1 Rd) is tiny (1e-15…1e-30) and the "
-                   "pole-free F(ω) of MODEL.md §5 is tiny everywhere; the solver's values are then not sign "
-                   "changes of F (checked with mpmath while writing this report), i.e. the root finder accepts "
-                   "points where |F| is merely small. Because the solver's mode is then not an eigenfunction of "
-                   "the mapped problem, the v-only Ritz model with `--metric mapped` (last columns) also fails to "
-                   "reproduce it.\n")
-        anomalies.append(("Constrained frequency equation: wrong roots for high-n modes at medium/large δ "
-                          f"({len(root_bad)} of 72 modes, worst rel. diff {f(max(abs(r[4]) for r in root_bad), 3)}; "
-                          "the solver's (4,1),(5,1),(6,1) at δ = 0.436 are 6.834952, 6.698253, 6.971652, evenly "
-                          "spaced by 0.1367, vs true roots 6.713676, 6.812465, 6.879986)",
-                          "vitreous modes --model constrained --detachment 0.436 --json  "
-                          "(compare with: vitreous modes --model vonly --metric mapped --detachment 0.436 --json)"))
-    else:
-        sec.append("**Frequency-equation check.** All 72 solver frequencies agree with the independent roots of "
-                   "(3.20) to better than 1e-6, and the mapped-metric v-only model reproduces them. (While this report was "
-                   "being written, a build before commit 5fd3ef5 failed both checks for high-n modes at δ ≥ 0.236, "
-                   "e.g. (4,1), (5,1), (6,1) at δ = 0.436 came out as 6.834952, 6.698253, 6.971652 instead of "
-                   "6.713676, 6.812465, 6.879986; keep these two columns as a regression check.)\n")
-    if mapped_bad and not root_bad:
-        sec.append("**Mapped-metric identity: MISMATCH** at " + ", ".join(f"δ={d} k={k}" for d, k, *_ in mapped_bad) + ".\n")
-    S.append("\n".join(sec))
+            if m["zeta"] <= 1:
+                under.append((d, nj(m), w, m["zeta"]))
+            zeta_dev.append(abs(m["zeta"] / (MU * w / 2) - 1))
+            rq_rows.append((d, m["n"], m["j"], rq / w ** 2))
+        md.append(f"### δ = {d}\n")
+        md.append(table(["k", "(n,j)", "sym", "ω", "f [Hz]", "ζ", "ζ>1", "P", "RQ_true/ω²",
+                         "ω_indep", "rel. diff", "ω_vonly,mapped", "rel. diff"], rows))
 
-    # ------------------------------------------------------------ section 3: v-only and full
-    progress("v-only and full modes")
-    sec = ["## 3. v-only Ritz and full Ritz models\n",
-           "v-only: Rayleigh–Ritz on the true domain with the 18 constrained modes as trial functions (u ≡ 0). "
-           "Full: the same v-trials plus 24 u-trials (basis 6,3,6,4, 42 modes). The lowest 18 full modes are "
-           "listed. 'dominant' is the trial function with the largest coefficient. RQ_true/ω² must be 1 for Ritz "
-           "modes (consistency).\n"]
-    v_modes, f_modes = {}, {}
-    cf_rows = []
-    for d in DELTAS4:
-        vm = modes("vonly", d)
-        fm = modes("full", d)
-        v_modes[d], f_modes[d] = vm, fm
+    # Rayleigh-quotient excess
+    rq_all = np.array([r[3] for r in rq_rows])
+    rq11 = [(r[0], r[3]) for r in rq_rows if r[1] == 1 and r[2] == 1]
+    if rq_all.min() > 1 and np.median(rq_all) > 1.1:
+        concl = ("So the separable shapes are far from the true-domain modes: on the true domain the same "
+                 "shapes are √(RQ/ω²) stiffer in frequency terms.")
+    elif rq_all.min() > 1:
+        concl = ("Every separable shape is stiffer on the true domain, but by little (median excess below "
+                 "10 %): the shapes are close to true-domain modes.")
+    else:
+        concl = ("Some shapes have RQ_true/ω² ≤ 1, i.e. are no stiffer on the true domain than on the "
+                 "mapped one.")
+    md.append(f"**Rayleigh-quotient excess.** Over these {len(g.deltas4)}×{n_modes // len(g.deltas4)} modes "
+              f"RQ_true/ω² ranges from {f(rq_all.min(), 4)} to {f(rq_all.max(), 4)} (median "
+              f"{f(np.median(rq_all), 4)}); for mode (1,1) it is "
+              + ", ".join(f"{f(x, 4)} (δ = {d})" for d, x in rq11) + ". " + concl + "\n")
+
+    # Overdamping: ζ ≤ 1 exactly for ω ≤ 2/μ
+    slow = {(d, nj(m)) for d in g.deltas4 for m in modes(ctx, "constrained", d) if m["omega"] <= 2 / MU}
+    same_set = slow == {(d, l) for d, l, _, _ in under}
+    md.append(f"**Overdamping.** {n_modes - len(under)} of {n_modes} modes have ζ > 1. "
+              + ("All are overdamped." if not under else
+                 "Not overdamped: " + "; ".join(f"δ = {d} mode {l} (ω = {f(w)}, ζ = {f(z, 4)})" for d, l, w, z in under)
+                 + (f". These are the modes with ω < 2/μ = {2 / MU:.3f}." if same_set else
+                    f". They are not the same as the modes with ω < 2/μ = {2 / MU:.3f}: ζ ≠ μω/2."))
+              + "\n")
+    verdicts.append(check("Constrained ζ = μω/2 (μ1 = μ2)", "exact", f"max |ζ/(μω/2) − 1| = {f(max(zeta_dev), 2)}",
+                          max(zeta_dev) < 1e-9, "c̃ = μ(k̃1 + k̃2) = μω² with unit modal mass",
+                          f"vitreous modes --model constrained --detachment {g.deltas4[-1]} --json"))
+
+    # Frequency-equation check against the fixture
+    worst_root = max(root_rel)
+    if not root_bad:
+        md.append(f"**Frequency-equation check.** All {n_modes} solver frequencies agree with the independent "
+                  f"roots of (3.20) within {ROOT_SAFETY:g}× the fixture's error estimate (largest |rel. diff| "
+                  f"{f(worst_root, 2)}).\n")
+    else:
+        md.append(f"**Frequency-equation check: MISMATCH.** The solver's ω differs from the independent root of "
+                  f"(3.20) by more than {ROOT_SAFETY:g}× the fixture's error estimate for {len(root_bad)} of "
+                  f"{n_modes} modes (n = {sorted({int(l[1]) for _, l, *_ in root_bad})}, "
+                  f"δ = {sorted({d for d, *_ in root_bad})}):\n")
+        md.append(table(["δ", "(n,j)", "ω solver", "ω independent", "rel. diff", "fixture accuracy"],
+                        [[d, l, f(w, 7), f(wi, 7), f(r, 3), f(a, 2)] for d, l, w, wi, r, a in root_bad]))
+    worst_bad = max(root_bad, key=lambda r: abs(r[4])) if root_bad else None
+    verdicts.append(check(
+        "Constrained ω = the independent roots of (3.20)",
+        f"|Δω| ≤ {ROOT_SAFETY:g}× fixture error estimate",
+        f"{n_modes - len(root_bad)}/{n_modes} modes within; largest |rel. diff| {f(worst_root, 2)}"
+        + (f"; worst δ = {worst_bad[0]} {worst_bad[1]}: {f(worst_bad[2], 7)} vs {f(worst_bad[3], 7)}" if worst_bad else ""),
+        not root_bad, "independent Prüfer shooting (tests/fixtures/constrained_roots.json; tests/constrained_roots.rs)",
+        f"vitreous modes --model constrained --detachment {worst_bad[0] if worst_bad else g.deltas4[-1]} --json"))
+    if not mapped_bad:
+        md.append(f"**Mapped-metric identity.** The mapped-metric v-only model reproduces all {n_modes} "
+                  f"frequencies (largest |rel. diff| {f(max(mapped_rel), 2)}).\n")
+    else:
+        md.append("**Mapped-metric identity: MISMATCH** at " + ", ".join(f"δ={d} k={k}" for d, k, *_ in mapped_bad)
+                  + (": the solver's mode is then not an eigenfunction of the mapped problem, consistent with "
+                     "the root mismatch above." if root_bad else ".") + "\n")
+    verdicts.append(check(
+        "v-only Ritz with `--metric mapped` = constrained ω", f"|rel. diff| ≤ {f(IDENTITY_TOL)}",
+        f"{n_modes - len(mapped_bad)}/{n_modes} modes within; largest {f(max(mapped_rel), 2)}",
+        not mapped_bad, "the trial functions are the constrained modes, exact on the mapped domain",
+        f"vitreous modes --model vonly --metric mapped --detachment {mapped_bad[0][0] if mapped_bad else g.deltas4[-1]} --json"))
+    md.append(note(ctx, "roots-history"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 3: v-only and full
+def section_ritz(ctx):
+    g = ctx.g
+    ctx.progress("v-only and full modes")
+    c_modes = {d: modes(ctx, "constrained", d) for d in g.deltas4}
+    v_modes = {d: modes(ctx, "vonly", d) for d in g.deltas4}
+    f_modes = {d: modes(ctx, "full", d) for d in g.deltas4}
+    n_v, n_f = len(v_modes[g.deltas4[0]]), len(f_modes[g.deltas4[0]])
+    md = ["## 3. v-only Ritz and full Ritz models\n",
+          f"v-only: Rayleigh–Ritz on the true domain with the {n_v} constrained modes as trial functions (u ≡ 0). "
+          f"Full: the same v-trials plus {n_f - n_v} u-trials (basis {DEFAULT_BASIS}, {n_f} modes). The lowest "
+          f"{n_v} full modes are listed. 'dominant' is the trial function with the largest coefficient. "
+          "RQ_true/ω² must be 1 for Ritz modes (consistency).\n"]
+    verdicts = []
+    cf_rows, rq_dev = [], []
+    for d in g.deltas4:
+        vm, fm = v_modes[d], f_modes[d]
         for name, ms in (("v-only", vm), ("full", fm)):
-            rows = [[k + 1, "S" if m["symmetric"] else "A", m["omega"], m["frequency_hz"], m["zeta"],
-                     "yes" if m["zeta"] > 1 else "**no**", dom(m), f(m["participation"], 4),
-                     m["rayleigh_quotient_true_domain"] / m["omega"] ** 2] for k, m in enumerate(ms[:18])]
-            sec.append(f"### {name}, δ = {d}" + (f" ({len(ms)} modes; lowest 18 shown)" if len(ms) > 18 else "") + "\n")
-            sec.append(table(["k", "sym", "ω", "f [Hz]", "ζ", "ζ>1", "dominant", "P", "RQ/ω²"], rows) + "\n")
+            rows = [[k + 1, sym_label(m), m["omega"], m["frequency_hz"], m["zeta"], yes_no(m["zeta"] > 1), dom(m),
+                     f(m["participation"], 4), m["rayleigh_quotient_true_domain"] / m["omega"] ** 2]
+                    for k, m in enumerate(ms[:n_v])]
+            rq_dev += [abs(m["rayleigh_quotient_true_domain"] / m["omega"] ** 2 - 1) for m in ms]
+            md.append(f"### {name}, δ = {d}" + (f" ({len(ms)} modes; lowest {n_v} shown)" if len(ms) > n_v else "") + "\n")
+            md.append(table(["k", "sym", "ω", "f [Hz]", "ζ", "ζ>1", "dominant", "P", "RQ/ω²"], rows))
         # Courant–Fischer and comparisons
         wv = np.array([m["omega"] for m in vm])
         wf = np.array([m["omega"] for m in fm])[:len(wv)]
@@ -366,558 +539,801 @@ def main():
                             fc=wf / wc, fcs=wfs / wcs[:len(wfs)], vc=wv / wc,
                             v1_vs_rq=(sym_modes(vm)[0]["omega"],
                                       min(math.sqrt(m["rayleigh_quotient_true_domain"]) for m in sym_modes(c_modes[d])))))
-    sec.append("### Courant–Fischer and model-to-model comparison (per index k, sorted ω)\n")
+    md.append("### Courant–Fischer and model-to-model comparison (per index k, sorted ω)\n")
     rows = []
     for r in cf_rows:
         rows.append([r["d"], r["cf_all"], r["cf_sym"], "yes" if r["cf_all"] <= 1 + 1e-12 else "**NO**",
-                     f"{int(np.sum(r['fc'] < 1))}/18", f"{r['fc'].min():.4g}–{r['fc'].max():.4g}",
+                     f"{int(np.sum(r['fc'] < 1))}/{len(r['fc'])}", f"{r['fc'].min():.4g}–{r['fc'].max():.4g}",
                      f"{int(np.sum(r['fcs'] < 1))}/{len(r['fcs'])}",
                      f"{r['vc'].min():.4g}–{r['vc'].max():.4g}",
                      f"{f(r['v1_vs_rq'][0])} ≤ {f(r['v1_vs_rq'][1])}"])
-    sec.append(table(["δ", "max ω_full/ω_vonly (all k≤18)", "same, symmetric family", "full ≤ v-only",
-                      "# k with ω_full < ω_constr", "ω_full/ω_constr range", "# symmetric k with full < constr",
-                      "ω_vonly/ω_constr range", "ω1,vonly(S) ≤ min √RQ_true(S)"], rows) + "\n")
-    sec.append("Full ≤ v-only is guaranteed (the full trial space contains the v-only one); it is a check of the "
-               "assembly. Full vs constrained is *not* guaranteed by any variational argument: the constrained ω "
-               "are exact roots for the mapped domain, not Ritz values on the true domain. The v-only Ritz values "
-               "are the consistent constrained model on the true domain, and they lie well above the constrained "
-               "ones (the RQ excess of section 2); the full model's extra u-freedom pulls the spectrum back down "
-               "to about the constrained values. The last column checks ω1 ≤ smallest trial Rayleigh quotient.\n")
+    md.append(table(["δ", f"max ω_full/ω_vonly (all k≤{n_v})", "same, symmetric family", "full ≤ v-only",
+                     "# k with ω_full < ω_constr", "ω_full/ω_constr range", "# symmetric k with full < constr",
+                     "ω_vonly/ω_constr range", "ω1,vonly(S) ≤ min √RQ_true(S)"], rows))
+    cf_bad = [r["d"] for r in cf_rows if r["cf_all"] > 1 + 1e-12]
+    rq_bound_bad = [r["d"] for r in cf_rows if r["v1_vs_rq"][0] > r["v1_vs_rq"][1]]
+    vc_all = np.concatenate([r["vc"] for r in cf_rows])
+    fc_all = np.concatenate([r["fc"] for r in cf_rows])
+    md.append("Full ≤ v-only is guaranteed (the full trial space contains the v-only one); it is a check of the "
+              "assembly, and it " + ("holds at every δ. " if not cf_bad else f"**fails** at δ = {cf_bad}. ")
+              + "Full vs constrained is *not* guaranteed by any variational argument: the constrained ω "
+              "are exact roots for the mapped domain, not Ritz values on the true domain. The v-only Ritz values "
+              "are the consistent constrained model on the true domain, and they lie "
+              + (("well above" if vc_all.min() > 1.02 else "above") if vc_all.min() > 1 else "not everywhere above")
+              + f" the constrained ones (ratio {rng(vc_all, 4)}; the RQ excess of section 2); the full model's "
+              f"extra u-freedom pulls the spectrum back down to {rng(fc_all, 4)} × the constrained values "
+              f"({int(np.sum(fc_all < 1))} of {fc_all.size} below). The last column checks ω1 ≤ smallest trial "
+              "Rayleigh quotient" + (", which holds at every δ.\n" if not rq_bound_bad else f", which **fails** at δ = {rq_bound_bad}.\n"))
+    verdicts.append(check("Courant–Fischer: ω_full ≤ ω_vonly index by index", "≤ 1",
+                          f"max ω_full/ω_vonly = {f(max(r['cf_all'] for r in cf_rows), 4)}", not cf_bad,
+                          "the full trial space contains the v-only one",
+                          f"vitreous modes --model full --detachment {cf_bad[0] if cf_bad else g.deltas4[-1]} --json"))
+    verdicts.append(check("Ritz modes: RQ_true/ω² = 1", f"|RQ/ω² − 1| ≤ {f(RITZ_RQ_TOL)}",
+                          f"max {f(max(rq_dev), 2)} (v-only and full, {len(g.deltas4)} δ)", max(rq_dev) <= RITZ_RQ_TOL,
+                          "a Ritz mode's Rayleigh quotient is its eigenvalue",
+                          f"vitreous modes --model full --detachment {g.deltas4[-1]} --json"))
+    verdicts.append(check("ω1,vonly(S) ≤ smallest symmetric trial Rayleigh quotient", "≤",
+                          "; ".join(f"{f(r['v1_vs_rq'][0])} ≤ {f(r['v1_vs_rq'][1])}" for r in cf_rows),
+                          not rq_bound_bad, "the lowest Ritz value bounds every trial's Rayleigh quotient from below",
+                          f"vitreous modes --model vonly --detachment {rq_bound_bad[0] if rq_bound_bad else g.deltas4[-1]} --json"))
 
     # δ sweep of the lowest symmetric frequencies, all three models
-    progress("frequency sweeps over δ")
-    sweep = {}
-    for model in ("constrained", "vonly", "full"):
-        sweep[model] = {d: modes(model, d) for d in DELTAS11}
-    sec.append("### Lowest six symmetric ω against δ\n")
-    for model in ("constrained", "vonly", "full"):
-        rows = [[d] + [m["omega"] for m in sym_modes(sweep[model][d])[:6]] for d in DELTAS11]
-        sec.append(f"**{model}**\n")
-        sec.append(table(["δ", "ω1", "ω2", "ω3", "ω4", "ω5", "ω6"], rows) + "\n")
-    # monotonicity in δ
+    ctx.progress("frequency sweeps over δ")
+    models = ("constrained", "vonly", "full")
+    sweep = {model: {d: modes(ctx, model, d) for d in ctx.deltas_f} for model in models}
+    md.append("### Lowest six symmetric ω against δ\n")
+    for model in models:
+        rows = [[d] + [m["omega"] for m in sym_modes(sweep[model][d])[:6]] for d in ctx.deltas_f]
+        md.append(f"**{model}**\n")
+        md.append(table(["δ", "ω1", "ω2", "ω3", "ω4", "ω5", "ω6"], rows))
     mono = {}
-    for model in ("constrained", "vonly", "full"):
-        arr = np.array([[m["omega"] for m in sweep[model][d][:18]] for d in DELTAS11])
-        inc = [k + 1 for k in range(18) if np.any(np.diff(arr[:, k]) > 0)]
-        mono[model] = (arr, inc)
-    sec.append("Per index k (k-th lowest of all 18, any symmetry), the indices whose ω ever *increases* "
-               "between neighbouring δ of this 11-point grid: "
-               + "; ".join(f"{m}: {mono[m][1] if mono[m][1] else 'none'}" for m in mono) + ".\n")
+    for model in models:
+        arr = np.array([[m["omega"] for m in sweep[model][d][:n_v]] for d in ctx.deltas_f])
+        rises = [(k, i) for k in range(n_v) for i in range(len(ctx.deltas_f) - 1) if arr[i + 1, k] > arr[i, k]]
+        # does the k-th mode's dominant trial change across a rising step (an exchange of order)?
+        swaps = sum(1 for k, i in rises if dom(sweep[model][ctx.deltas_f[i]][k]) != dom(sweep[model][ctx.deltas_f[i + 1]][k]))
+        mono[model] = (arr, sorted({k + 1 for k, _ in rises}), len(rises), swaps)
+    md.append(f"Per index k (k-th lowest of all {n_v}, any symmetry), the indices whose ω ever *increases* "
+              f"between neighbouring δ of this {len(ctx.deltas_f)}-point grid: "
+              + "; ".join(f"{m}: {list_or_none(mono[m][1])}" for m in mono) + ".\n")
+
     # bunching at large δ
-    rows = []
-    for d in (0.036, 0.436):
+    d_lo, d_hi = g.deltas4[0], g.deltas4[-1]
+    rows, spread, groups = [], {}, {}
+    for d in (d_lo, d_hi):
         for j in (1, 2, 3):
             w = [m["omega"] for m in c_modes[d] if m["j"] == j]
-            rows.append([d, j, min(w), max(w), (max(w) - min(w)) / np.mean(w), j * math.pi / d])
-    sec.append("**Bunching (constrained).** ω grouped by radial index j over n = 1…6: at large δ each group "
-               "narrows towards one value (the S2 'string' frequency of its j), which is the seed's "
-               "'three values'.\n")
-    sec.append(table(["δ", "j", "min ω", "max ω", "spread/mean", "jπ/δ (string, for scale)"], rows) + "\n")
-    S.append("\n".join(sec))
+            groups[(d, j)] = (min(w), max(w))
+            spread[(d, j)] = (max(w) - min(w)) / np.mean(w)
+            rows.append([d, j, min(w), max(w), spread[(d, j)], j * math.pi / d])
+    narrowing = [j for j in (1, 2, 3) if spread[(d_hi, j)] < spread[(d_lo, j)]]
+    overlap = [(j, j + 1) for j in (1, 2) if groups[(d_hi, j)][1] >= groups[(d_hi, j + 1)][0]]
+    md.append("**Bunching (constrained).** ω grouped by radial index j over n = 1…6: "
+              + (f"from δ = {d_lo} to {d_hi} each group narrows (spread/mean {fl([spread[(d_lo, j)] for j in (1, 2, 3)], 3)} "
+                 f"→ {fl([spread[(d_hi, j)] for j in (1, 2, 3)], 3)}), towards one value per j below the S2 'string' "
+                 "frequency jπ/δ, which is the seed's 'three values'"
+                 if len(narrowing) == 3 else
+                 f"only the groups j = {narrowing} narrow from δ = {d_lo} to {d_hi}")
+              + ("" if not overlap else f"; at δ = {d_hi} the groups " + ", ".join(f"j = {a} and {b}" for a, b in overlap)
+                 + " still overlap") + ".\n")
+    md.append(table(["δ", "j", "min ω", "max ω", "spread/mean", "jπ/δ (string, for scale)"], rows))
 
-    # ------------------------------------------------------------ section 4: G_max
-    progress("threshold runs (constrained 21 δ, full and v-only 11 δ)")
-    thr = {"constrained": threshold("constrained", GRID_C, AMPS),
-           "full": threshold("full", GRID_F, AMPS),
-           "vonly": threshold("vonly", GRID_F, AMPS)}
-    scale = cli("err", "--model", "constrained", "--detachment", 0.236, "--amplitude", 20)["G_scale_j_m2"]
-    crit = cli("err", "--model", "constrained", "--detachment", 0.236, "--amplitude", 20)["critical_G"]
-    sec = ["## 4. Maximum energy release rate G_max\n",
-           f"From `vitreous threshold` (defaults; 4γ = {f(crit * scale, 4)} J/m², i.e. G_crit = {f(crit, 5)} "
-           f"nondimensional; G_scale = Ḡ_ref R̄ = {f(scale, 4)} J/m²).\n"]
-    nonmono_A = []
+    # ---- seed claims judged on these numbers
+    _, c_inc, _, _ = mono["constrained"]
+    _, f_inc, f_rises, f_swaps = mono["full"]
+    _, v_inc, v_rises, v_swaps = mono["vonly"]
+    w1_dec = {m: bool(np.all(np.diff(mono[m][0][:, 0]) < 0)) for m in mono}
+    verdict_c = "agree" if not c_inc else "partly"
+    verdict_f = "agree" if not f_inc else ("partly" if (w1_dec["full"] or len(f_inc) < n_v) else "disagree")
+    verdicts.append(claim(
+        "fall", "Frequencies fall as δ grows", "all fall with δ",
+        f"constrained: every k-th ω falls (indices that rise anywhere: {list_or_none(c_inc)}); "
+        f"full: ω1 {'falls' if w1_dec['full'] else 'does not fall monotonically'}"
+        + (f", but k = {f_inc} rise over part of the range" if f_inc else ", and so does every k")
+        + f" ({len(ctx.deltas_f)}-point grid, k-th lowest of all modes)",
+        f"{verdict_c} (constrained); {verdict_f} (full)",
+        "more compliant S2 as it grows"
+        + ("" if not (f_inc or v_inc) else
+           "; in the Ritz models some branches rise over part of the range"
+           + (", mostly where modes exchange order" if f_swaps + v_swaps >= (f_rises + v_rises) / 2 else
+              "; an exchange of order (avoided crossing) explains only a minority of the rises")
+           + f": the k-th mode's dominant trial changes across {f_swaps} of {f_rises} rising steps (full) and "
+             f"{v_swaps} of {v_rises} (v-only)")))
+    n_narrow = len(narrowing)
+    verdicts.append(claim(
+        "bunch", "Frequencies bunch toward three values at large δ", "three branches",
+        "constrained spread/mean of the j = 1, 2, 3 groups: "
+        + fl([spread[(d_lo, j)] for j in (1, 2, 3)], 3) + f" at δ = {d_lo} → "
+        + fl([spread[(d_hi, j)] for j in (1, 2, 3)], 3) + f" at δ = {d_hi}"
+        + ("" if not overlap else " (groups " + ", ".join(f"j = {a} and {b}" for a, b in overlap) + " still overlap)"),
+        grade(n_narrow, 3, "agree (qualitatively)", "partly", "disagree"),
+        "at large δ the modes live in S2, where the shear-only law makes each ray a string "
+        "whose frequencies depend on j, not n (the v-only/FE problems have a continuous band there)"))
+    pa = max(abs(m["participation"]) for dd in (c_modes, f_modes, v_modes) for d in g.deltas4 for m in asym_modes(dd[d]))
+    verdicts.append(claim(
+        "antisym", "Anti-symmetric modes are not excited", "P = 0 for even n",
+        f"max |P| over antisymmetric modes (all models, {len(g.deltas4)} δ) = {f(pa, 2)}",
+        "agree" if pa < 1e-10 else "disagree",
+        "f_φ is even in φ, the modes odd" + (
+            " (exactly 0: the assembly integrates the load by this mirror symmetry; tests/assembly_oracle.rs checks "
+            "the load against quadrature over the whole grid)" if pa == 0 else "")))
+    # dominance proxy: |P|/ω² (quasi-static amplitude)
+    dom_rows = []
+    for name, dd in (("constrained", c_modes), ("full", f_modes)):
+        for d in g.deltas4:
+            ms = dd[d]
+            amp = np.array([abs(m["participation"]) / m["omega"] ** 2 for m in ms])
+            i = int(np.argmax(amp))
+            dom_rows.append((name, d, i + 1, ms[i], amp[i] / np.sort(amp)[-2]))
+    n11 = sum(1 for r in dom_rows if r[2] == 1)
+    verdicts.append(claim(
+        "dominant", "Mode (1,1) dominates the response", "mode (1,1) / mode 1",
+        "largest quasi-static modal amplitude |P|/ω² is mode " +
+        ", ".join(f"{r[2]} ({r[0][0]}, δ={r[1]}, ×{f(r[4], 3)} the next)" for r in dom_rows),
+        grade(n11, len(dom_rows)),
+        "proxy, not the time response: |P|/ω² is the static amplitude per unit frame acceleration"))
+    # overdamped
+    under_all = [(name, d, k + 1, m["omega"], m["zeta"]) for name, dd in (("constrained", c_modes), ("full", f_modes))
+                 for d in g.deltas4 for k, m in enumerate(dd[d]) if m["zeta"] <= 1]
+    under_d = sorted({u[1] for u in under_all})
+    low = {name: min(m["omega"] for m in dd[g.deltas4[-1]]) for name, dd in (("constrained", c_modes), ("full", f_modes))}
+    verdicts.append(claim(
+        "overdamped", "All modes overdamped (seed defaults)", "all ζ > 1",
+        "; ".join(f"{n} δ={d} k={k}: ω={f(w, 4)}, ζ={f(z, 3)}" for n, d, k, w, z in under_all) or "all ζ > 1",
+        "agree" if not under_all else
+        ("disagree at large δ" if under_d[0] >= np.median(g.deltas4) else f"disagree (δ = {under_d})"),
+        f"ζ = μω/2 with μ = {MU}: any mode with ω < {2 / MU:.2f} is underdamped"
+        + ("" if not under_all else
+           f"; the lowest modes reach that at δ = {fl(under_d, 3)} (lowest ω at δ = {g.deltas4[-1]}: "
+           f"constrained {f(low['constrained'], 4)}, full {f(low['full'], 4)})")))
+    w1c = [sym_modes(c_modes[d])[0]["omega"] for d in g.deltas4]
+    w1f = [sym_modes(f_modes[d])[0]["omega"] for d in g.deltas4]
+    n_low1 = sum(1 for a, b in zip(w1f, w1c) if a < b)
+    per_d = [int(np.sum(r["fc"] < 1)) for r in cf_rows]
+    if np.all(fc_all < 1):
+        v_full = "agree"
+    elif np.mean(fc_all < 1) > 0.7:
+        v_full = "mostly agree"
+    elif not np.any(fc_all < 1):
+        v_full = "disagree"
+    elif all(a >= b for a, b in zip(per_d, per_d[1:])) and per_d[0] > len(cf_rows[0]["fc"]) / 2 > per_d[-1]:
+        v_full = "partly: mostly lower at small δ, mostly higher at large δ"
+    else:
+        v_full = "partly"
+    verdicts.append(claim(
+        "full-below", "Full-model frequencies lie below the constrained ones", "always lower",
+        f"per index: {int(np.sum(fc_all < 1))}/{fc_all.size} pairs lower (ratio {rng(fc_all, 4)}; per δ "
+        + ", ".join(f"{n}/{len(r['fc'])}" for n, r in zip(per_d, cf_rows))
+        + f"); lowest symmetric ω full/constr = {fl([a / b for a, b in zip(w1f, w1c)], 4)} (lower at {n_low1} of {len(w1c)} δ)",
+        v_full,
+        "not a theorem: the constrained ω are mapped-domain values whose true-domain Rayleigh "
+        "quotients are far higher (section 2); the consistent constrained model (v-only) is "
+        f"{rng(vc_all, 3)}× the constrained ω, and full ≤ v-only "
+        + ("holds exactly" if not cf_bad else "is violated (an assembly bug)")))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 4: G_max
+def section_gmax(ctx):
+    g = ctx.g
+    ctx.progress("threshold runs")
+    thr = thresholds(ctx, g.amps)
+    e_ref = err(ctx, "constrained", D_REF, A_REF)
+    scale, crit = e_ref["G_scale_j_m2"], e_ref["critical_G"]
+    md = ["## 4. Maximum energy release rate G_max\n",
+          f"From `vitreous threshold` (defaults; 4γ = {f(crit * scale, 4)} J/m², i.e. G_crit = {f(crit, 5)} "
+          f"nondimensional; G_scale = Ḡ_ref R̄ = {f(scale, 4)} J/m²).\n"]
+    verdicts = []
+    nonmono_A, nan_models = [], []
     for model in ("constrained", "full", "vonly"):
         t = thr[model]
         G = np.array(t["G_max"], float)
         if np.isnan(G).any():
-            anomalies.append((f"NaN in G_max ({model})", f"vitreous threshold --model {model} --json"))
+            nan_models.append(model)
         for unit, fac in (("nondimensional", 1.0), ("J/m²", scale)):
             rows = [[d] + list(G[i] * fac) for i, d in enumerate(t["detachment"])]
-            sec.append(f"### {model}, G_max ({unit})\n")
-            sec.append(table(["δ \\ A"] + [f"{a:g}°" for a in t["amplitudes"]], rows) + "\n")
+            md.append(f"### {model}, G_max ({unit})\n")
+            md.append(table(["δ \\ A"] + [f"{a:g}°" for a in t["amplitudes"]], rows))
         for i, d in enumerate(t["detachment"]):
             if np.any(np.diff(G[i]) < 0):
                 nonmono_A.append((model, d, t["amplitudes"][int(np.argmax(G[i]))]))
-    sec.append("**Monotonicity in A.** G_max(A) at fixed δ is " +
-               ("increasing everywhere." if not nonmono_A else
-                f"not increasing everywhere: in {len(nonmono_A)} of "
-                f"{sum(len(thr[m]['detachment']) for m in thr)} rows it peaks before 50° "
-                f"(at A = {', '.join(f'{a:g}' for a in sorted(set(a for *_, a in nonmono_A)))}°). "
-                "The saccade law makes this possible: ts = 0.0025A + 0.025 grows and tp/ts = 0.5 − 0.005A "
-                "shrinks with A, so the peak frame acceleration grows only slowly with A (table below).") + "\n")
-    rows = []
-    for a in (10, 20, 30, 40, 45, 50, 60, 65):
-        st = saccade_timing(a)
-        rows.append([a, st["ts"], st["tp"], st["acc_max"], st["t_acc"], st["acc_min"], st["t_dec"]])
-    sec.append(table(["A [°]", "ts [s]", "tp [s]", "max ψ'' [°/s²]", "at t [s]", "min ψ'' [°/s²]", "at t [s]"], rows) + "\n")
-    # time of max at (0.236, 20)
-    rows = []
-    tmax = {}
-    for model in ("constrained", "vonly", "full"):
-        e = cli("err", "--model", model, "--detachment", 0.236, "--amplitude", 20)
-        tmax[model] = e["time_of_max_s"]
-        rows.append([model, e["G_max"], e["G_max"] * scale, e["time_of_max_s"], SEED_T_MAX])
-    st20 = saccade_timing(20)
-    sec.append("### Time of the maximum at δ = 0.236, A = 20°\n")
-    sec.append(table(["model", "G_max", "G_max [J/m²]", "t of max [s]", "seed [s]"], rows) + "\n")
-    sec.append(f"The 20° saccade lasts ts = {f(st20['ts'], 4)} s with peak velocity at tp = {f(st20['tp'], 4)} s. "
-               f"The default (asymmetric minimum-jerk) profile has its largest acceleration at t = {f(st20['t_acc'], 3)} s "
-               f"(ψ''(0) = {f(st20['acc0'], 5)} °/s² ≠ 0: the quintic starts with c2 t²) and its largest deceleration at "
-               f"t = {f(st20['t_dec'], 4)} s. With overdamped modes the response follows the frame acceleration "
-               "almost quasi-statically, so G peaks early in the acceleration phase, not at the seed's 0.051 s "
-               "(which is in the deceleration phase of the seed's own, unstated, profile).\n")
-    S.append("\n".join(sec))
+    verdicts.append(check("G_max is a number everywhere", "no NaN", f"NaN in: {nan_models or 'none'}", not nan_models,
+                          "", f"vitreous threshold --model {nan_models[0] if nan_models else 'constrained'} --json"))
+    timing = {a: saccade_timing(ctx, a) for a in g.timing_amps}
+    law_dev = max(max(abs(s["ts"] - (0.0025 * a + 0.025)), abs(s["tp"] / s["ts"] - (0.5 - 0.005 * a)))
+                  for a, s in timing.items())
+    in_window = [a for a in g.timing_amps if g.amps[0] <= a <= g.amps[-1]]
+    acc_growth = timing[in_window[-1]]["acc_max"] / timing[in_window[0]]["acc_max"] - 1 if len(in_window) > 1 else None
+    n_rows = sum(len(thr[m]["detachment"]) for m in thr)
+    md.append("**Monotonicity in A.** G_max(A) at fixed δ is " +
+              ("increasing everywhere." if not nonmono_A else
+               f"not increasing everywhere: in {len(nonmono_A)} of {n_rows} rows it peaks before {g.amps[-1]}° "
+               f"(at A = {', '.join(f'{a:g}' for a in sorted(set(a for *_, a in nonmono_A)))}°). "
+               "The saccade law makes this possible: ts = 0.0025A + 0.025 grows and tp/ts = 0.5 − 0.005A "
+               "shrinks with A, so the peak frame acceleration "
+               + ("is not compared here (one amplitude in the window)." if acc_growth is None else
+                  ("grows only slowly with A" if acc_growth < in_window[-1] / in_window[0] - 1 else "grows with A")
+                  + f" (by {f(100 * acc_growth, 2)} % from {in_window[0]}° to {in_window[-1]}°, table below)."))
+              + "\n")
+    md.append(table(["A [°]", "ts [s]", "tp [s]", "max ψ'' [°/s²]", "at t [s]", "min ψ'' [°/s²]", "at t [s]"],
+                    [[a, s["ts"], s["tp"], s["acc_max"], s["t_acc"], s["acc_min"], s["t_dec"]] for a, s in timing.items()]))
+    if nonmono_A:
+        model, d, _ = nonmono_A[0]
+        ext = threshold(ctx, model, g.grid_c if model == "constrained" else g.grid_f, g.amps_ext)
+        i = index_of(ext["detachment"], d)
+        hi = [k for k, a in enumerate(ext["amplitudes"]) if a >= 40] or list(range(len(ext["amplitudes"])))
+        a_hi = [ext["amplitudes"][k] for k in hi]
+        desc = describe_runs(a_hi, [ext["G_max"][i][k] for k in hi])
+        finding = f"G_max(A) {desc} (δ = {d}, {model})"
+        repro = f"vitreous threshold --model {model} --detachments {d} --amplitudes {','.join(f'{a:g}' for a in a_hi)} --json"
+    else:
+        finding, repro = "increasing everywhere", f"vitreous threshold --model constrained --json"
+    peak_as = sorted({a for *_, a in nonmono_A})
+    verdicts.append(check(
+        "G_max(A) increases with A at fixed δ", "increasing",
+        finding + f"; not increasing in {len(nonmono_A)} of {n_rows} rows", not nonmono_A,
+        f"A_cr is the first crossing in [{g.amps[0]}°, {g.amps[-1]}°]"
+        + (f". Every non-monotone row of every model peaks at the same A = {peak_as[0]:g}°, a property of the "
+           "load rather than of one model: probably the saccade law, not a bug" if len(peak_as) == 1 else ""), repro))
+    verdicts.append(check("Saccade timing follows the law (2.8)", "ts = 0.0025A + 0.025, tp/ts = 0.5 − 0.005A",
+                          f"max deviation {f(law_dev, 2)}", law_dev < 1e-12, "",
+                          f"vitreous saccade --amplitude {g.timing_amps[0]} --json"))
 
-    # ------------------------------------------------------------ section 5: threshold paths
-    progress("threshold paths (extended amplitude range)")
-    sec = ["## 5. Threshold paths A_cr(δ)\n",
-           "A_cr solves G_max(A, δ) = 4γ; the solver searches only the saccade law's window [10°, 50°] and reports "
-           "'none' outside it (never extrapolated). Stability is the solver's: 'unstable' where A_cr falls with δ "
-           "(central differences), 'stable' where it rises, 'none' where a neighbour has no A_cr. "
-           f"Ã_cr = A_cr/(4γ) in ° per J/m² (γ = {thr['constrained']['bond_energy_j_m2']} J/m², the default, "
-           "calibrated so the constrained A_cr(0.136) equals the seed's 28.08°).\n"]
+    # time of max at the reference case
+    rows, tmax, zeta_ref = [], {}, []
+    for model in ("constrained", "vonly", "full"):
+        e = err(ctx, model, D_REF, A_REF)
+        tmax[model] = e["time_of_max_s"]
+        zeta_ref.append(sym_modes(modes(ctx, model, D_REF))[0]["zeta"])
+        rows.append([model, e["G_max"], e["G_max"] * scale, e["time_of_max_s"], SEED_T_MAX])
+    st = saccade_timing(ctx, A_REF)
+    md.append(f"### Time of the maximum at δ = {D_REF}, A = {A_REF}°\n")
+    md.append(table(["model", "G_max", "G_max [J/m²]", "t of max [s]", "seed [s]"], rows))
+    early = all(t < st["tp"] for t in tmax.values())
+    md.append(f"The {A_REF}° saccade lasts ts = {f(st['ts'], 4)} s with peak velocity at tp = {f(st['tp'], 4)} s. "
+              f"The default (asymmetric minimum-jerk) profile has its largest acceleration at t = {f(st['t_acc'], 3)} s "
+              + (f"(ψ''(0) = {f(st['acc0'], 5)} °/s² ≠ 0: the quintic starts with c2 t²)" if st["acc0"] != 0 else "(ψ''(0) = 0)")
+              + f" and its largest deceleration at t = {f(st['t_dec'], 4)} s. "
+              + ("With overdamped modes (lowest symmetric ζ = "
+                 + ", ".join(f"{f(z, 3)} {m}" for z, m in zip(zeta_ref, ("constrained", "v-only", "full")))
+                 + ") the response follows the "
+                 "frame acceleration almost quasi-statically, so " if min(zeta_ref) > 1 else "")
+              + ("G peaks early in the acceleration phase (t < tp in all three models), "
+                 if early else "G does not peak in the acceleration phase in every model, ")
+              + f"not at the seed's {SEED_T_MAX} s"
+              + (" (which lies in this profile's deceleration phase, t > tp)." if SEED_T_MAX > st["tp"] else ".")
+              + "\n")
+    t_rel = max(abs(t / SEED_T_MAX - 1) for t in (tmax["constrained"], tmax["full"]))
+    verdicts.append(claim(
+        "t-max", f"Time of maximum response at ({D_REF}, {A_REF}°) is {SEED_T_MAX} s", f"{SEED_T_MAX} s",
+        f"G peaks at {f(tmax['constrained'], 3)} s (constrained), {f(tmax['full'], 3)} s (full)",
+        "agree" if t_rel <= 0.1 else "disagree",
+        f"the asymmetric minimum-jerk profile has its largest acceleration at t = {f(st['t_acc'], 3)}"
+        + (" (ψ''(0) = 2c2 > 0)" if st["t_acc"] == 0 and st["acc0"] > 0 else "")
+        + f" and tp = {f(st['tp'], 3)} s; the seed gives no Ωp, so its profile differs (MODEL.md §3)"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 5: threshold paths
+def section_paths(ctx):
+    g = ctx.g
+    ctx.progress("threshold paths (extended amplitude range)")
+    thr = thresholds(ctx, g.amps)
+    crit = err(ctx, "constrained", D_REF, A_REF)["critical_G"]
+    lo_a, hi_a = g.amps[0], g.amps[-1]
+    md = ["## 5. Threshold paths A_cr(δ)\n",
+          f"A_cr solves G_max(A, δ) = 4γ; the solver searches only the saccade law's window [{lo_a}°, {hi_a}°] and "
+          "reports 'none' outside it (never extrapolated). Stability is the solver's: 'unstable' where A_cr falls "
+          "with δ (central differences), 'stable' where it rises, 'none' where a neighbour has no A_cr. "
+          f"Ã_cr = A_cr/(4γ) in ° per J/m² (γ = {thr['constrained']['bond_energy_j_m2']} J/m², the default, "
+          f"calibrated so the constrained A_cr({D_CAL}) equals the seed's {SEED_ACR}°).\n"]
+    verdicts = []
     for model in ("constrained", "full", "vonly"):
         t = thr[model]
         rows = [[d, a, s, at] for d, a, s, at in zip(t["detachment"], t["critical_amplitude"], t["stability"],
                                                      t["critical_amplitude_per_bond_energy"])]
-        sec.append(f"### {model}\n")
-        sec.append(table(["δ", "A_cr [°]", "stability", "Ã_cr [°/(J/m²)]"], rows) + "\n")
+        md.append(f"### {model}\n")
+        md.append(table(["δ", "A_cr [°]", "stability", "Ã_cr [°/(J/m²)]"], rows))
+
     # extended, interpolated
-    ext = {"constrained": threshold("constrained", GRID_C, AMPS_EXT), "full": threshold("full", GRID_F, AMPS_EXT),
-           "vonly": threshold("vonly", GRID_F, AMPS_EXT)}
-    sec.append("### Supplement: the same paths outside the [10°, 50°] window (interpolated, *not* solver output)\n")
-    sec.append(f"G_max sampled at A = {AMPS_EXT}° (the saccade law is the seed's 10°–50° fit; "
-               "values outside are the formula extrapolated). A_cr here is the first upward crossing of 4γ by "
-               "linear interpolation of the samples (so it differs slightly from the solver's bisection inside "
-               "the window).\n")
+    ext = thresholds(ctx, g.amps_ext)
+    md.append(f"### Supplement: the same paths outside the [{lo_a}°, {hi_a}°] window (interpolated, *not* solver output)\n")
+    ext_cross = {m: [(d, interp_crossing(ext[m]["amplitudes"], ext[m]["G_max"][i], crit))
+                     for i, d in enumerate(ext[m]["detachment"])] for m in ("constrained", "full")}
+    diffs = [abs(a - s) for m in ext_cross for (d, a), s in zip(ext_cross[m], thr[m]["critical_amplitude"])
+             if a is not None and s is not None]
+    md.append(f"G_max sampled at A = {list(g.amps_ext)}° (the saccade law is the seed's {lo_a}°–{hi_a}° fit; "
+              "values outside are the formula extrapolated). A_cr here is the first upward crossing of 4γ by "
+              "linear interpolation of the samples ("
+              + (f"it differs from the solver's bisection inside the window by at most {f(max(diffs), 2)}°"
+                 if diffs else "no δ has both") + ").\n")
     rows = []
-    ext_cross = {}
-    for model in ("constrained", "full"):
-        t = ext[model]
-        G = np.array(t["G_max"])
-        ext_cross[model] = []
-        for i, d in enumerate(t["detachment"]):
-            a = interp_crossing(t["amplitudes"], G[i], crit)
-            ext_cross[model].append((d, a))
-    for i, d in enumerate(ext["constrained"]["detachment"]):
-        G = np.array(ext["constrained"]["G_max"][i])
-        fi = DELTAS11.index(round(d, 3)) if round(d, 3) in DELTAS11 else None
-        fa = ext_cross["full"][fi][1] if fi is not None else None
-        fG = np.array(ext["full"]["G_max"][fi]) if fi is not None else None
-        rows.append([d, ext_cross["constrained"][i][1], fa if fi is not None else ""])
-    sec.append(table(["δ", "constrained A_cr (interp.) [°]", "full A_cr (interp.) [°]"], rows) + "\n")
-    cpath = [(d, a) for d, a in ext_cross["constrained"] if a is not None and a <= 50]
+    for d, a in ext_cross["constrained"]:
+        fi = index_of(ctx.deltas_f, d)
+        rows.append([d, a, ext_cross["full"][fi][1] if fi is not None else ""])
+    md.append(table(["δ", "constrained A_cr (interp.) [°]", "full A_cr (interp.) [°]"], rows))
+    cpath = [(d, a) for d, a in ext_cross["constrained"] if a is not None and a <= hi_a]
     if cpath:
         k = int(np.argmin([a for _, a in cpath]))
         cmin = cpath[k]
         crise = (cpath[-1][1] / cmin[1] - 1) if k < len(cpath) - 1 else 0.0
+        md.append(f"Constrained path (crossings ≤ {hi_a}° only): minimum A_cr = {f(cmin[1], 4)}° at δ = {f(cmin[0], 3)}, "
+                  + (f"then it rises by {f(100 * crise, 2)} % up to δ = {f(cpath[-1][0], 3)}." if crise > 0 else
+                     "and it does not rise afterwards.") + "\n")
     else:
         cmin, crise = (None, None), None
-    if cmin[0] is not None:
-        sec.append(f"Constrained path (crossings ≤ 50° only): minimum A_cr = {f(cmin[1], 4)}° at δ = {f(cmin[0], 3)}, "
-                   + (f"then it rises by {f(100 * crise, 2)} % up to δ = {f(cpath[-1][0], 3)}." if crise > 0 else
-                      "and it does not rise afterwards.") + "\n")
-    sec.append("Above ~50° G_max rises again steeply (the law's peak-velocity time tp → 0.175 ts at 65°); "
-               "crossings found there belong to that regime. Amplitudes above about 67.3° make c2 < 0 "
-               "(velocity changes sign) and the solver must reject them.\n")
-    # gamma-free stability indicator
-    rows = []
+        md.append(f"Constrained path: no crossing ≤ {hi_a}°.\n")
+    # above the window: G_max rises again, the law runs out of monotone profiles
+    above = [a for a in g.amps_ext if a > hi_a]
+    Gc = np.array(ext["constrained"]["G_max"])
+    if above:
+        i50, itop = list(g.amps_ext).index(hi_a), list(g.amps_ext).index(above[-1])
+        rise = Gc[:, itop] / Gc[:, i50]
+        n_above = sum(1 for m in ext_cross for _, a in ext_cross[m] if a is not None and a > hi_a)
+        st_top = saccade_timing(ctx, above[-1])
+        para = (f"Above {hi_a}° G_max " + ("rises again" if rise.min() > 1 else "does not rise everywhere")
+                + f" (constrained G_max({above[-1]}°)/G_max({hi_a}°) = {rng(rise)}; the law's peak-velocity time "
+                f"tp = {f(st_top['tp'] / st_top['ts'], 3)} ts at {above[-1]}°); {n_above} of the interpolated "
+                f"crossings lie above {hi_a}°, in that regime. ")
+    else:
+        para = ""
+    probes = [(a, *ctx.cli.attempt("saccade", "--amplitude", a)) for a in g.probe_amps]
+    rejected = [(a, e) for a, _, e in probes if e is not None]
+    accepted = [a for a, p, _ in probes if p is not None]
+    clean = [e for _, e in rejected if e.status == 2 and "overflow" not in str(e) and "panicked" not in str(e)]
+    md.append(para + f"Of the amplitudes {list(g.probe_amps)}° the solver accepts "
+              f"{accepted or 'none'} and rejects {[a for a, _ in rejected] or 'none'}"
+              + (f" ({'all' if len(clean) == len(rejected) else f'{len(clean)} of {len(rejected)}'} with exit status 2; "
+                 f"at {rejected[0][0]:g}°: “{str(rejected[0][1]).split(': ', 1)[1]}”)" if rejected else "") + ".\n")
+    verdicts.append(check(
+        "Amplitudes without a monotone profile are rejected with a clear error", "exit 2, message",
+        f"rejected {[a for a, _ in rejected]}; {len(clean)} cleanly" + (
+            f"; first other: {str(next(e for _, e in rejected if e not in clean))[:110]}" if len(clean) < len(rejected) else ""),
+        len(clean) == len(rejected), "MODEL.md §3: a profile whose velocity changes sign is rejected",
+        f"vitreous saccade --amplitude {rejected[0][0] if rejected else g.probe_amps[-1]:g} --json"))
+
+    # γ-free stability indicator
+    amps_gf = [a for a in g.amps_ext if a <= hi_a]
     peakd = {}
-    amps_gf = [a for a in AMPS_EXT if a <= 50]
     for model in ("constrained", "full", "vonly"):
         t = ext[model]
         G = np.array(t["G_max"])
         for a in amps_gf:
             col = G[:, t["amplitudes"].index(a)]
             i = int(np.argmax(col))
-            peakd.setdefault(model, {})[a] = (t["detachment"][i], monotone_report(t["detachment"], col),
-                                              col[-1] / col[-2] - 1)
-    for a in amps_gf:
-        rows.append([f"{a:g}°"] + [f"{peakd[m][a][1]}; max at δ = {f(peakd[m][a][0], 3)}; last step {f(100 * peakd[m][a][2], 2)} %"
-                                    for m in ("constrained", "full", "vonly")])
-    sec.append("### γ-free stability indicator: G_max(δ) at fixed A\n")
-    sec.append("A_cr(δ) falls (unstable growth) exactly where G_max(A, δ) rises with δ at the amplitude A = A_cr; "
-               "this holds for every γ, so the shape of G_max(δ) decides stability even where the default γ puts "
-               "A_cr outside the window. 'last step' is the relative change of G_max between the two largest δ "
-               "of the grid (levelling off). Amplitudes below 10° are outside the saccade law's fit range.\n")
-    sec.append(table(["A", "constrained", "full", "v-only"], rows) + "\n")
+            peakd.setdefault(model, {})[a] = (t["detachment"][i], monotone_report(col), col[-1] / col[-2] - 1)
+    rows = [[f"{a:g}°"] + [f"{peakd[m][a][1]}; max at δ = {f(peakd[m][a][0], 3)}; last step {f(100 * peakd[m][a][2], 2)} %"
+                          for m in ("constrained", "full", "vonly")] for a in amps_gf]
+    md.append("### γ-free stability indicator: G_max(δ) at fixed A\n")
+    md.append("A_cr(δ) falls (unstable growth) exactly where G_max(A, δ) rises with δ at the amplitude A = A_cr; "
+              "this holds for every γ, so the shape of G_max(δ) decides stability even where the default γ puts "
+              "A_cr outside the window. 'last step' is the relative change of G_max between the two largest δ "
+              f"of the grid (levelling off). Amplitudes below {lo_a}° are outside the saccade law's fit range.\n")
+    md.append(table(["A", "constrained", "full", "v-only"], rows))
+
     # progression examples
     rows = []
-    for model, d0, a in (("constrained", 0.136, 30), ("constrained", 0.036, 30), ("constrained", 0.236, 10),
-                         ("full", 0.136, 30), ("full", 0.236, 50)):
-        p, err = try_cli("progression", "--model", model, "--detachment", d0, "--amplitude", a)
-        if p is None:
-            rows.append([model, d0, a, "error", err])
-        else:
-            rows.append([model, d0, a, p["stopped_at"], p["reason"]])
-    sec.append("### Progression examples (`vitreous progression`, step 0.01; vitreous base δ = R0 − r_c = "
-               f"{f(R0 - RC, 4)})\n")
-    sec.append(table(["model", "δ0", "A [°]", "stopped at δ", "reason"], rows) + "\n")
-    S.append("\n".join(sec))
+    for model, d0, a in g.progressions:
+        p, e = ctx.cli.attempt("progression", "--model", model, "--detachment", d0, "--amplitude", a)
+        rows.append([model, d0, a, "error", str(e)] if p is None else [model, d0, a, p["stopped_at"], p["reason"]])
+    md.append(f"### Progression examples (`vitreous progression`, step 0.01; vitreous base δ = R0 − r_c = {f(R0 - RC, 4)})\n")
+    md.append(table(["model", "δ0", "A [°]", "stopped at δ", "reason"], rows))
 
-    # ------------------------------------------------------------ section 6: ratios
-    progress("ratios: G_max full/constrained, max|u|/max|v|")
-    sec = ["## 6. Ratios over δ\n"]
-    tc, tf = thr["constrained"], thr["full"]
-    Gc = np.array(tc["G_max"])
-    Gf = np.array(tf["G_max"])
-    rows = []
-    ratios = []
-    for i, d in enumerate(tf["detachment"]):
-        ic = int(np.argmin(np.abs(np.array(tc["detachment"]) - d)))
-        r = Gf[i] / Gc[ic]
-        ratios.append(r)
-        rows.append([d] + list(r))
-    ratios = np.array(ratios)
-    sec.append("### G_max(full) / G_max(constrained) (seed: about 10)\n")
-    sec.append(table(["δ \\ A"] + [f"{a:g}°" for a in AMPS], rows) + "\n")
-    sec.append(f"Range over all δ and A: {f(ratios.min(), 4)} – {f(ratios.max(), 4)}.\n")
-    rows = []
-    uv = []
-    uv_rows = []
-    for d in DELTAS11:
-        ef = cli("err", "--model", "full", "--detachment", d, "--amplitude", 20)
-        ec = cli("err", "--model", "constrained", "--detachment", d, "--amplitude", 20)
+    # ---- seed claims
+    tcst = thr["constrained"]
+    acr_c = [(d, a) for d, a in zip(tcst["detachment"], tcst["critical_amplitude"]) if a is not None]
+    inter = sorted(a for a in amps_gf if peakd["constrained"][a][1] != "increasing")
+    if crise:
+        v_path = ("partly agree: a shallow minimum and slight rise exist, but only for A below the "
+                  f"{lo_a}° window (small A ⇔ large δ with the default γ)") if cmin[1] < lo_a else "agree"
+    else:
+        v_path = "disagree: no rise"
+    last = [100 * peakd["constrained"][a][2] for a in amps_gf]
+    verdicts.append(claim(
+        "constrained-path", "Constrained threshold path falls, then rises slightly past δ ≈ 0.4 (seed: minimum at 0.397)",
+        "falls to δ ≈ 0.397, then rises",
+        (f"solver window: A_cr only for δ = {f(acr_c[0][0], 3)}–{f(acr_c[-1][0], 3)}, "
+         + ("falling (" if all(b[1] < a[1] for a, b in zip(acr_c, acr_c[1:])) else "not monotone (")
+         + ", ".join(f"{f(a, 4)}°" for _, a in acr_c) + ")" if acr_c else "solver window: no A_cr")
+        + f"; interpolated below {lo_a}°: minimum "
+        + ("—" if cmin[0] is None else f"{f(cmin[1], 4)}° at δ = {f(cmin[0], 3)}, "
+           + (f"then +{f(100 * crise, 2)} % to {f(cpath[-1][0], 3)}" if crise > 0 else "the grid's last δ (no rise)"))
+        + "; γ-free: G_max(δ) has an interior maximum only for A = " + (f"{inter}°" if inter else "none")
+        + f" of {amps_gf[0]}°–{amps_gf[-1]}°",
+        v_path,
+        f"G_max(δ) levels off at large δ (last-step change in section 5: {f(last[0], 2)} % at {amps_gf[0]}°, "
+        f"{f(last[-1], 2)} % at {amps_gf[-1]}°); where it tips over, the path turns up."
+        + (f" With the default γ the large-δ A_cr lies below {lo_a}°" if cpath and cpath[-1][1] < lo_a else "")))
+    tful = thr["full"]
+    fmono = sorted({v[1] for v in peakd["full"].values()})
+    acr_f = [a for a in tful["critical_amplitude"] if a is not None]
+    gmax_f = float(np.max(tful["G_max"]))
+    ratio = np.median(np.array(tful["G_max"]) / np.array([tcst["G_max"][index_of(tcst["detachment"], d)] for d in tful["detachment"]]))
+    v_gfree = "agree qualitatively (γ-free)" if fmono == ["increasing"] else "disagree (γ-free)"
+    if not acr_f:
+        v_gamma = "no A_cr with the default γ"
+    else:
+        v_gamma = "default γ: " + ("falls" if all(b < a for a, b in zip(acr_f, acr_f[1:])) else "does not fall monotonically")
+    verdicts.append(claim(
+        "full-path", "Full-model path falls monotonically (always catastrophic)", "monotone fall",
+        (f"default γ: A_cr none in [{lo_a}°, {hi_a}°] at every δ" if not acr_f else
+         f"default γ: A_cr at {len(acr_f)} of {len(tful['detachment'])} δ ({fl(acr_f, 4)}°)")
+        + (f" (G_max < 4γ everywhere; max {f(gmax_f, 4)} vs {f(crit, 4)})" if gmax_f < crit else "")
+        + f"; γ-free: G_max(δ) is {', '.join(fmono)} at every A",
+        f"{v_gfree}; {v_gamma}",
+        f"the default γ is calibrated on the constrained model; the full model's G is ~{f(1 / ratio, 2)}× smaller"))
+    a_cal = dict((round(d, 6), a) for d, a in acr_c).get(round(D_CAL, 6))
+    verdicts.append(claim(
+        "acr-cal", f"Constrained A_cr({D_CAL}) = {SEED_ACR}° (Ã_cr)", f"{SEED_ACR}°", f"{f(a_cal, 6)}°",
+        "agree by construction" if a_cal is not None and abs(a_cal - SEED_ACR) <= 0.05
+        else "disagree: the default γ no longer reproduces its calibration",
+        "γ is calibrated on this one number; it is not a test"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 6: ratios
+def section_ratios(ctx):
+    g = ctx.g
+    ctx.progress("ratios: G_max full/constrained, max|u|/max|v|")
+    thr = thresholds(ctx, g.amps)
+    md = ["## 6. Ratios over δ\n"]
+    verdicts = []
+    tc, tf, tv = thr["constrained"], thr["full"], thr["vonly"]
+    Gc, Gf, Gv = (np.array(t["G_max"]) for t in (tc, tf, tv))
+    ic = [index_of(tc["detachment"], d) for d in tf["detachment"]]
+    ratios = np.array([Gf[i] / Gc[c] for i, c in enumerate(ic)])
+    md.append("### G_max(full) / G_max(constrained) (seed: about 10)\n")
+    md.append(table(["δ \\ A"] + [f"{a:g}°" for a in g.amps], [[d] + list(r) for d, r in zip(tf["detachment"], ratios)]))
+    md.append(f"Range over all δ and A: {rng(ratios, 4, ' – ')}.\n")
+    rows, nan_cases = [], []
+    for d in ctx.deltas_f:
+        ef, ec = err(ctx, "full", d, A_REF), err(ctx, "constrained", d, A_REF)
         tms = ef["time_of_max_s"] * 1000
-        fu = cli("fields", "--model", "full", "--detachment", d, "--amplitude", 20, "--time-ms", tms,
-                 "--quantity", "u", "--nr", 65, "--nphi", 65)["fields"]["u"]
-        fv = cli("fields", "--model", "full", "--detachment", d, "--amplitude", 20, "--time-ms", tms,
-                 "--quantity", "v", "--nr", 65, "--nphi", 65)["fields"]["v"]
-        cv = cli("fields", "--model", "constrained", "--detachment", d, "--amplitude", 20,
-                 "--time-ms", ec["time_of_max_s"] * 1000, "--quantity", "v", "--nr", 65, "--nphi", 65)["fields"]["v"]
-        mu_ = float(np.nanmax(np.abs(fu["values"])))
-        mv_ = float(np.nanmax(np.abs(fv["values"])))
-        mc_ = float(np.nanmax(np.abs(cv["values"])))
-        if any(math.isnan(x) for x in (mu_, mv_, mc_)) or np.isnan(np.array(fu["values"], float)).any():
-            anomalies.append(("NaN in fields", f"vitreous fields --model full --detachment {d} --amplitude 20 --time-ms {tms} --json"))
-        uv.append(mu_ / mv_)
-        uv_rows.append([d, ef["time_of_max_s"], mu_, mv_, mu_ / mv_, ec["time_of_max_s"], mc_, mv_ / mc_])
+        field = lambda model, t, q: ctx.cli("fields", "--model", model, "--detachment", d, "--amplitude", A_REF,
+                                            "--time-ms", t, "--quantity", q, "--nr", 65, "--nphi", 65)["fields"][q]
+        fu, fv = field("full", tms, "u"), field("full", tms, "v")
+        cv = field("constrained", ec["time_of_max_s"] * 1000, "v")
+        mu_, mv_, mc_ = (float(np.nanmax(np.abs(x["values"]))) for x in (fu, fv, cv))
+        if any(np.isnan(np.array(x["values"], float)).any() for x in (fu, fv, cv)):
+            nan_cases.append(d)
         rows.append([d, ef["time_of_max_s"], mu_, mv_, mu_ / mv_, ec["time_of_max_s"], mc_, mv_ / mc_])
-    uv = np.array(uv)
-    sec.append("### Displacement at the time of G_max, A = 20° (65×65 polar grid, µm)\n")
-    sec.append(table(["δ", "full t_max [s]", "full max|u|", "full max|v|", "max|u|/max|v| (seed ~0.1)",
-                      "constr. t_max [s]", "constr. max|v|", "max|v| full/constr."], rows) + "\n")
-    S.append("\n".join(sec))
+    verdicts.append(check("Fields are numbers everywhere", "no NaN", f"NaN at δ = {nan_cases or 'none'}", not nan_cases, "",
+                          f"vitreous fields --model full --detachment {nan_cases[0] if nan_cases else D_REF} --amplitude {A_REF} --json"))
+    uv, vratio = np.array([r[4] for r in rows]), np.array([r[7] for r in rows])
+    md.append(f"### Displacement at the time of G_max, A = {A_REF}° (65×65 polar grid, µm)\n")
+    md.append(table(["δ", "full t_max [s]", "full max|u|", "full max|v|", "max|u|/max|v| (seed ~0.1)",
+                     "constr. t_max [s]", "constr. max|v|", "max|v| full/constr."], rows))
 
-    # ------------------------------------------------------------ section 7: convergence
-    progress("basis convergence")
-    sec = ["## 7. Convergence of the full model with basis size (δ = 0.236, A = 20°)\n",
-           "Basis 'v_n,v_j,u_n,u_j'. The bases are nested, so each ω_k must not increase as the basis grows "
-           "(Ritz values converge from above).\n"]
-    rows = []
-    conv = []
-    for b in BASES:
-        mres, err1 = try_cli("modes", "--model", "full", "--detachment", 0.236, "--basis", b)
-        eres, err2 = try_cli("err", "--model", "full", "--detachment", 0.236, "--amplitude", 20, "--basis", b)
+    # ---- seed claims
+    verdicts.append(claim(
+        "u-over-v", "Radial displacement ~10× smaller than circumferential", "max|u|/max|v| ≈ 0.1",
+        f"{rng(uv)} over δ (full, {A_REF}°, at t of G_max)",
+        "agree" if 0.03 <= np.median(uv) <= 0.3 else "disagree",
+        "the saccade loads v (f_φ dominant); u is driven through coupling and f_r"))
+    gv_c = np.array([Gv[i] / Gc[c] for i, c in enumerate(ic)])
+    gf_v = Gf / Gv
+    from_u = max(abs(np.log(gf_v.min())), abs(np.log(gf_v.max())))
+    from_modes = min(abs(np.log(gv_c.min())), abs(np.log(gv_c.max())))
+    verdicts.append(claim(
+        "g-ratio", "Full-model G about ten times the constrained G", "ratio ≈ 10",
+        f"G_max ratio full/constrained {rng(ratios)}",
+        "agree" if 3 <= np.median(ratios) <= 30 else "disagree",
+        f"v-only (true domain, u ≡ 0) / constrained = {rng(gv_c)} and full / v-only = {rng(gf_v)}: "
+        + ("the change comes from replacing the mapped-domain separable modes by true-domain Ritz modes (stiffer: "
+           "ω higher by the factor in section 3; different shear at a), not from adding u, which changes G by "
+           f"{pm(100 * (gf_v.min() - 1))} % to {pm(100 * (gf_v.max() - 1))} % only"
+           if from_modes > from_u else
+           "adding u changes G at least as much as replacing the separable modes by Ritz modes")))
+    verdicts.append(claim(
+        "v-ratio", "Full-model circumferential displacement significantly larger than constrained (in S2)",
+        "full > constrained",
+        f"max|v| full/constrained at the respective G-peak times, {A_REF}°: {rng(vratio)}",
+        "agree" if vratio.min() > 1 else ("disagree" if vratio.max() < 1 else "partly"),
+        "the full model's modes are true-domain Ritz modes, stiffer than the mapped separable ones; "
+        "the u-freedom only partly compensates (the same reason as for G)"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 7: convergence
+def section_convergence(ctx):
+    g = ctx.g
+    ctx.progress("basis convergence")
+    md = [f"## 7. Convergence of the full model with basis size (δ = {D_REF}, A = {A_REF}°)\n",
+          "Basis 'v_n,v_j,u_n,u_j'. The bases are nested, so each ω_k must not increase as the basis grows "
+          "(Ritz values converge from above).\n"]
+    verdicts = []
+    rows, conv, failed = [], [], []
+    for b in g.bases:
+        mres, e1 = ctx.cli.attempt("modes", "--model", "full", "--detachment", D_REF, "--basis", b)
+        eres, e2 = ctx.cli.attempt("err", "--model", "full", "--detachment", D_REF, "--amplitude", A_REF, "--basis", b)
         if mres is None or eres is None:
-            rows.append([b, "error"] + ["—"] * 7 + [err1 or err2])
-            anomalies.append((f"basis {b} fails", f"vitreous modes --model full --detachment 0.236 --basis {b} --json"))
+            rows.append([b, "error"] + ["—"] * 7 + [str(e1 or e2)])
+            failed.append(b)
             continue
         ws = [m["omega"] for m in sym_modes(mres["modes"])[:5]]
         conv.append((b, ws, eres["G_max"]))
         rows.append([b, len(mres["modes"])] + ws + [eres["G_max"], eres["time_of_max_s"], "ok"])
-    sec.append(table(["basis", "# modes", "ω1 (S)", "ω2 (S)", "ω3 (S)", "ω4 (S)", "ω5 (S)", "G_max", "t_max [s]", "status"], rows) + "\n")
+    md.append(table(["basis", "# modes", "ω1 (S)", "ω2 (S)", "ω3 (S)", "ω4 (S)", "ω5 (S)", "G_max", "t_max [s]", "status"], rows))
+    up = []
     if len(conv) >= 2:
         W = np.array([c[1] for c in conv])
         up = [(conv[i + 1][0], k + 1) for i in range(len(conv) - 1) for k in range(W.shape[1]) if W[i + 1, k] > W[i, k] * (1 + 1e-12)]
         gm = [c[2] for c in conv]
-        sec.append(f"From the seed basis to the largest, ω1 moves by {f(100 * (W[-1, 0] / W[0, 0] - 1), 3)} % and "
-                   f"G_max by {f(100 * (gm[-1] / gm[0] - 1), 3)} %. "
-                   + ("ω_k never increases with the basis (as it must)." if not up else
-                      f"**ω_k increases** at {up} (violates nesting).")
-                   + f" G_max is {monotone_report(None, gm)} along the sequence "
-                   "(no monotonicity is required of it; mode shapes converge more slowly than frequencies).\n")
-        sec.append("None of these bases errors out. The frequencies are still moving at the largest basis "
-                   "(a few %), consistent with MODEL.md §8: S1's near-incompressibility (locking) and S2's "
-                   "shear-only law (string band, zero-energy deformations of the full problem) mean the "
-                   "seed-basis numbers belong to that basis.\n")
-    S.append("\n".join(sec))
+        last = 100 * np.abs(W[-1] / W[-2] - 1)
+        md.append(f"From the seed basis to the largest, ω1 moves by {f(100 * (W[-1, 0] / W[0, 0] - 1), 3)} % and "
+                  f"G_max by {f(100 * (gm[-1] / gm[0] - 1), 3)} %. "
+                  + ("ω_k never increases with the basis (as it must)." if not up else
+                     f"**ω_k increases** at {up} (violates nesting).")
+                  + f" G_max is {monotone_report(gm)} along the sequence "
+                  "(no monotonicity is required of it; mode shapes converge more slowly than frequencies).\n")
+        md.append(("None of these bases errors out. " if not failed else f"Bases {failed} error out. ")
+                  + (f"The frequencies are still moving at the largest basis (ω1…ω5 by {rng(last, 2)} % in the last "
+                     "step), consistent with MODEL.md §8: S1's near-incompressibility (locking) and S2's "
+                     "shear-only law (string band, zero-energy deformations of the full problem) mean the "
+                     "seed-basis numbers belong to that basis.\n" if last.max() > 0.1 else
+                     f"The frequencies have settled (ω1…ω5 move by at most {f(last.max(), 2)} % in the last step).\n"))
+    verdicts.append(check("Nested bases: ω_k does not increase", "non-increasing",
+                          f"increases at {up}" if up else f"non-increasing over {len(conv)} bases", not up,
+                          "Ritz values converge from above",
+                          f"vitreous modes --model full --detachment {D_REF} --basis {up[0][0] if up else g.bases[-1]} --json"))
+    verdicts.append(check("Every basis of the convergence study solves", "no error", f"failed: {failed or 'none'}",
+                          not failed, "", f"vitreous modes --model full --detachment {D_REF} --basis {failed[0] if failed else g.bases[-1]} --json"))
+    return "\n".join(md), verdicts
 
-    # ------------------------------------------------------------ section 8: shear modulus
-    progress("shear-modulus study")
-    sec = ["## 8. Shear-modulus study (G1 = G2 = 0.5, 1, 2 ⇔ 5, 10, 20 Pa)\n",
-           "Time scale T0 and bond energy stay at their defaults (G is measured in units of 10 Pa). "
-           "'ω1' is the lowest symmetric mode; G_max at 20°; A_cr from `threshold` in [10°, 50°].\n"]
-    rows = []
-    gstudy = {}
+
+# ================================================================= section 8: shear modulus
+def section_shear(ctx):
+    g = ctx.g
+    ctx.progress("shear-modulus study")
+    crit = err(ctx, "constrained", D_REF, A_REF)["critical_G"]
+    ds = (D_CAL, D_REF)
+    md = [f"## 8. Shear-modulus study (G1 = G2 = {', '.join(f'{s / 10:g}' for s in g.shear)} ⇔ "
+          f"{', '.join(f'{s:g}' for s in g.shear)} Pa)\n",
+          "Time scale T0 and bond energy stay at their defaults (G is measured in units of 10 Pa). "
+          f"'ω1' is the lowest symmetric mode; G_max at {A_REF}°; A_cr from `threshold` in [{g.amps[0]}°, {g.amps[-1]}°].\n"]
+    verdicts = []
+    rows, gs = [], {}
     for model in ("constrained", "full"):
-        for g in SHEAR:
-            t = threshold(model, "0.136,0.236", AMPS, "--shear-modulus", g)
-            te = threshold(model, "0.136,0.236", AMPS_EXT, "--shear-modulus", g)
-            for i, d in enumerate((0.136, 0.236)):
-                m1 = sym_modes(modes(model, d, "--shear-modulus", g))[0]
-                gm = t["G_max"][i][AMPS.index(20)]
+        for s in g.shear:
+            t = threshold(ctx, model, ",".join(str(d) for d in ds), g.amps, "--shear-modulus", s)
+            te = threshold(ctx, model, ",".join(str(d) for d in ds), g.amps_ext, "--shear-modulus", s)
+            for i, d in enumerate(ds):
+                m1 = sym_modes(modes(ctx, model, d, "--shear-modulus", s))[0]
+                gm = t["G_max"][i][g.amps.index(A_REF)]
                 ai = interp_crossing(te["amplitudes"], te["G_max"][i], crit)
-                gstudy[(model, g, d)] = (m1["omega"], t["critical_amplitude"][i], gm, ai)
-                rows.append([model, g / 10, d, m1["omega"], m1["omega"] / math.sqrt(g / 10), m1["zeta"], gm,
+                gs[(model, s, d)] = dict(w=m1["omega"], acr=t["critical_amplitude"][i], gm=gm, ai=ai,
+                                         rank=crossing_rank(te["amplitudes"], te["G_max"][i], crit))
+                rows.append([model, s / 10, d, m1["omega"], m1["omega"] / math.sqrt(s / 10), m1["zeta"], gm,
                              t["critical_amplitude"][i], ai])
-    sec.append(table(["model", "G", "δ", "ω1 (S)", "ω1/√G", "ζ1", "G_max(20°)", "A_cr [°] (solver, 10°–50°)",
-                      "A_cr [°] (interp., 1°–65°)"], rows) + "\n")
-    sec.append("ω scales exactly as √G (geometry-only shapes), as the seed says. G_max *falls* as G rises: with "
-               "the frame acceleration fixed by the saccade and overdamped (nearly quasi-static) modes, "
-               "displacements scale as 1/G and the stored energy released at the crack tip as about 1/G; so A_cr "
-               "*rises* with G.\n")
-    S.append("\n".join(sec))
+    md.append(table(["model", "G", "δ", "ω1 (S)", "ω1/√G", "ζ1", f"G_max({A_REF}°)",
+                     f"A_cr [°] (solver, {g.amps[0]}°–{g.amps[-1]}°)",
+                     f"A_cr [°] (interp., {g.amps_ext[0]}°–{g.amps_ext[-1]}°)"], rows))
+    keys = [(m, d) for m in ("constrained", "full") for d in ds]
+    w_dev = max(abs(gs[(m, s, d)]["w"] / math.sqrt(s / 10) / gs[(m, 10.0, d)]["w"] - 1) for m, d in keys for s in g.shear)
+    gm_falls = all(gs[(m, b, d)]["gm"] < gs[(m, a, d)]["gm"] for m, d in keys for a, b in zip(g.shear, g.shear[1:]))
+    expo = [-math.log(gs[(m, b, d)]["gm"] / gs[(m, a, d)]["gm"]) / math.log(b / a)
+            for m, d in keys for a, b in zip(g.shear, g.shear[1:])]
+    ranks = [[gs[(m, s, d)]["rank"] for s in g.shear] for m, d in keys]
+    acr_up = all(b >= a for r in ranks for a, b in zip(r, r[1:])) and any(b > a for r in ranks for a, b in zip(r, r[1:]))
+    acr_down = all(b <= a for r in ranks for a, b in zip(r, r[1:])) and any(b < a for r in ranks for a, b in zip(r, r[1:]))
+    md.append((f"ω scales exactly as √G (geometry-only shapes; ω1/√G constant to {f(w_dev, 2)}), as the seed says. "
+               if w_dev < 1e-8 else f"ω1/√G varies by {f(w_dev, 2)}: ω does not scale as √G. ")
+              + ((f"G_max *falls* as G rises (G_max ∝ G^−p with p = {rng(expo)}): with the frame acceleration fixed "
+                  "by the saccade and overdamped (nearly quasi-static) modes, displacements scale as 1/G and the "
+                  "stored energy released at the crack tip as about 1/G; ") if gm_falls else
+                 "G_max does not fall with G everywhere; ")
+              + ("so A_cr *rises* with G (interpolated crossings; 'none' above the sampled range counts as higher).\n"
+                 if acr_up else "A_cr falls with G.\n" if acr_down else "A_cr is not monotone in G.\n"))
 
-    # ------------------------------------------------------------ FE section
-    progress("finite-element comparison (if the fixture exists)")
-    sec = ["## 10. Finite-element check of the v-only problem\n"]
-    fe_ratio = []  # (delta, family, omega_constrained / omega_FE)
+    # ---- seed claims
+    fmt = lambda key, model, d: "/".join(f(gs[(model, s, d)][key], 4) for s in g.shear)
+    verdicts.append(claim(
+        "shear-acr", "Higher shear modulus lowers A_cr", "A_cr decreases with G",
+        f"G_max({A_REF}°) at δ = {D_REF}, constrained, G = {'/'.join(f'{s / 10:g}' for s in g.shear)}: "
+        + fmt("gm", "constrained", D_REF)
+        + f"; A_cr({D_CAL}) = " + fmt("acr", "constrained", D_CAL)
+        + f"; A_cr({D_REF}) = " + fmt("acr", "constrained", D_REF)
+        + " (interp.: " + fmt("ai", "constrained", D_REF) + ")"
+        + f"; full G_max({A_REF}°, {D_REF}) = " + fmt("gm", "full", D_REF),
+        "agree" if acr_down else ("disagree" if acr_up else "partly"),
+        f"fixed frame acceleration + nearly quasi-static response: displacement ∝ 1/G, energy release ∝ G^−p, "
+        f"p = {rng(expo)}"))
+    verdicts.append(claim(
+        "shear-omega", "Frequencies scale with shear modulus, same shape", "higher G, higher ω",
+        "ω1/√G constant to " + f(w_dev, 2), "agree" if w_dev < 1e-8 else "disagree",
+        "G1 = G2 scale out of the eigenproblem"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 10: finite elements
+def section_fe(ctx):
+    g = ctx.g
+    ctx.progress("finite-element comparison (if the fixture exists)")
+    md = ["## 10. Finite-element check of the v-only problem\n"]
+    verdicts = []
+    fe_ratio, below = [], []
     if os.path.exists(FE_FIXTURE):
-        fe = json.load(open(FE_FIXTURE))
+        with open(FE_FIXTURE) as fh:
+            fe = json.load(fh)
         lmax = max(c["level"] for c in fe["cases"])
         thrb = fe.get("band_threshold_omega", {})
-        sec.append(f"Fixture `tests/fixtures/fe/fe_constrained.json` ({fe.get('element', 'FE')}; generator "
-                   f"`{fe.get('generator', '?')}`). Variant 'fixed' (v = 0 on the whole wall, as the Ritz "
-                   f"trial functions), finest level L{lmax}, and a Richardson estimate from the three finest "
-                   "levels where the sequence allows one. Ritz is a Galerkin method in a subspace of the same "
-                   "space, so ω_Ritz ≥ ω_FE(limit) must hold; the gap measures how far the 18-function "
-                   "Ritz basis is from converged. FE values above the S2 string threshold belong to the "
-                   "continuous band.\n")
+        n_v = len(modes(ctx, "vonly", g.deltas4[0]))
+        md.append(f"Fixture `tests/fixtures/fe/fe_constrained.json` ({fe.get('element', 'FE')}; generator "
+                  f"`{fe.get('generator', '?')}`). Variant 'fixed' (v = 0 on the whole wall, as the Ritz "
+                  f"trial functions), finest level L{lmax}, and a Richardson estimate from the three finest "
+                  "levels where the sequence allows one. Ritz is a Galerkin method in a subspace of the same "
+                  "space, so ω_Ritz ≥ ω_FE(limit) must hold; the gap measures how far the "
+                  f"{n_v}-function Ritz basis is from converged. FE values above the S2 string threshold belong "
+                  "to the continuous band.\n")
         rows = []
-        for d in DELTAS4:
-            vm = v_modes[d]
+        for d in g.deltas4:
             for symname, pick in (("symmetric", sym_modes), ("antisymmetric", asym_modes)):
                 cs = sorted([c for c in fe["cases"] if abs(c["delta"] - d) < 1e-9 and c["symmetry"] == symname
                              and c["variant"] == "fixed"], key=lambda c: c["level"])
                 if not cs:
                     continue
-                w_fe = cs[-1]["omega"][0]
-                ext_w = None
-                if len(cs) >= 3:
-                    w0, w1, w2 = (c["omega"][0] for c in cs[-3:])
-                    d1, d2 = w0 - w1, w1 - w2
-                    if d1 > 0 and d2 > 0 and d2 < d1:
-                        p = math.log2(d1 / d2)
-                        ext_w = w2 - d2 / (2 ** p - 1)
-                wr = pick(vm)[0]["omega"]
+                w_fe, ext_w = fe_reference(cs)
+                wr = pick(modes(ctx, "vonly", d))[0]["omega"]
                 band = (thrb.get(str(d)) or {}).get("fixed")
                 ref = ext_w if ext_w is not None else w_fe
-                wc1 = pick(c_modes[d])[0]["omega"]
-                fe_ratio.append((d, symname, wc1 / ref, wr / ref))
-                rows.append([d, symname, wr, w_fe, ext_w, (wr - ref) / ref,
-                             "yes" if wr >= ref * (1 - 1e-9) else "**NO**", band, wc1, wc1 / ref])
-                if wr < ref * (1 - 1e-9):
-                    anomalies.append((f"v-only Ritz ω1 below the FE reference (δ = {d}, {symname}): {wr} < {ref}",
-                                      f"vitreous modes --model vonly --detachment {d} --json"))
-        sec.append(table(["δ", "family", "ω1 v-only Ritz", f"ω1 FE (L{lmax})", "ω1 FE (Richardson)",
-                          "(Ritz − FE)/FE", "Ritz ≥ FE", "S2 band threshold (FE)", "ω1 constrained (mapped)",
-                          "ω1 constrained / FE"], rows) + "\n")
+                wc1 = pick(modes(ctx, "constrained", d))[0]["omega"]
+                fe_ratio.append(dict(d=d, fam=symname, c=wc1 / ref, gap=wr / ref - 1, band=band, ref=ref))
+                ok = wr >= ref * (1 - 1e-9)
+                if not ok:
+                    below.append((d, symname, wr, ref))
+                rows.append([d, symname, wr, w_fe, ext_w, (wr - ref) / ref, yes_no(ok).replace("no", "NO"), band,
+                             wc1, wc1 / ref])
+        md.append(table(["δ", "family", "ω1 v-only Ritz", f"ω1 FE (L{lmax})", "ω1 FE (Richardson)",
+                         "(Ritz − FE)/FE", "Ritz ≥ FE", "S2 band threshold (FE)", "ω1 constrained (mapped)",
+                         "ω1 constrained / FE"], rows))
         if fe_ratio:
-            rr = np.array([r[2] for r in fe_ratio])
-            sec.append(f"The Ritz gap is {f(min(r[3] for r in fe_ratio) - 1, 2)}–{f(max(r[3] for r in fe_ratio) - 1, 2)} "
-                       "(relative): the 18 v-trials are nearly converged for the lowest mode of each family, the "
-                       "worst case being the antisymmetric mode at δ = 0.236 and 0.436, close to the S2 band. The "
-                       f"seed's separable (mapped-domain) frequencies are {f(rr.min(), 3)}–{f(rr.max(), 3)} × the FE "
-                       "eigenvalue of the same constrained problem on the true domain: the Chapter 3 model "
-                       "underestimates the constrained problem's lowest frequencies by "
-                       f"{f(100 * (1 - rr.max()), 2)}–{f(100 * (1 - rr.min()), 2)} %.\n")
+            rr = np.array([r["c"] for r in fe_ratio])
+            gaps = np.array([r["gap"] for r in fe_ratio])
+            worst = sorted(fe_ratio, key=lambda r: -r["gap"])[:2]
+            near = [r for r in worst if r["band"] and r["ref"] > 0.8 * r["band"]]
+            md.append(f"The Ritz gap is {rng(gaps, 2)} (relative): the {n_v} v-trials are "
+                      + ("nearly converged" if gaps.max() < 0.05 else "not converged") + " for the lowest mode of "
+                      "each family, the worst cases being " + " and ".join(f"the {r['fam']} mode at δ = {r['d']}" for r in worst)
+                      + (", close to the S2 band (ω1 within 20 % below its threshold)" if len(near) == len(worst) else "")
+                      + f". The seed's separable (mapped-domain) frequencies are {rng(rr)} × the FE eigenvalue of the "
+                      "same constrained problem on the true domain: the Chapter 3 model "
+                      + (f"underestimates the constrained problem's lowest frequencies by "
+                         f"{f(100 * (1 - rr.max()), 2)}–{f(100 * (1 - rr.min()), 2)} %." if rr.max() < 1 else
+                         f"overestimates them by {f(100 * (rr.min() - 1), 2)}–{f(100 * (rr.max() - 1), 2)} %." if rr.min() > 1 else
+                         "misses them in both directions.") + "\n")
+        verdicts.append(check("v-only Ritz ω1 ≥ FE limit (each δ, family)", "≥",
+                              f"{len(fe_ratio) - len(below)}/{len(fe_ratio)} hold" + (f"; below: {below}" if below else ""),
+                              not below, "Galerkin in a subspace bounds from above",
+                              f"vitreous modes --model vonly --detachment {below[0][0] if below else g.deltas4[-1]} --json"))
     else:
-        sec.append("**Placeholder.** The finite-element fixture lives in `tests/fixtures/fe/` "
-                   "(`fe_constrained.json`, generated by `gen_fe_constrained.py`, maintained by someone else). "
-                   "It did not exist when this report was generated; rerun this script once it does and this "
-                   "section will compare the lowest symmetric/antisymmetric v-only Ritz ω with the finest-level "
-                   "FE ω ('fixed' variant) per δ.\n")
-    fe_section = "\n".join(sec)
+        md.append("**Placeholder.** The finite-element fixture lives in `tests/fixtures/fe/` "
+                  "(`fe_constrained.json`, generated by `gen_fe_constrained.py`, maintained by someone else). "
+                  "It did not exist when this report was generated; rerun this script once it does and this "
+                  "section will compare the lowest symmetric/antisymmetric v-only Ritz ω with the finest-level "
+                  "FE ω ('fixed' variant) per δ.\n")
 
-    # ------------------------------------------------------------ section 9: verdicts
-    progress("verdicts")
-    # 1. frequencies fall and bunch
-    c_inc = [k for k in mono["constrained"][1]]
-    f_inc = [k for k in mono["full"][1]]
-    spread = {d: [(max(w) - min(w)) / np.mean(w) for w in
-                  [[m["omega"] for m in c_modes[d] if m["j"] == j] for j in (1, 2, 3)]] for d in (0.036, 0.436)}
-    w1_dec = {m: bool(np.all(np.diff(mono[m][0][:, 0]) < 0)) for m in mono}
-    verdicts.append(("Frequencies fall as δ grows",
-                     "all fall with δ",
-                     f"constrained: every k-th ω falls (indices that rise anywhere: {c_inc or 'none'}); "
-                     f"full: ω1 {'falls' if w1_dec['full'] else 'does not fall monotonically'}, but k = {f_inc or 'none'} "
-                     "rise over part of the range (11-point grid, k-th lowest of all modes)",
-                     "agree (constrained); partly (full)" if not c_inc else "partly",
-                     "more compliant S2 as it grows; in the Ritz models some branches rise where u-dominated "
-                     "and v-dominated modes exchange order (avoided crossings)"))
-    verdicts.append(("Frequencies bunch toward three values at large δ",
-                     "three branches",
-                     "constrained spread/mean of the j = 1, 2, 3 groups: "
-                     + ", ".join(f(x, 3) for x in spread[0.036]) + " at δ = 0.036 → "
-                     + ", ".join(f(x, 3) for x in spread[0.436]) + " at δ = 0.436",
-                     "agree (qualitatively)",
-                     "at large δ the modes live in S2, where the shear-only law makes each ray a string "
-                     "whose frequencies depend on j, not n (the v-only/FE problems have a continuous band there)"))
-    pa = max(abs(m["participation"]) for dd in (c_modes, f_modes, v_modes) for d in DELTAS4 for m in asym_modes(dd[d]))
-    verdicts.append(("Anti-symmetric modes are not excited", "P = 0 for even n",
-                     f"max |P| over antisymmetric modes (all models, 4 δ) = {f(pa, 2)}", "agree" if pa < 1e-10 else "disagree",
-                     "f_φ is even in φ, the modes odd (exactly 0: the assembly integrates the load by this mirror symmetry; tests/assembly_oracle.rs checks the load against quadrature over the whole grid)"))
-    # dominance proxy: |P|/ω² (quasi-static amplitude)
-    dom_rows = []
-    for name, dd in (("constrained", c_modes), ("full", f_modes)):
-        for d in DELTAS4:
-            ms = dd[d]
-            amp = np.array([abs(m["participation"]) / m["omega"] ** 2 for m in ms])
-            i = int(np.argmax(amp))
-            second = np.sort(amp)[-2]
-            dom_rows.append((name, d, i + 1, ms[i], amp[i] / second))
-    all11 = all(r[2] == 1 for r in dom_rows)
-    verdicts.append(("Mode (1,1) dominates the response", "mode (1,1) / mode 1",
-                     "largest quasi-static modal amplitude |P|/ω² is mode " +
-                     ", ".join(f"{r[2]} ({r[0][0]}, δ={r[1]}, ×{f(r[4], 3)} the next)" for r in dom_rows),
-                     "agree" if all11 else "partly",
-                     "proxy, not the time response: |P|/ω² is the static amplitude per unit frame acceleration"))
-    # overdamped
-    under_all = [(name, d, k + 1, m["omega"], m["zeta"]) for name, dd in (("constrained", c_modes), ("full", f_modes))
-                 for d in DELTAS4 for k, m in enumerate(dd[d]) if m["zeta"] <= 1]
-    verdicts.append(("All modes overdamped (seed defaults)", "all ζ > 1",
-                     "; ".join(f"{n} δ={d} k={k}: ω={f(w, 4)}, ζ={f(z, 3)}" for n, d, k, w, z in under_all) or "all ζ > 1",
-                     "agree" if not under_all else "disagree at large δ",
-                     "ζ = μω/2 with μ = 0.354: any mode with ω < 5.65 is underdamped; the lowest modes reach "
-                     "that at large δ (the full model's lower spectrum more so)"))
-    fc_all = np.concatenate([r["fc"] for r in cf_rows])
-    fcs_all = np.concatenate([r["fcs"] for r in cf_rows])
-    w1c = [sym_modes(c_modes[d])[0]["omega"] for d in DELTAS4]
-    w1f = [sym_modes(f_modes[d])[0]["omega"] for d in DELTAS4]
-    verdicts.append(("Full-model frequencies lie below the constrained ones", "always lower",
-                     f"per index: {int(np.sum(fc_all < 1))}/{fc_all.size} pairs lower (ratio {f(fc_all.min(), 4)}–{f(fc_all.max(), 4)}); "
-                     f"lowest symmetric ω full/constr = " + ", ".join(f(a / b, 4) for a, b in zip(w1f, w1c)),
-                     "agree" if np.all(fc_all < 1) else ("mostly agree" if np.mean(fc_all < 1) > 0.7 else
-                                                        "partly: the lowest mode mostly yes, higher modes mostly no"),
-                     "not a theorem: the constrained ω are mapped-domain values whose true-domain Rayleigh "
-                     "quotients are far higher (section 2); the consistent constrained model (v-only) is "
-                     f"{f(min(r['vc'].min() for r in cf_rows), 3)}–{f(max(r['vc'].max() for r in cf_rows), 3)}× the constrained ω, "
-                     "and full ≤ v-only holds exactly"))
-    Gv = np.array(thr["vonly"]["G_max"])
-    gv_c = np.array([Gv[i] / Gc[int(np.argmin(np.abs(np.array(tc["detachment"]) - d)))] for i, d in enumerate(thr["vonly"]["detachment"])])
-    gf_v = Gf / Gv
-    verdicts.append(("Radial displacement ~10× smaller than circumferential", "max|u|/max|v| ≈ 0.1",
-                     f"{f(uv.min(), 3)}–{f(uv.max(), 3)} over δ (full, 20°, at t of G_max)",
-                     "agree" if 0.03 <= np.median(uv) <= 0.3 else "disagree",
-                     "the saccade loads v (f_φ dominant); u is driven through coupling and f_r"))
-    verdicts.append(("Full-model G about ten times the constrained G", "ratio ≈ 10",
-                     f"G_max ratio full/constrained {f(ratios.min(), 3)}–{f(ratios.max(), 3)}",
-                     "agree" if 3 <= np.median(ratios) <= 30 else "disagree",
-                     f"v-only (true domain, u ≡ 0) / constrained = {f(gv_c.min(), 3)}–{f(gv_c.max(), 3)} and full / v-only = "
-                     f"{f(gf_v.min(), 3)}–{f(gf_v.max(), 3)}: the drop comes from replacing the mapped-domain separable "
-                     "modes by true-domain Ritz modes (stiffer: ω higher by the factor in section 3; different shear at a), "
-                     "not from adding u, which changes G by tens of % only"))
-    vratio = np.array([r[7] for r in uv_rows])
-    verdicts.append(("Full-model circumferential displacement significantly larger than constrained (in S2)",
-                     "full > constrained",
-                     f"max|v| full/constrained at the respective G-peak times, 20°: {f(vratio.min(), 3)}–{f(vratio.max(), 3)}",
-                     "agree" if vratio.min() > 1 else "disagree",
-                     "the full model's modes are true-domain Ritz modes, stiffer than the mapped separable ones; "
-                     "the u-freedom only partly compensates (the same reason as for G)"))
-    tcst = thr["constrained"]
-    acr_c = [(d, a) for d, a in zip(tcst["detachment"], tcst["critical_amplitude"]) if a is not None]
-    inter = sorted(a for a in amps_gf if peakd["constrained"][a][1] != "increasing")
-    verdicts.append(("Constrained threshold path falls, then rises slightly past δ ≈ 0.4 (seed: minimum at 0.397)",
-                     "falls to δ ≈ 0.397, then rises",
-                     f"solver window: A_cr only for δ = {f(acr_c[0][0], 3)}–{f(acr_c[-1][0], 3)}, falling ("
-                     + ", ".join(f"{f(a, 4)}°" for _, a in acr_c) + "); interpolated below 10°: minimum "
-                     + (f"{f(cmin[1], 4)}° at δ = {f(cmin[0], 3)}, then +{f(100 * crise, 2)} % to 0.436" if cmin[0] is not None else "—")
-                     + "; γ-free: G_max(δ) has an interior maximum only for A = " + (f"{inter}°" if inter else "none")
-                     + " of 1°–50°",
-                     ("partly agree: a shallow minimum and slight rise exist, but only for A below the 10° window "
-                      "(small A ⇔ large δ with the default γ)") if (crise or 0) > 0 else "disagree: no rise",
-                     "G_max(δ) levels off at large δ (last-step change in section 5 falls to ~0 % at small A); "
-                     "where it tips over, the path turns up. With the default γ the large-δ A_cr lies below 10°"))
-    tful = thr["full"]
-    fmono = [v[1] for v in peakd["full"].values()]
-    verdicts.append(("Full-model path falls monotonically (always catastrophic)", "monotone fall",
-                     f"default γ: A_cr none in [10°, 50°] at every δ (G_max < 4γ everywhere; max {f(np.max(tful['G_max']), 4)} vs "
-                     f"{f(crit, 4)}); γ-free: G_max(δ) is " + ", ".join(sorted(set(fmono))) + " at every A",
-                     "agree qualitatively (γ-free); no A_cr with the default γ",
-                     "the default γ is calibrated on the constrained model; the full model's G is ~5× smaller"))
-    acr_g = {(m, g, d): v[1] for (m, g, d), v in gstudy.items()}
-    gm_g = {(m, g, d): v[2] for (m, g, d), v in gstudy.items()}
-    verdicts.append(("Higher shear modulus lowers A_cr", "A_cr decreases with G",
-                     "G_max(20°) at δ = 0.236, constrained, G = 0.5/1/2: "
-                     + "/".join(f(gm_g[('constrained', g, 0.236)], 4) for g in SHEAR)
-                     + "; A_cr(0.136) = " + "/".join(f(acr_g[('constrained', g, 0.136)], 4) for g in SHEAR)
-                     + "; A_cr(0.236) = " + "/".join(f(acr_g[('constrained', g, 0.236)], 4) for g in SHEAR)
-                     + " (interp.: " + "/".join(f(gstudy[('constrained', g, 0.236)][3], 4) for g in SHEAR) + ")"
-                     + "; full G_max(20°, 0.236) = " + "/".join(f(gm_g[('full', g, 0.236)], 4) for g in SHEAR),
-                     "disagree",
-                     "fixed frame acceleration + nearly quasi-static response: displacement ∝ 1/G, energy release ∝ 1/G"))
-    verdicts.append(("Frequencies scale with shear modulus, same shape", "higher G, higher ω",
-                     "ω1/√G constant to " + f(max(abs(gstudy[(m, g, d)][0] / math.sqrt(g / 10) / gstudy[(m, 10.0, d)][0] - 1)
-                                                   for m in ('constrained', 'full') for g in SHEAR for d in (0.136, 0.236)), 2),
-                     "agree", "G1 = G2 scale out of the eigenproblem"))
-    verdicts.append(("Time of maximum response at (0.236, 20°) is 0.051 s", "0.051 s",
-                     f"G peaks at {f(tmax['constrained'], 3)} s (constrained), {f(tmax['full'], 3)} s (full)",
-                     "disagree",
-                     f"the asymmetric minimum-jerk profile has its largest acceleration at t = 0 (ψ''(0) = 2c2 > 0) "
-                     f"and tp = {f(st20['tp'], 3)} s; the seed gives no Ωp, so its profile differs (MODEL.md §3)"))
-    if fe_ratio:
-        rr = np.array([r[2] for r in fe_ratio])
-        verdicts.append(("Chapter 3's equations are 'solved exactly' by the separable modes", "exact",
-                         f"exact for the mapped domain only: true-domain RQ/ω² = {f(rq_all.min(), 3)}–{f(rq_all.max(), 3)}; "
-                         f"lowest ω per family = {f(rr.min(), 3)}–{f(rr.max(), 3)} × the FE value on the true domain",
-                         "disagree", "the map φ → φ* is not conformal; (3.13)–(3.20) drop the metric terms (s'/s)"))
-    verdicts.append(("Constrained A_cr(0.136) = 28.08° (Ã_cr)", "28.08°",
-                     f"{f(dict(acr_c).get(0.136), 6)}°",
-                     "agree by construction", "γ is calibrated on this one number; it is not a test"))
+    # ---- seed claim: the Chapter 3 equations are exact (needs section 2's RQ and this section's FE ratio)
+    rq = np.array([m["rayleigh_quotient_true_domain"] / m["omega"] ** 2 for d in g.deltas4
+                   for m in modes(ctx, "constrained", d)])
+    rr = np.array([r["c"] for r in fe_ratio])
+    exact = rq.max() - 1 < 1e-6 and (not len(rr) or np.abs(rr - 1).max() < 0.01)
+    verdicts.append(claim(
+        "exact", "Chapter 3's equations are 'solved exactly' by the separable modes", "exact",
+        f"exact for the mapped domain only: true-domain RQ/ω² = {rng(rq)}"
+        + (f"; lowest ω per family = {rng(rr)} × the FE value on the true domain" if len(rr) else ""),
+        "agree" if exact else "disagree", "the map φ → φ* is not conformal; (3.13)–(3.20) drop the metric terms (s'/s)"))
+    return "\n".join(md), verdicts
 
-    sec = ["## 9. What agrees with the seed's claims and what does not\n",
-           "One row per claim of MODEL.md §10 (plus the numeric claims the seed text makes). 'ours' is from the "
-           "tables above, default parameters and the seed basis.\n"]
-    sec.append(table(["seed claim", "seed", "ours", "verdict", "reason"], [list(v) for v in verdicts]) + "\n")
-    S.append("\n".join(sec))
 
-    # ------------------------------------------------------------ anomalies
-    crash = []
-    for a in (60, 66, 67, 67.5, 68, 70, 80, 90):
-        p, err = try_cli("saccade", "--amplitude", a)
-        if p is None and "overflow" in err:
-            crash.append((a, err))
-    if crash:
-        anomalies.append((f"`saccade` (and `err`, `threshold`, … with such an amplitude) aborts with a stack overflow "
-                          f"for A = {', '.join(f'{a:g}' for a, _ in crash)}° (of 60, 66, 67, 67.5, 68, 70, 80, 90 tried) "
-                          "instead of returning the clear error MODEL.md §3 asks for; there c2 < 0, i.e. the "
-                          f"velocity changes sign. Message: {crash[0][1][:110]}",
-                          f"vitreous saccade --amplitude {crash[0][0]:g} --json"))
-    for model, d, a in nonmono_A[:1]:
-        anomalies.append(("G_max(A) is not monotone in A (peaks at 45°, dips at 50°–55°, rises steeply at 60°–65°); "
-                          "A_cr is the first crossing in [10°, 50°]. Probably the saccade law, not a bug",
-                          f"vitreous threshold --model {model} --detachments {d} --amplitudes 40,45,50,55,60,65 --json"))
+# ================================================================= section 9: verdicts
+def section_verdicts(ctx, verdicts):
+    seed = sorted((v for v in verdicts if not v.is_check), key=lambda v: CLAIM_ORDER.index(v.key))
+    checks = [v for v in verdicts if v.is_check]
+    missing = [k for k in CLAIM_ORDER if k not in {v.key for v in seed}]
+    md = ["## 9. What agrees with the seed's claims and what does not\n",
+          "One row per claim of MODEL.md §10 (plus the numeric claims the seed text makes). 'ours' is from the "
+          "tables above, default parameters and the seed basis; every verdict is computed from those numbers "
+          "by `scripts/validation_report.py`.\n"]
+    md.append(table(["seed claim", "seed", "ours", "verdict", "reason"], [v.row() for v in seed]))
+    if missing:
+        md.append(f"Claims without a verdict in this run: {missing}.\n")
+    md.append(f"### The report's own checks ({sum(v.ok for v in checks)} of {len(checks)} hold)\n")
+    md.append(table(["check", "must hold", "ours", "verdict", "why"], [v.row() for v in checks]))
+    return "\n".join(md)
 
-    # ------------------------------------------------------------ header and section 1
-    total = time.time() - T_START
-    head = ["# Validation report\n",
-            f"_Generated by `scripts/validation_report.py` from `{version}` at commit {git}"
-            + (" (with uncommitted changes in src/)" if dirty else "") + f"; {len(LOG)} CLI calls, {total:.0f} s._\n",
-            "## 1. How to regenerate, and what each section checks\n",
-            "```\ncargo build --release\npython3 scripts/validation_report.py      # rewrites docs/VALIDATION.md\n```\n",
-            "Requires python3 and numpy only; all numbers come from `target/release/vitreous … --json`, except the "
-            "independent root check of section 2, which this script computes itself. Nothing is tuned: defaults "
-            "throughout (d0 = 4.8/11, ν = 0.49, μ = 0.354, G = 1, basis 6,3,6,4, true metric, shear-only S2, "
-            "γ = 3.087e-3 J/m²) unless a section says otherwise.\n",
-            "- **2** constrained model (Ch. 3): the 18 (n, j) modes at δ = 0.036, 0.136, 0.236, 0.436; damping; the "
-            "true-domain Rayleigh-quotient excess of the separable modes; an independent recomputation of the roots "
-            "of (3.20); the identity 'v-only Ritz in the mapped metric = constrained'.\n"
-            "- **3** v-only Ritz and full Ritz model (Ch. 4): modes, Courant–Fischer (full ≤ v-only), comparison with "
-            "the constrained frequencies, frequency sweeps over δ, bunching.\n"
-            "- **4** G_max(A, δ) tables, monotonicity, the saccade's acceleration timing, time of maximum.\n"
-            "- **5** threshold paths A_cr(δ), stability, Ã_cr; an interpolated supplement outside [10°, 50°]; a "
-            "γ-free stability indicator; progression examples.\n"
-            "- **6** full/constrained G_max ratio; max|u|/max|v| of the full model.\n"
-            "- **7** convergence of the full model with the basis size.\n"
-            "- **8** shear-modulus study.\n"
-            "- **9** verdict on each of the seed's claims.\n"
-            "- **10** finite-element check of the v-only problem (fixture in `tests/fixtures/fe/`).\n"
-            "- **11** anomalies found while generating this report (candidate solver bugs), with commands.\n",
-            "The identities (Bessel values, closed-form oscillator, symmetry, Ritz consistency, mapped-metric "
-            "reduction, …) are asserted by the automated tests in `tests/*.rs` (`cargo test`); this report "
-            "quantifies, it does not replace them.\n"]
-    anom = ["## 11. Anomalies (candidate solver bugs) found while generating this report\n"]
-    if anomalies:
-        anom.append(table(["finding", "reproduce"], [[a, f"`{c}`"] for a, c in anomalies]) + "\n")
+
+# ================================================================= section 11: anomalies
+def section_anomalies(ctx, verdicts):
+    failed = [v for v in verdicts if v.is_check and not v.ok]
+    md = ["## 11. Anomalies (candidate solver bugs) found while generating this report\n", note(ctx, "fixed-bugs")]
+    if failed:
+        md.append("Open findings (the checks of section 9 that fail):\n")
+        md.append(table(["finding", "reproduce"],
+                        [[f"{v.claim} — fails: {v.ours}" + (f". {v.reason}" if v.reason else ""), f"`{v.reproduce}`"] for v in failed]))
     else:
-        anom.append("None.\n")
-    doc = "\n".join(head) + "\n" + "\n\n".join(S[:7]) + "\n\n" + S[7] + "\n\n" + fe_section + "\n\n" + "\n".join(anom)
-    # S order: [2, 3, 4, 5, 6, 7, 8, 9]
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(args.out, "w") as fh:
+        md.append("Open findings: none (every check of section 9 holds).\n")
+    return "\n".join(md)
+
+
+# ================================================================= header and section 1
+SECTIONS = [  # (number, function, what it checks); section 9 and 11 are built from the verdicts
+    (2, section_constrained, "constrained model (Ch. 3): the 18 (n, j) modes at δ = {deltas4}; damping; the "
+                             "true-domain Rayleigh-quotient excess of the separable modes; the independent roots of "
+                             "(3.20) (fixture); the identity 'v-only Ritz in the mapped metric = constrained'."),
+    (3, section_ritz, "v-only Ritz and full Ritz model (Ch. 4): modes, Courant–Fischer (full ≤ v-only), comparison "
+                      "with the constrained frequencies, frequency sweeps over δ, bunching."),
+    (4, section_gmax, "G_max(A, δ) tables, monotonicity, the saccade's acceleration timing, time of maximum."),
+    (5, section_paths, "threshold paths A_cr(δ), stability, Ã_cr; an interpolated supplement outside the "
+                       "[{a0}°, {a1}°] window; a γ-free stability indicator; progression examples."),
+    (6, section_ratios, "full/constrained G_max ratio; max|u|/max|v| of the full model."),
+    (7, section_convergence, "convergence of the full model with the basis size."),
+    (8, section_shear, "shear-modulus study."),
+    (10, section_fe, "finite-element check of the v-only problem (fixture in `tests/fixtures/fe/`)."),
+]
+
+
+def header(ctx, version, git, dirty, quick, bond):
+    g = ctx.g
+    items = {n: s.format(deltas4=", ".join(str(d) for d in g.deltas4), a0=g.amps[0], a1=g.amps[-1]) for n, _, s in SECTIONS}
+    items[9] = "verdict on each of the seed's claims, and the report's own checks."
+    items[11] = "anomalies found while generating this report (candidate solver bugs), with commands."
+    total = time.time() - ctx.t_start
+    return "\n".join([
+        "# Validation report\n",
+        f"_Generated by `scripts/validation_report.py{' --quick' if quick else ''}` from `{version}` at commit {git}"
+        + (" (with uncommitted changes in src/)" if dirty else "") + f"; {len(ctx.cli.log)} CLI calls, {total:.0f} s._\n",
+        "## 1. How to regenerate, and what each section checks\n",
+        "```\ncargo build --release\npython3 scripts/validation_report.py      # rewrites docs/VALIDATION.md\n```\n",
+        "Requires python3 and numpy only; all numbers come from `target/release/vitreous … --json`, except the "
+        "independent roots of (3.20) in section 2, read from the committed fixture "
+        "`tests/fixtures/constrained_roots.json` (regenerate with `python3 tests/fixtures/gen_constrained_roots.py`). "
+        "Hand-written notes come from `docs/validation-notes.md`. Nothing is tuned: defaults throughout "
+        f"(d0 = 4.8/11, ν = 0.49, μ = {MU}, G = 1, basis {DEFAULT_BASIS}, true metric, shear-only S2, "
+        f"γ = {sci(bond)} J/m²) unless a section says otherwise.\n",
+        "\n".join(f"- **{n}** {items[n]}" for n in sorted(items)) + "\n",
+        "The identities (Bessel values, closed-form oscillator, symmetry, Ritz consistency, mapped-metric "
+        "reduction, …) are asserted by the automated tests in `tests/*.rs` (`cargo test`); this report "
+        "quantifies, it does not replace them.\n"])
+
+
+def build(ctx, quick):
+    version = subprocess.run([BIN, "--version"], capture_output=True, text=True).stdout.strip()
+    git = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "src"], capture_output=True, text=True).stdout.strip()
+    parts, verdicts = {}, []
+    for n, fn, _ in SECTIONS:
+        parts[n], vs = fn(ctx)
+        verdicts += vs
+    ctx.progress("verdicts")
+    parts[9] = section_verdicts(ctx, verdicts)
+    parts[11] = section_anomalies(ctx, verdicts)
+    bond = thresholds(ctx, ctx.g.amps)["constrained"]["bond_energy_j_m2"]
+    doc = header(ctx, version, git, dirty, quick, bond) + "\n" + "\n\n".join(parts[n] for n in sorted(parts))
+    return doc, verdicts
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", help=f"output file (default {os.path.relpath(OUT_DEFAULT, ROOT)}; with --quick a temporary file)")
+    ap.add_argument("--quick", action="store_true", help="reduced grids; never writes docs/VALIDATION.md")
+    args = ap.parse_args()
+    if not os.path.exists(BIN):
+        sys.exit(f"{BIN} not found: run `cargo build --release` first")
+    if args.quick:
+        if args.out and os.path.abspath(args.out) == os.path.abspath(OUT_DEFAULT):
+            sys.exit("--quick never writes docs/VALIDATION.md; choose another --out")
+        if not args.out:
+            fd, args.out = tempfile.mkstemp(prefix="VALIDATION.quick.", suffix=".md")
+            os.close(fd)
+    out = args.out or OUT_DEFAULT
+    ctx = Ctx(QUICK if args.quick else FULL, Cli(BIN), load_notes(NOTES), load_roots(ROOTS_FIXTURE))
+    doc, verdicts = build(ctx, args.quick)
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    with open(out, "w") as fh:
         fh.write(doc)
-    progress(f"wrote {args.out} ({len(doc)} characters)")
+    failed = [v.claim for v in verdicts if v.is_check and not v.ok]
+    ctx.progress(f"wrote {out} ({len(doc)} characters; {len(verdicts)} verdicts, "
+                 f"{len(failed)} failed checks{': ' + '; '.join(failed) if failed else ''})")
 
 
 if __name__ == "__main__":
