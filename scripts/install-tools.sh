@@ -5,6 +5,7 @@
 #     wasm-bindgen version recorded in Cargo.lock
 #   - Debian's chromium + chromium-driver (headless browser tests)
 #   - the npm dependencies of the page tests (`npm ci`, if package-lock.json exists)
+#   - numpy for python3 (scripts/validation_report.py --quick), if `import numpy` fails
 # Idempotent: everything already present is skipped. Fails loudly on any error.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -143,6 +144,24 @@ else
     log "npm: npm ci"
     npm ci --no-audit --no-fund
   fi
+fi
+
+# -------------------------------------------------------------------- numpy
+command -v python3 >/dev/null || die "python3 not found (scripts/validation_report.py needs python3 + numpy)"
+if python3 -c 'import numpy' >/dev/null 2>&1; then
+  log "numpy: present ($(python3 -c 'import numpy; print(numpy.__version__)')), skipped"
+else
+  log "numpy: installing with pip for $(command -v python3)"
+  t0=$SECONDS
+  if ! python3 -m pip install --quiet numpy; then
+    # A distribution python3 may refuse pip (PEP 668); its own package then.
+    [[ "$(id -u)" == 0 && "$(command -v python3)" == /usr/bin/python3 ]] \
+      || die "pip could not install numpy (install it for $(command -v python3) by hand)"
+    log "numpy: pip refused; installing Debian's python3-numpy"
+    DEBIAN_FRONTEND=noninteractive apt-get install -y python3-numpy
+  fi
+  python3 -c 'import numpy' || die "numpy was installed but python3 cannot import it"
+  log "numpy: installed in $((SECONDS - t0)) s"
 fi
 
 log "done in $((SECONDS - t_start)) s"

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The repository's test command: installs what is missing, then runs every test.
-#   1. scripts/install-tools.sh   (wasm32 target, wasm-bindgen-cli, chromium, npm ci)
+#   1. scripts/install-tools.sh   (wasm32 target, wasm-bindgen-cli, chromium, npm ci, numpy)
 #   2. cargo test --release       (native: lib, bins, tests/*.rs, doc tests)
-#   3. cargo test --target wasm32-unknown-unknown --test web   (headless Chromium)
-#   4. scripts/build-wasm.sh      (www/pkg)
-#   5. scripts/e2e.sh             (page tests with playwright-core)
+#   3. cargo build --release, then scripts/validation_report.py --quick   (the report's code on
+#      reduced grids, into the log directory; docs/VALIDATION.md is not touched)
+#   4. cargo test --target wasm32-unknown-unknown --test web   (headless Chromium)
+#   5. scripts/build-wasm.sh      (www/pkg)
+#   6. scripts/e2e.sh             (page tests with playwright-core)
 # Stops at the first failure with a non-zero exit status.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -66,7 +68,13 @@ run_step "install-tools" install.log bash scripts/install-tools.sh
 run_step "native cargo test" native.log cargo test --release
 SUMMARY+=("native cargo test|native.log")
 
-# 3. wasm tests in headless Chromium
+# 3. the validation report's code, on reduced grids (it runs target/release/vitreous)
+run_step "release build" release.log cargo build --release
+run_step "validation report --quick" validation.log \
+  python3 scripts/validation_report.py --quick --out "$LOG_DIR/VALIDATION.quick.md"
+SUMMARY+=("validation report --quick|validation.log")
+
+# 4. wasm tests in headless Chromium
 if [[ -f tests/web.rs ]]; then
   run_step "wasm tests (Chromium)" web.log cargo test --target wasm32-unknown-unknown --test web
   # Guard: the suite must really have run in the browser, not in node.
@@ -80,10 +88,10 @@ else
   skip_step "wasm tests (Chromium)" "tests/web.rs does not exist yet: no wasm-bindgen-test suite to run"
 fi
 
-# 4. browser build
+# 5. browser build
 run_step "build-wasm" build.log bash scripts/build-wasm.sh
 
-# 5. page tests
+# 6. page tests
 if [[ -f scripts/e2e.sh ]]; then
   run_step "e2e (scripts/e2e.sh)" e2e.log bash scripts/e2e.sh
   E2E_RAN=1
@@ -100,7 +108,8 @@ banner "test summaries"
 for s in "${SUMMARY[@]}"; do
   IFS='|' read -r name logname <<<"$s"
   printf '%s:\n' "$name"
-  grep -E '^(test result: |no tests to run!)' "$LOG_DIR/$logname" || true
+  # (the validation report's last line says what it wrote and how many of its checks fail)
+  grep -E '^(test result: |no tests to run!)|\] wrote ' "$LOG_DIR/$logname" || true
 done
 if (( E2E_RAN )); then
   printf 'e2e (scripts/e2e.sh), last lines:\n'
