@@ -278,6 +278,16 @@ def check(text, expected, ours, ok, reason, reproduce):
                    reproduce=reproduce)
 
 
+def repro(*args):
+    """The command line that shows a check's numbers."""
+    return "vitreous " + " ".join(f"{a:g}" if isinstance(a, float) else str(a) for a in args) + " --json"
+
+
+def first(bad, default):
+    """Where to look: the first failing case (its first field, if a tuple), else `default`."""
+    return default if not bad else (bad[0][0] if isinstance(bad[0], tuple) else bad[0])
+
+
 def grade(n_ok, n, all_="agree", some="partly", none_="disagree"):
     """agree / partly / disagree by how many of n cases satisfy the claim."""
     return all_ if n_ok == n else (none_ if n_ok == 0 else some)
@@ -426,7 +436,7 @@ def section_constrained(ctx):
             root_rel.append(abs(rel))
             mapped_rel.append(abs(relv))
             if not abs(w - wi) <= max(ROOT_SAFETY * r["accuracy"], ROOT_FLOOR_REL * wi):
-                root_bad.append((d, nj(m), w, wi, rel, r["accuracy"]))
+                root_bad.append((d, nj(m), m["n"], w, wi, rel, r["accuracy"]))
             if not abs(relv) <= IDENTITY_TOL:
                 mapped_bad.append((d, k + 1, nj(m), w, wv, relv))
             if m["zeta"] <= 1:
@@ -465,10 +475,11 @@ def section_constrained(ctx):
               + "\n")
     verdicts.append(check("Constrained ζ = μω/2 (μ1 = μ2)", "exact", f"max |ζ/(μω/2) − 1| = {f(max(zeta_dev), 2)}",
                           max(zeta_dev) < 1e-9, "c̃ = μ(k̃1 + k̃2) = μω² with unit modal mass",
-                          f"vitreous modes --model constrained --detachment {g.deltas4[-1]} --json"))
+                          repro("modes", "--model", "constrained", "--detachment", g.deltas4[-1])))
 
     # Frequency-equation check against the fixture
     worst_root = max(root_rel)
+    root_bad.sort(key=lambda r: -abs(r[5]))  # worst first
     if not root_bad:
         md.append(f"**Frequency-equation check.** All {n_modes} solver frequencies agree with the independent "
                   f"roots of (3.20) within {ROOT_SAFETY:g}× the fixture's error estimate (largest |rel. diff| "
@@ -476,18 +487,18 @@ def section_constrained(ctx):
     else:
         md.append(f"**Frequency-equation check: MISMATCH.** The solver's ω differs from the independent root of "
                   f"(3.20) by more than {ROOT_SAFETY:g}× the fixture's error estimate for {len(root_bad)} of "
-                  f"{n_modes} modes (n = {sorted({int(l[1]) for _, l, *_ in root_bad})}, "
+                  f"{n_modes} modes (n = {sorted({r[2] for r in root_bad})}, "
                   f"δ = {sorted({d for d, *_ in root_bad})}):\n")
         md.append(table(["δ", "(n,j)", "ω solver", "ω independent", "rel. diff", "fixture accuracy"],
-                        [[d, l, f(w, 7), f(wi, 7), f(r, 3), f(a, 2)] for d, l, w, wi, r, a in root_bad]))
-    worst_bad = max(root_bad, key=lambda r: abs(r[4])) if root_bad else None
+                        [[d, l, f(w, 7), f(wi, 7), f(r, 3), f(a, 2)] for d, l, _, w, wi, r, a in root_bad]))
+    worst_bad = root_bad[0] if root_bad else None
     verdicts.append(check(
         "Constrained ω = the independent roots of (3.20)",
         f"|Δω| ≤ {ROOT_SAFETY:g}× fixture error estimate",
         f"{n_modes - len(root_bad)}/{n_modes} modes within; largest |rel. diff| {f(worst_root, 2)}"
-        + (f"; worst δ = {worst_bad[0]} {worst_bad[1]}: {f(worst_bad[2], 7)} vs {f(worst_bad[3], 7)}" if worst_bad else ""),
+        + (f"; worst δ = {worst_bad[0]} {worst_bad[1]}: {f(worst_bad[3], 7)} vs {f(worst_bad[4], 7)}" if worst_bad else ""),
         not root_bad, "independent Prüfer shooting (tests/fixtures/constrained_roots.json; tests/constrained_roots.rs)",
-        f"vitreous modes --model constrained --detachment {worst_bad[0] if worst_bad else g.deltas4[-1]} --json"))
+        repro("modes", "--model", "constrained", "--detachment", first(root_bad, g.deltas4[-1]))))
     if not mapped_bad:
         md.append(f"**Mapped-metric identity.** The mapped-metric v-only model reproduces all {n_modes} "
                   f"frequencies (largest |rel. diff| {f(max(mapped_rel), 2)}).\n")
@@ -499,7 +510,7 @@ def section_constrained(ctx):
         "v-only Ritz with `--metric mapped` = constrained ω", f"|rel. diff| ≤ {f(IDENTITY_TOL)}",
         f"{n_modes - len(mapped_bad)}/{n_modes} modes within; largest {f(max(mapped_rel), 2)}",
         not mapped_bad, "the trial functions are the constrained modes, exact on the mapped domain",
-        f"vitreous modes --model vonly --metric mapped --detachment {mapped_bad[0][0] if mapped_bad else g.deltas4[-1]} --json"))
+        repro("modes", "--model", "vonly", "--metric", "mapped", "--detachment", first(mapped_bad, g.deltas4[-1]))))
     md.append(note(ctx, "roots-history"))
     return "\n".join(md), verdicts
 
@@ -567,15 +578,15 @@ def section_ritz(ctx):
     verdicts.append(check("Courant–Fischer: ω_full ≤ ω_vonly index by index", "≤ 1",
                           f"max ω_full/ω_vonly = {f(max(r['cf_all'] for r in cf_rows), 4)}", not cf_bad,
                           "the full trial space contains the v-only one",
-                          f"vitreous modes --model full --detachment {cf_bad[0] if cf_bad else g.deltas4[-1]} --json"))
+                          repro("modes", "--model", "full", "--detachment", first(cf_bad, g.deltas4[-1]))))
     verdicts.append(check("Ritz modes: RQ_true/ω² = 1", f"|RQ/ω² − 1| ≤ {f(RITZ_RQ_TOL)}",
                           f"max {f(max(rq_dev), 2)} (v-only and full, {len(g.deltas4)} δ)", max(rq_dev) <= RITZ_RQ_TOL,
                           "a Ritz mode's Rayleigh quotient is its eigenvalue",
-                          f"vitreous modes --model full --detachment {g.deltas4[-1]} --json"))
+                          repro("modes", "--model", "full", "--detachment", g.deltas4[-1])))
     verdicts.append(check("ω1,vonly(S) ≤ smallest symmetric trial Rayleigh quotient", "≤",
                           "; ".join(f"{f(r['v1_vs_rq'][0])} ≤ {f(r['v1_vs_rq'][1])}" for r in cf_rows),
                           not rq_bound_bad, "the lowest Ritz value bounds every trial's Rayleigh quotient from below",
-                          f"vitreous modes --model vonly --detachment {rq_bound_bad[0] if rq_bound_bad else g.deltas4[-1]} --json"))
+                          repro("modes", "--model", "vonly", "--detachment", first(rq_bound_bad, g.deltas4[-1]))))
 
     # δ sweep of the lowest symmetric frequencies, all three models
     ctx.progress("frequency sweeps over δ")
@@ -738,7 +749,7 @@ def section_gmax(ctx):
             if np.any(np.diff(G[i]) < 0):
                 nonmono_A.append((model, d, t["amplitudes"][int(np.argmax(G[i]))]))
     verdicts.append(check("G_max is a number everywhere", "no NaN", f"NaN in: {nan_models or 'none'}", not nan_models,
-                          "", f"vitreous threshold --model {nan_models[0] if nan_models else 'constrained'} --json"))
+                          "", repro("threshold", "--model", first(nan_models, "constrained"))))
     timing = {a: saccade_timing(ctx, a) for a in g.timing_amps}
     law_dev = max(max(abs(s["ts"] - (0.0025 * a + 0.025)), abs(s["tp"] / s["ts"] - (0.5 - 0.005 * a)))
                   for a, s in timing.items())
@@ -765,19 +776,19 @@ def section_gmax(ctx):
         a_hi = [ext["amplitudes"][k] for k in hi]
         desc = describe_runs(a_hi, [ext["G_max"][i][k] for k in hi])
         finding = f"G_max(A) {desc} (δ = {d}, {model})"
-        repro = f"vitreous threshold --model {model} --detachments {d} --amplitudes {','.join(f'{a:g}' for a in a_hi)} --json"
+        cmd = repro("threshold", "--model", model, "--detachments", d, "--amplitudes", ",".join(f"{a:g}" for a in a_hi))
     else:
-        finding, repro = "increasing everywhere", f"vitreous threshold --model constrained --json"
+        finding, cmd = "increasing everywhere", repro("threshold", "--model", "constrained")
     peak_as = sorted({a for *_, a in nonmono_A})
     verdicts.append(check(
         "G_max(A) increases with A at fixed δ", "increasing",
         finding + f"; not increasing in {len(nonmono_A)} of {n_rows} rows", not nonmono_A,
         f"A_cr is the first crossing in [{g.amps[0]}°, {g.amps[-1]}°]"
         + (f". Every non-monotone row of every model peaks at the same A = {peak_as[0]:g}°, a property of the "
-           "load rather than of one model: probably the saccade law, not a bug" if len(peak_as) == 1 else ""), repro))
+           "load rather than of one model: probably the saccade law, not a bug" if len(peak_as) == 1 else ""), cmd))
     verdicts.append(check("Saccade timing follows the law (2.8)", "ts = 0.0025A + 0.025, tp/ts = 0.5 − 0.005A",
                           f"max deviation {f(law_dev, 2)}", law_dev < 1e-12, "",
-                          f"vitreous saccade --amplitude {g.timing_amps[0]} --json"))
+                          repro("saccade", "--amplitude", g.timing_amps[0])))
 
     # time of max at the reference case
     rows, tmax, zeta_ref = [], {}, []
@@ -890,7 +901,7 @@ def section_paths(ctx):
         f"rejected {[a for a, _ in rejected]}; {len(clean)} cleanly" + (
             f"; first other: {str(next(e for _, e in rejected if e not in clean))[:110]}" if len(clean) < len(rejected) else ""),
         len(clean) == len(rejected), "MODEL.md §3: a profile whose velocity changes sign is rejected",
-        f"vitreous saccade --amplitude {rejected[0][0] if rejected else g.probe_amps[-1]:g} --json"))
+        repro("saccade", "--amplitude", first(rejected, g.probe_amps[-1]))))
 
     # γ-free stability indicator
     amps_gf = [a for a in g.amps_ext if a <= hi_a]
@@ -959,7 +970,8 @@ def section_paths(ctx):
         (f"default γ: A_cr none in [{lo_a}°, {hi_a}°] at every δ" if not acr_f else
          f"default γ: A_cr at {len(acr_f)} of {len(tful['detachment'])} δ ({fl(acr_f, 4)}°)")
         + (f" (G_max < 4γ everywhere; max {f(gmax_f, 4)} vs {f(crit, 4)})" if gmax_f < crit else "")
-        + f"; γ-free: G_max(δ) is {', '.join(fmono)} at every A",
+        + ("; γ-free: G_max(δ) is " + (f"{fmono[0]} at every A" if len(fmono) == 1 else
+           ", ".join(f"{k} at {sum(v[1] == k for v in peakd['full'].values())} A" for k in fmono))),
         f"{v_gfree}; {v_gamma}",
         f"the default γ is calibrated on the constrained model; the full model's G is ~{f(1 / ratio, 2)}× smaller"))
     a_cal = dict((round(d, 6), a) for d, a in acr_c).get(round(D_CAL, 6))
@@ -998,7 +1010,7 @@ def section_ratios(ctx):
             nan_cases.append(d)
         rows.append([d, ef["time_of_max_s"], mu_, mv_, mu_ / mv_, ec["time_of_max_s"], mc_, mv_ / mc_])
     verdicts.append(check("Fields are numbers everywhere", "no NaN", f"NaN at δ = {nan_cases or 'none'}", not nan_cases, "",
-                          f"vitreous fields --model full --detachment {nan_cases[0] if nan_cases else D_REF} --amplitude {A_REF} --json"))
+                          repro("fields", "--model", "full", "--detachment", first(nan_cases, D_REF), "--amplitude", A_REF)))
     uv, vratio = np.array([r[4] for r in rows]), np.array([r[7] for r in rows])
     md.append(f"### Displacement at the time of G_max, A = {A_REF}° (65×65 polar grid, µm)\n")
     md.append(table(["δ", "full t_max [s]", "full max|u|", "full max|v|", "max|u|/max|v| (seed ~0.1)",
@@ -1030,7 +1042,8 @@ def section_ratios(ctx):
         f"max|v| full/constrained at the respective G-peak times, {A_REF}°: {rng(vratio)}",
         "agree" if vratio.min() > 1 else ("disagree" if vratio.max() < 1 else "partly"),
         "the full model's modes are true-domain Ritz modes, stiffer than the mapped separable ones; "
-        "the u-freedom only partly compensates (the same reason as for G)"))
+        "the u-freedom only partly compensates (the same reason as for G)" if vratio.min() <= 1 else
+        "the full model's u-freedom more than makes up for its stiffer true-domain modes"))
     return "\n".join(md), verdicts
 
 
@@ -1075,9 +1088,9 @@ def section_convergence(ctx):
     verdicts.append(check("Nested bases: ω_k does not increase", "non-increasing",
                           f"increases at {up}" if up else f"non-increasing over {len(conv)} bases", not up,
                           "Ritz values converge from above",
-                          f"vitreous modes --model full --detachment {D_REF} --basis {up[0][0] if up else g.bases[-1]} --json"))
+                          repro("modes", "--model", "full", "--detachment", D_REF, "--basis", first(up, g.bases[-1]))))
     verdicts.append(check("Every basis of the convergence study solves", "no error", f"failed: {failed or 'none'}",
-                          not failed, "", f"vitreous modes --model full --detachment {D_REF} --basis {failed[0] if failed else g.bases[-1]} --json"))
+                          not failed, "", repro("modes", "--model", "full", "--detachment", D_REF, "--basis", first(failed, g.bases[-1]))))
     return "\n".join(md), verdicts
 
 
@@ -1204,7 +1217,7 @@ def section_fe(ctx):
         verdicts.append(check("v-only Ritz ω1 ≥ FE limit (each δ, family)", "≥",
                               f"{len(fe_ratio) - len(below)}/{len(fe_ratio)} hold" + (f"; below: {below}" if below else ""),
                               not below, "Galerkin in a subspace bounds from above",
-                              f"vitreous modes --model vonly --detachment {below[0][0] if below else g.deltas4[-1]} --json"))
+                              repro("modes", "--model", "vonly", "--detachment", first(below, g.deltas4[-1]))))
     else:
         md.append("**Placeholder.** The finite-element fixture lives in `tests/fixtures/fe/` "
                   "(`fe_constrained.json`, generated by `gen_fe_constrained.py`, maintained by someone else). "
@@ -1221,7 +1234,9 @@ def section_fe(ctx):
         "exact", "Chapter 3's equations are 'solved exactly' by the separable modes", "exact",
         f"exact for the mapped domain only: true-domain RQ/ω² = {rng(rq)}"
         + (f"; lowest ω per family = {rng(rr)} × the FE value on the true domain" if len(rr) else ""),
-        "agree" if exact else "disagree", "the map φ → φ* is not conformal; (3.13)–(3.20) drop the metric terms (s'/s)"))
+        "agree" if exact else "disagree",
+        "the map φ → φ* is not conformal; (3.13)–(3.20) drop the metric terms (s'/s)" if not exact else
+        "the separable modes are (numerically) exact on the true domain too"))
     return "\n".join(md), verdicts
 
 
