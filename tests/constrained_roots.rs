@@ -3,7 +3,7 @@
 //! no Bessel functions, no code shared with the solver), for δ = 0.036, 0.136, 0.236, 0.436 and the
 //! default material. Every one of the 18 modes (n, j), n = 1..6, j = 1..3, must appear once and match
 //! its root to twice the fixture's own error estimate (a Richardson estimate from two RK4 step
-//! counts, 5e-11 to 3e-6 absolute; the solver's Brent roots are good to ~1e-15 relative).
+//! counts, 4e-11 to 3e-6 absolute; the solver's Brent roots are good to ~1e-15 relative).
 
 mod common;
 use common::{assert_close, fixture};
