@@ -42,6 +42,7 @@ pub trait Choice: Copy + Eq + Sized + 'static {
 }
 
 /// One value of a choice list, as the catalog shows it.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct ChoiceInfo {
     pub name: &'static str,
@@ -62,6 +63,13 @@ macro_rules! choices {
             #[default]
             $($(#[$vmeta])* $variant,)+
         }
+
+        // Its TypeScript type in www/pkg/vitreous.d.ts: the union of the names.
+        #[cfg(target_arch = "wasm32")]
+        const _: () = {
+            #[::wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]
+            const TYPESCRIPT: &'static str = concat!("export type ", stringify!($name), " = ", $("\"", $text, "\" | ",)+ "never;");
+        };
 
         impl $crate::catalog::Choice for $name {
             const ALL: &'static [Self] = &[$(Self::$variant),+];
@@ -161,6 +169,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// What kind of value an input takes and where it is valid.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum InputKind {
@@ -175,6 +184,7 @@ pub enum InputKind {
 }
 
 /// One input a user can set.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct InputSpec {
     /// Its key in [`Inputs`] (dotted for nested ones: "basis.v_n"); errors name this.
@@ -478,6 +488,7 @@ pub fn input(key: &str) -> &'static InputSpec {
 }
 
 /// Everything the page needs to build its controls, in one object (the wasm export `catalog()`).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Serialize)]
 pub struct Catalog {
     pub inputs: &'static [InputSpec],
@@ -487,6 +498,7 @@ pub struct Catalog {
 }
 
 /// A model as the page lists it.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Serialize)]
 pub struct ModelInfo {
     pub name: &'static str,

@@ -75,6 +75,7 @@ impl Quantity {
 }
 
 /// The colour map a quantity is drawn with.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ColourMap {
@@ -83,6 +84,7 @@ pub enum ColourMap {
 }
 
 /// A quantity as the catalog lists it.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct QuantityInfo {
     pub name: &'static str,

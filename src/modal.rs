@@ -10,6 +10,7 @@ use crate::saccade::FrameMotion;
 use crate::trial::{Angular, Component, Trial, TrialValue, damping, elastic_stress, strains};
 
 /// The trial function that dominates a mode.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Dominant {
     pub field: Component,

@@ -61,6 +61,7 @@ crate::choices! {
 }
 
 /// Number of trial functions in each family (Eqs. 4.24–4.27).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct BasisSize {
     /// Circumferential trials: n = 1..=v_n.
@@ -81,6 +82,7 @@ impl Default for BasisSize {
 }
 
 /// Everything a user can set, in the units a user thinks in.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Inputs {
@@ -90,6 +92,7 @@ pub struct Inputs {
     /// Saccade amplitude A (degrees).
     pub amplitude_deg: f64,
     /// Peak angular velocity Ωp (deg/s); `None` picks the minimum-jerk member (MODEL.md §3).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "number | null"))]
     pub peak_velocity_deg_s: Option<f64>,
     /// Eye radius R̄ (mm).
     pub eye_radius_mm: f64,

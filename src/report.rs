@@ -40,6 +40,10 @@ pub fn with_typed_arrays<T>(serialise: impl FnOnce() -> T) -> T {
     out
 }
 
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]
+const SAMPLES_TYPESCRIPT: &'static str = "export type Samples = Float64Array;";
+
 /// A sampled curve or field: a JSON array, or a `Float64Array` in JavaScript.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Samples(pub Vec<f64>);
@@ -67,6 +71,7 @@ fn uniform(start: f64, end: f64, n: usize) -> Vec<f64> {
 }
 
 /// The saccade (Eqs. 2.7–2.10), with its profile sampled over twice its duration.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SaccadeReport {
     pub amplitude_deg: f64,
@@ -97,6 +102,7 @@ impl SaccadeReport {
 }
 
 /// One mode of a [`ModeTable`].
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeRow {
     /// Orders (n, j) of the dominant trial.
@@ -122,6 +128,7 @@ pub struct ModeRow {
 }
 
 /// A trial function of the basis.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TrialRow {
     pub field: Component,
@@ -130,6 +137,7 @@ pub struct TrialRow {
 }
 
 /// The modes of one basis, ascending in ω.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeTable {
     pub model: ModelKind,
@@ -176,6 +184,7 @@ impl ModeTable {
 }
 
 /// The modal coordinates η(t) of every mode, sampled up to the settling time.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ResponseReport {
     pub n_modes: usize,
@@ -200,6 +209,7 @@ impl ResponseReport {
 }
 
 /// G(t) over the saccade and the decay after it, its maximum and the critical level 4γ.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[allow(non_snake_case)]
 pub struct EnergyReleaseReport {
@@ -243,6 +253,7 @@ impl EnergyReleaseReport {
 }
 
 /// A point in mm.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PointMm {
     pub x_mm: f64,
@@ -250,6 +261,7 @@ pub struct PointMm {
 }
 
 /// A polyline in mm.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PolylineMm {
     pub x_mm: Samples,
@@ -264,6 +276,7 @@ impl PolylineMm {
 
 /// The eye's outline, the interface C4 and the points a, b, in mm. Origin O = the posterior lens
 /// point, x along the eye's axis towards the posterior pole, y lateral.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GeometryReport {
     pub eye_radius_mm: f64,
@@ -309,6 +322,7 @@ impl GeometryReport {
 }
 
 /// One quantity on a field grid, in SI units (or normalised to a largest |value| of 1 for mode shapes).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FieldValuesReport {
     pub quantity: Quantity,
@@ -322,6 +336,7 @@ pub struct FieldValuesReport {
 /// One quantity at one instant (or of one mode shape) on a grid, with the displacement
 /// components for arrows. Node positions are the grid's ([`GridPositions`]): the CLI writes them
 /// beside the fields, the wasm API hands out one cached pair of arrays per grid.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FieldFrame {
     pub nr: usize,
@@ -334,6 +349,7 @@ pub struct FieldFrame {
 }
 
 /// Node positions of a field grid in mm: node (i, k) at index i·nphi + k.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GridPositions {
     pub nr: usize,
@@ -418,6 +434,7 @@ pub struct FieldSnapshot {
 }
 
 /// One detachment size of the threshold path.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[allow(non_snake_case)]
 pub struct ThresholdRowReport {
@@ -427,6 +444,7 @@ pub struct ThresholdRowReport {
     pub G_max: Vec<f64>,
     pub g_max_j_m2: Samples,
     /// None when G_max stays on one side of 4γ over 10°–50°.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "number | null"))]
     pub critical_amplitude_deg: Option<f64>,
     pub omega: Vec<f64>,
     pub frequency_hz: Samples,

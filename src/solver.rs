@@ -171,6 +171,7 @@ pub fn threshold_stability(detachments: &[f64], critical: &[Option<f64>]) -> Res
 }
 
 /// Where a detachment grown by one saccade stops.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Progression {
     /// δ visited, starting at the initial size.

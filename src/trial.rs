@@ -15,6 +15,7 @@ use crate::params::Material;
 use crate::special::{Cylinder, ValueAndSlope, bessel_j, bessel_jy, march_cylinder};
 
 /// Displacement component a trial function describes.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Component {

@@ -19,6 +19,21 @@ use crate::report::{
 };
 use crate::solver::{self, DEFAULT_PROGRESSION_STEP, threshold_row, threshold_stability};
 
+// Types of the exports that are not report structs (those come from their serde definitions).
+#[wasm_bindgen(typescript_custom_section)]
+const TYPESCRIPT: &'static str = r#"
+/** One broken rule: the input it belongs to ("inputs" for a malformed object) and a message. */
+export interface InputProblem { field: string; message: string; }
+/** Valid detachment sizes δ for an eye. */
+export interface DetachmentRange { min: number; max: number; }
+/** A field frame with the grid's node positions (shared by every frame of one grid: read, do not write). */
+export type FieldFrameWithPositions = FieldFrame & { x_mm: Float64Array; y_mm: Float64Array };
+/** Growth along the threshold path: A_cr falls with δ ("unstable"), rises ("stable"), or is not in range. */
+export type Stability = "unstable" | "stable" | "none";
+/** Every error the solver throws: a message a person can act on and, where it belongs to one input, its key. */
+export interface SolverError extends Error { field?: string; }
+"#;
+
 /// The one error conversion: message plus the offending input's name.
 fn js_error(e: VitreousError) -> JsValue {
     let error = js_sys::Error::new(&e.to_string());
@@ -65,20 +80,20 @@ fn to_js<T: Serialize>(value: &T) -> JsValue {
 
 /// Everything the page builds its controls from: inputs (name, unit, range, default, help),
 /// models and field quantities (see `catalog.rs`).
-#[wasm_bindgen(js_name = catalog)]
+#[wasm_bindgen(js_name = catalog, unchecked_return_type = "Catalog")]
 pub fn js_catalog() -> JsValue {
     to_js(&catalog())
 }
 
 /// The inputs' defaults (the seed's values).
-#[wasm_bindgen(js_name = defaultInputs)]
+#[wasm_bindgen(js_name = defaultInputs, unchecked_return_type = "Inputs")]
 pub fn default_inputs() -> JsValue {
     to_js(&Inputs::default())
 }
 
 /// Validation messages for `inputs`: [] when valid, else [{field, message}].
-#[wasm_bindgen(js_name = checkInputs)]
-pub fn check_inputs(inputs: JsValue) -> Array {
+#[wasm_bindgen(js_name = checkInputs, unchecked_return_type = "InputProblem[]")]
+pub fn check_inputs(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Array {
     let out = Array::new();
     let error = match serde_wasm_bindgen::from_value::<Inputs>(inputs) {
         Err(e) => Some(("inputs".to_string(), format!("inputs: {e}"))),
@@ -94,8 +109,8 @@ pub fn check_inputs(inputs: JsValue) -> Array {
 }
 
 /// Valid detachment sizes for the inputs' geometry.
-#[wasm_bindgen(js_name = detachmentRange)]
-pub fn js_detachment_range(inputs: JsValue) -> Result<JsValue, JsValue> {
+#[wasm_bindgen(js_name = detachmentRange, unchecked_return_type = "DetachmentRange")]
+pub fn js_detachment_range(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<JsValue, JsValue> {
     let inputs = parse_inputs(inputs)?;
     let (min, max) = detachment_range(inputs.lens_distance_mm / inputs.eye_radius_mm);
     #[derive(Serialize)]
@@ -124,34 +139,38 @@ struct CachedGrid {
 #[wasm_bindgen(js_class = Solver)]
 impl WasmSolver {
     #[wasm_bindgen(constructor)]
-    pub fn new(inputs: JsValue) -> Result<WasmSolver, JsValue> {
+    pub fn new(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<WasmSolver, JsValue> {
         let inputs = parse_inputs(inputs)?;
         Ok(Self { inner: solver::Solver::new(&inputs).map_err(js_error)?, grid: RefCell::new(None) })
     }
 
     /// Outline, interface and points a, b in mm (x along the axis towards the posterior pole).
+    #[wasm_bindgen(unchecked_return_type = "GeometryReport")]
     pub fn geometry(&self) -> JsValue {
         to_js(&GeometryReport::new(&self.inner.basis.eye, self.inner.inputs.eye_radius_mm))
     }
 
     /// The modes, ascending in ω.
+    #[wasm_bindgen(unchecked_return_type = "ModeTable")]
     pub fn modes(&self) -> JsValue {
         to_js(&ModeTable::new(&self.inner))
     }
 
     /// The saccade profile sampled over twice its duration.
+    #[wasm_bindgen(unchecked_return_type = "SaccadeReport")]
     pub fn saccade(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
         Ok(to_js(&SaccadeReport::new(&self.inner.saccade(amplitude_deg).map_err(js_error)?)))
     }
 
     /// Modal coordinates η(t), mode-major.
+    #[wasm_bindgen(unchecked_return_type = "ResponseReport")]
     pub fn response(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
         let response = self.inner.response(amplitude_deg).map_err(js_error)?;
         Ok(to_js(&ResponseReport::new(&self.inner, &response)))
     }
 
     /// G(t), its maximum and the critical level 4γ.
-    #[wasm_bindgen(js_name = energyRelease)]
+    #[wasm_bindgen(js_name = energyRelease, unchecked_return_type = "EnergyReleaseReport")]
     pub fn energy_release(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
         Ok(to_js(&EnergyReleaseReport::new(&self.inner, amplitude_deg).map_err(js_error)?))
     }
@@ -177,20 +196,21 @@ impl WasmSolver {
     }
 
     /// A field at time `time_s` of the saccade of amplitude `amplitude_deg`.
-    pub fn field(&self, amplitude_deg: f64, time_s: f64, quantity: &str, nr: usize, nphi: usize) -> Result<JsValue, JsValue> {
+    #[wasm_bindgen(unchecked_return_type = "FieldFrameWithPositions")]
+    pub fn field(&self, amplitude_deg: f64, time_s: f64, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: &str, nr: usize, nphi: usize) -> Result<JsValue, JsValue> {
         self.frame(Snapshot::Response { amplitude_deg, time_s }, quantity, nr, nphi)
     }
 
     /// Mode `mode_index`'s shape (η = 1), normalised to a largest magnitude of 1.
-    #[wasm_bindgen(js_name = modeField)]
-    pub fn mode_field(&self, mode_index: usize, quantity: &str, nr: usize, nphi: usize) -> Result<JsValue, JsValue> {
+    #[wasm_bindgen(js_name = modeField, unchecked_return_type = "FieldFrameWithPositions")]
+    pub fn mode_field(&self, mode_index: usize, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: &str, nr: usize, nphi: usize) -> Result<JsValue, JsValue> {
         self.frame(Snapshot::Mode { index: mode_index }, quantity, nr, nphi)
     }
 }
 
 /// One detachment size of the threshold path (for a Web Worker loop).
-#[wasm_bindgen(js_name = thresholdRow)]
-pub fn js_threshold_row(inputs: JsValue, detachment: f64, amplitudes_deg: Vec<f64>) -> Result<JsValue, JsValue> {
+#[wasm_bindgen(js_name = thresholdRow, unchecked_return_type = "ThresholdRowReport")]
+pub fn js_threshold_row(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue, detachment: f64, amplitudes_deg: Vec<f64>) -> Result<JsValue, JsValue> {
     let inputs = parse_inputs(inputs)?;
     let problem = inputs.problem().map_err(js_error)?;
     let row = threshold_row(&inputs, detachment, &amplitudes_deg).map_err(js_error)?;
@@ -198,15 +218,15 @@ pub fn js_threshold_row(inputs: JsValue, detachment: f64, amplitudes_deg: Vec<f6
 }
 
 /// "unstable" / "stable" / "none" along a threshold path (NaN = no critical amplitude).
-#[wasm_bindgen(js_name = thresholdStability)]
+#[wasm_bindgen(js_name = thresholdStability, unchecked_return_type = "Stability[]")]
 pub fn js_threshold_stability(detachments: Vec<f64>, critical_amplitude_deg: Vec<f64>) -> Result<Array, JsValue> {
     let critical: Vec<Option<f64>> = critical_amplitude_deg.iter().map(|&a| a.is_finite().then_some(a)).collect();
     Ok(threshold_stability(&detachments, &critical).map_err(js_error)?.into_iter().map(JsValue::from).collect())
 }
 
 /// Growth of the detachment from `inputs.detachment` under `inputs.amplitude_deg`.
-#[wasm_bindgen]
-pub fn progression(inputs: JsValue) -> Result<JsValue, JsValue> {
+#[wasm_bindgen(unchecked_return_type = "Progression")]
+pub fn progression(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<JsValue, JsValue> {
     let inputs = parse_inputs(inputs)?;
     Ok(to_js(&solver::progression(&inputs, DEFAULT_PROGRESSION_STEP).map_err(js_error)?))
 }
