@@ -1,12 +1,15 @@
 //! The constrained model (Chapter 3): u ≡ 0, separable modes V = R(r) Φn(φ*) with Bessel radial
 //! functions, frequencies from the shear balance at C4.
 
+use std::sync::Arc;
+
 use crate::assembly::{Coupling, assemble, normalise};
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, QuadratureOrder, Region};
 use crate::modal::{Dominant, ModalBasis, Mode};
 use crate::params::{Material, ModelKind};
 use crate::roots::{Tolerance, brent};
+use crate::separable::SeparableShapes;
 use crate::special::{ValueAndSlope, bessel_j, bessel_jy};
 use crate::trial::{Component, Radial, Trial, damping, detached_bessel};
 
@@ -192,7 +195,7 @@ pub fn constrained_basis(eye: &Eye, material: &Material, n_max: usize, j_max: us
         })
         .collect();
     modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
-    Ok(ModalBasis { model: ModelKind::Constrained, eye: *eye, material: *material, trials, modes })
+    Ok(ModalBasis { model: ModelKind::Constrained, eye: *eye, material: *material, shapes: Arc::new(SeparableShapes { eye: *eye, trials }), modes, kernel_dimension: 0 })
 }
 
 /// The separable mode shapes as (unnormalised) trial functions, with their frequencies.

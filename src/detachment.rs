@@ -6,10 +6,10 @@ use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Region, gauss_legendre};
-use crate::modal::{Displacement, ModalBasis, total_stress};
+use crate::modal::{Displacement, Location, ModalBasis, total_stress};
 use crate::oscillator::State;
 use crate::saccade::FrameMotion;
-use crate::trial::{Component, damping, density, elastic_stress, strains};
+use crate::trial::{damping, density, elastic_stress, strains};
 
 /// σ·ε = σ_rr ε_rr + σ_φφ ε_φφ + σ_rφ γ.
 fn contract(stress: [f64; 3], strain: [f64; 3]) -> f64 {
@@ -69,12 +69,12 @@ impl EnergyReleaseProbe {
         let points = [at(half_pi)?, at(-half_pi)?];
         let count = basis.modes.len();
         let mut interface_form = DMatrix::<f64>::zeros(count, count);
-        let has_radial_trials = basis.trials.iter().any(|t| t.component == Component::Radial);
+        let has_radial_trials = basis.shapes.has_radial();
         if has_radial_trials {
             let s = eye.angle_scale(rd).s;
             let rule = gauss_legendre(48, -half_pi, half_pi);
-            let angles: Vec<f64> = rule.iter().map(|p| p.0).collect();
-            for ((_, w), shapes) in rule.iter().zip(basis.ring_displacements(rd, &angles, Region::Attached)?) {
+            let locations: Vec<Location> = rule.iter().map(|p| Location { r: rd, mapped_angle: p.0, region: Region::Attached }).collect();
+            for ((_, w), shapes) in rule.iter().zip(basis.evaluate_modes(&locations)?) {
                 let ds = w * rd / s;
                 let sigma: Vec<f64> = shapes.iter().map(|d| elastic_stress(&basis.material, Region::Attached, strains(rd, &d.u, &d.v))[0]).collect();
                 for m in 0..count {

@@ -7,11 +7,11 @@ use serde::Serialize;
 
 
 use crate::error::{Result, VitreousError};
-use crate::geometry::{AngleScale, Eye, Region};
-use crate::modal::{Displacement, ModalBasis, total_stress};
+use crate::geometry::{Eye, Region};
+use crate::modal::{Displacement, EvaluationPlan, Location, ModalBasis, total_stress};
 use crate::oscillator::State;
 use crate::params::{ModelKind, Scales};
-use crate::trial::{Angular, Component, RadialValue, TrialValue, damping, density};
+use crate::trial::{damping, density};
 
 crate::choices! {
     /// A field quantity.
@@ -126,58 +126,41 @@ impl QuantityKind {
     }
 }
 
-/// One ring of the grid: radius, region, angle scale and every trial's radial part there.
-#[derive(Debug, Clone)]
-struct Ring {
-    r: f64,
-    region: Region,
-    scale: AngleScale,
-    radial: Vec<RadialValue>,
-}
-
-/// The polar grid with the trial functions' radial parts (per ring) and angular parts (per angle
-/// and order) evaluated on it; a time only needs the trial coefficients Σ_m c_m η_m(t).
-#[derive(Debug, Clone)]
+/// A polar grid that follows the eye's outline, prepared for repeated evaluation of the basis's
+/// shapes: a time only needs the coefficients Σ_m c_m η_m(t).
+#[derive(Debug)]
 pub struct FieldGrid {
     pub radial_nodes: usize,
     pub angular_nodes: usize,
-    rings: Vec<Ring>,
-    angles: Vec<f64>,
-    /// angular[k][n] = (Φn, Φn′, Φn″) at angle k.
-    angular: Vec<Vec<(f64, f64, f64)>>,
+    locations: Vec<Location>,
+    plan: Box<dyn EvaluationPlan>,
     /// Node positions (x, y), node (i, k) at i·nphi + k.
     positions: Vec<(f64, f64)>,
 }
+
+/// Largest grid size in each direction.
+pub const MAX_GRID_NODES: usize = 512;
 
 impl FieldGrid {
     /// Grid of `radial_nodes` × `angular_nodes` (each 2..=512). The centre and the posterior pole
     /// are evaluated a hair inside the domain (the mapped angle is singular exactly there).
     pub fn new(basis: &ModalBasis, radial_nodes: usize, angular_nodes: usize) -> Result<Self> {
         for (field, n) in [("nr", radial_nodes), ("nphi", angular_nodes)] {
-            if !(2..=512).contains(&n) {
-                return Err(VitreousError::invalid(field, format!("grid size must be from 2 to 512 (got {n})")));
+            if !(2..=MAX_GRID_NODES).contains(&n) {
+                return Err(VitreousError::invalid(field, format!("grid size must be from 2 to {MAX_GRID_NODES} (got {n})")));
             }
         }
         let eye: &Eye = &basis.eye;
         let half_pi = std::f64::consts::FRAC_PI_2;
         let angles: Vec<f64> = (0..angular_nodes).map(|k| -half_pi + std::f64::consts::PI * k as f64 / (angular_nodes - 1) as f64).collect();
-        let n_max = basis.trials.iter().map(|t| t.n).max().unwrap_or(0);
-        let angular = angles.iter().map(|&x| (0..=n_max).map(|n| Angular { n }.eval(x)).collect()).collect();
         let radii: Vec<f64> = (0..radial_nodes)
             .map(|i| (eye.max_radius * i as f64 / (radial_nodes - 1) as f64).clamp(1e-6 * eye.max_radius, eye.max_radius * (1.0 - 1e-6)))
             .collect();
-        let mut rings: Vec<Ring> = radii.iter().map(|&r| Ring { r, region: eye.region(r), scale: eye.angle_scale(r), radial: Vec::new() }).collect();
-        // Radial parts region by region, each trial marched along the ascending radii.
-        let attached = rings.iter().take_while(|ring| ring.region == Region::Attached).count();
-        for (range, region) in [(0..attached, Region::Attached), (attached..radial_nodes, Region::Detached)] {
-            for t in &basis.trials {
-                for (ring, v) in rings[range.clone()].iter_mut().zip(t.radial.eval_along(eye, &radii[range.clone()], region)?) {
-                    ring.radial.push(RadialValue { value: v.value * t.scale, slope: v.slope * t.scale });
-                }
-            }
-        }
-        let positions = rings.iter().flat_map(|ring: &Ring| angles.iter().map(move |&x| Eye::position(ring.r, x / ring.scale.s))).collect();
-        Ok(Self { radial_nodes, angular_nodes, rings, angles, angular, positions })
+        let locations: Vec<Location> =
+            radii.iter().flat_map(|&r| angles.iter().map(move |&mapped_angle| Location { r, mapped_angle, region: eye.region(r) })).collect();
+        let positions = locations.iter().map(|at| Eye::position(at.r, at.mapped_angle / eye.angle_scale(at.r).s)).collect();
+        let plan = basis.shapes.plan(&locations)?;
+        Ok(Self { radial_nodes, angular_nodes, locations, plan, positions })
     }
 
     /// Node positions (x, y), nondimensional, x towards the posterior pole; node (i, k) at i·nphi + k.
@@ -191,9 +174,10 @@ impl FieldGrid {
         if !quantity.available_in(basis.model) {
             return Err(VitreousError::invalid("quantity", format!("the {} exists only in the {} model(s), not in the {} model", quantity.label(), quantity.info().models.join(", "), basis.model.name())));
         }
-        // Trial-space coefficients of displacement and rate: a_i = Σ_m c_mi η_m, b_i = Σ_m c_mi η̇_m.
-        let mut a = vec![0.0; basis.trials.len()];
-        let mut b = vec![0.0; basis.trials.len()];
+        // Coefficients of displacement and rate: a_i = Σ_m c_mi η_m, b_i = Σ_m c_mi η̇_m.
+        let dimension = basis.shapes.dimension();
+        let mut a = vec![0.0; dimension];
+        let mut b = vec![0.0; dimension];
         for (mode, state) in basis.modes.iter().zip(states) {
             if state.displacement != 0.0 || state.velocity != 0.0 {
                 for (i, &c) in mode.coefficients.iter().enumerate() {
@@ -202,52 +186,24 @@ impl FieldGrid {
                 }
             }
         }
-        // TrialValue::combine is linear in the radial part, so on each ring the trials of one
-        // (component, n) are summed first: a node then costs one combination per group, not per trial.
-        let mut groups: Vec<(Component, usize)> = Vec::new();
-        let mut members: Vec<Vec<usize>> = Vec::new();
-        for (i, trial) in basis.trials.iter().enumerate().filter(|&(i, _)| a[i] != 0.0 || b[i] != 0.0) {
-            let key = (trial.component, trial.n);
-            match groups.iter().position(|&g| g == key) {
-                Some(g) => members[g].push(i),
-                None => {
-                    groups.push(key);
-                    members.push(vec![i]);
-                }
-            }
-        }
         let m = &basis.material;
-        let count = self.rings.len() * self.angles.len();
-        let mut values = Vec::with_capacity(count);
-        let mut displacement = Vec::with_capacity(count);
-        let sum = |radial: &[RadialValue], indices: &[usize], weights: &[f64]| {
-            indices.iter().fold(RadialValue::default(), |acc, &i| RadialValue { value: acc.value + weights[i] * radial[i].value, slope: acc.slope + weights[i] * radial[i].slope })
-        };
-        for ring in &self.rings {
-            let r = ring.r;
-            let sums: Vec<(RadialValue, RadialValue)> = members.iter().map(|idx| (sum(&ring.radial, idx, &a), sum(&ring.radial, idx, &b))).collect();
-            for (k, &x) in self.angles.iter().enumerate() {
-                let mut d = Displacement::default();
-                let mut rate = Displacement::default();
-                for (&(component, n), &(radial_a, radial_b)) in groups.iter().zip(&sums) {
-                    let angular = self.angular[k][n];
-                    d.add_trial(component, &TrialValue::combine(radial_a, angular, ring.scale, x), 1.0);
-                    rate.add_trial(component, &TrialValue::combine(radial_b, angular, ring.scale, x), 1.0);
-                }
-                let stress = || total_stress(m, ring.region, r, &d, &rate);
-                let value = match quantity {
-                    Quantity::V => d.v.value,
-                    Quantity::U => d.u.value,
-                    Quantity::Magnitude => d.u.value.hypot(d.v.value),
-                    Quantity::SigmaRr => stress()[0],
-                    Quantity::SigmaPhiphi => stress()[1],
-                    Quantity::SigmaRphi => stress()[2],
-                    Quantity::Lambda => constraint_force(basis, ring.region, r, x / ring.scale.s, &d, &rate, frame_acceleration),
-                };
-                values.push(value);
-                displacement.push((d.u.value, d.v.value));
-            }
-        }
+        let count = self.locations.len();
+        let mut values = vec![0.0; count];
+        let mut displacement = vec![(0.0, 0.0); count];
+        self.plan.for_each(&a, &b, &mut |k, d, rate| {
+            let at = &self.locations[k];
+            let stress = || total_stress(m, at.region, at.r, d, rate);
+            values[k] = match quantity {
+                Quantity::V => d.v.value,
+                Quantity::U => d.u.value,
+                Quantity::Magnitude => d.u.value.hypot(d.v.value),
+                Quantity::SigmaRr => stress()[0],
+                Quantity::SigmaPhiphi => stress()[1],
+                Quantity::SigmaRphi => stress()[2],
+                Quantity::Lambda => constraint_force(basis, at.region, at.r, at.mapped_angle / basis.eye.angle_scale(at.r).s, d, rate, frame_acceleration),
+            };
+            displacement[k] = (d.u.value, d.v.value);
+        });
         Ok(FieldValues { values, displacement })
     }
 }

@@ -3,6 +3,8 @@
 //! K C = ω² M C (Eq. 4.22) is solved per symmetry family by Cholesky reduction and a symmetric
 //! eigensolver. The v-only variant keeps only the circumferential trials.
 
+use std::sync::Arc;
+
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::assembly::{Coupling, Matrices, assemble, normalise};
@@ -11,6 +13,7 @@ use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, QuadratureOrder};
 use crate::modal::{Dominant, ModalBasis, Mode};
 use crate::params::{BasisSize, Material, ModelKind};
+use crate::separable::SeparableShapes;
 use crate::trial::{Component, Radial, Trial};
 
 /// The trial set of a Ritz model: v-trials (n ≤ v_n, j ≤ v_j), then, unless `circumferential_only`,
@@ -63,7 +66,7 @@ pub fn ritz_basis(eye: &Eye, material: &Material, basis: BasisSize, model: Model
     let mut matrices = assemble(eye, material, &trials, order, Coupling::All)?;
     normalise(&mut trials, &mut matrices);
     let modes = ritz_modes(&trials, &matrices, material)?;
-    Ok(ModalBasis { model, eye: *eye, material: *material, trials, modes })
+    Ok(ModalBasis { model, eye: *eye, material: *material, shapes: Arc::new(SeparableShapes { eye: *eye, trials }), modes, kernel_dimension: 0 })
 }
 
 /// Modes of assembled, normalised matrices (both families), ascending in ω.

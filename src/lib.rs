@@ -36,6 +36,7 @@ pub mod params;
 pub mod report;
 pub mod roots;
 pub mod saccade;
+pub mod separable;
 pub mod solver;
 pub mod special;
 pub mod trial;

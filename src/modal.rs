@@ -1,5 +1,7 @@
 //! The modal basis both models produce, and the modal response to a saccade (Eqs. 3.22–3.28, 4.28–4.35).
 
+use std::sync::Arc;
+
 use serde::Serialize;
 
 use crate::error::Result;
@@ -7,7 +9,7 @@ use crate::geometry::{Eye, Region};
 use crate::oscillator::{CubicPulse, Oscillator, State, Transition};
 use crate::params::{Material, ModelKind};
 use crate::saccade::FrameMotion;
-use crate::trial::{Angular, Component, Trial, TrialValue, damping, elastic_stress, strains};
+use crate::trial::{Component, Strain, Trial, TrialValue, damping, strains, stress};
 
 /// The trial function that dominates a mode.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -41,23 +43,76 @@ pub struct Mode {
     pub coefficients: Vec<f64>,
 }
 
-/// Modes and the trial functions their shapes are built from. Downstream code cannot tell which
-/// model made it.
-#[derive(Debug, Clone, PartialEq)]
+/// Where a shape is evaluated: radius, mapped angle φ* and the side of C4 (both matter only on it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Location {
+    pub r: f64,
+    pub mapped_angle: f64,
+    pub region: Region,
+}
+
+/// A quadrature point of the virtual detachment extension (the domain form of the energy
+/// release rate, detachment.rs): position, weight (area element included), the extension field θ
+/// = ∂X/∂Rd (Cartesian) and its gradient ∇θ[i][j] = ∂θ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtensionPoint {
+    pub at: Location,
+    pub weight: f64,
+    pub theta: [f64; 2],
+    pub grad_theta: [[f64; 2]; 2],
+}
+
+/// A fixed set of locations prepared for repeated evaluation (a field grid): each call combines
+/// the shapes with new coefficients.
+pub trait EvaluationPlan: std::fmt::Debug + Send + Sync {
+    /// Calls `visit(k, displacement, rate)` for every location k in order, with the fields whose
+    /// coefficients over the basis's shape functions are `displacement` and `rate`.
+    fn for_each(&self, displacement: &[f64], rate: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement));
+}
+
+/// The functions mode shapes are built from: separable trials (the seed's models) or finite
+/// elements. A mode's `coefficients` are over these functions.
+pub trait ShapeSpace: std::fmt::Debug + Send + Sync {
+    /// Number of coefficients a shape has.
+    fn dimension(&self) -> usize;
+    /// Whether shapes have a radial component u.
+    fn has_radial(&self) -> bool;
+    /// Whether shapes have second derivatives (the constraint force λ needs w_rφ).
+    fn has_second_derivatives(&self) -> bool;
+    /// The displacement of each coefficient vector of `vectors` at each location: result[location][vector].
+    fn evaluate(&self, locations: &[Location], vectors: &[&[f64]]) -> Result<Vec<Vec<Displacement>>>;
+    /// `locations` prepared for repeated evaluation.
+    fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>>;
+    /// Quadrature of the virtual detachment extension θ over its support.
+    fn extension_rule(&self) -> Result<Vec<ExtensionPoint>>;
+    /// The separable trials, in order (empty for finite elements).
+    fn trials(&self) -> &[Trial];
+}
+
+/// Modes and the shape functions they are built from. Downstream code cannot tell which model
+/// made it.
+#[derive(Debug, Clone)]
 pub struct ModalBasis {
     pub model: ModelKind,
     pub eye: Eye,
     pub material: Material,
-    pub trials: Vec<Trial>,
+    pub shapes: Arc<dyn ShapeSpace>,
     /// Ascending in ω.
     pub modes: Vec<Mode>,
+    /// Dimension of the zero-energy kernel removed from the modes (finite elements with a
+    /// shear-only detached region; 0 otherwise).
+    pub kernel_dimension: usize,
 }
 
-/// Displacement (u, v) of a shape and its derivatives at one point.
+/// Displacement (u, v) of a shape and its derivatives at one point, with the corrections that
+/// turn its trace and shear strain into the measures its law reads (zero for separable trials;
+/// the projections onto discontinuous P1 for finite elements).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Displacement {
     pub u: TrialValue,
     pub v: TrialValue,
+    /// [Π tr ε − tr ε, Π γ − γ].
+    pub projection: [f64; 2],
 }
 
 impl Displacement {
@@ -65,6 +120,8 @@ impl Displacement {
     pub fn add_scaled(&mut self, other: &Self, factor: f64) {
         self.u.add_scaled(&other.u, factor);
         self.v.add_scaled(&other.v, factor);
+        self.projection[0] += factor * other.projection[0];
+        self.projection[1] += factor * other.projection[1];
     }
 
     /// Adds factor × a trial function of `component` to u or v.
@@ -79,50 +136,30 @@ impl Displacement {
     pub fn strains(&self, r: f64) -> [f64; 3] {
         strains(r, &self.u, &self.v)
     }
+
+    /// The strain measures its law reads at radius r.
+    pub fn strain(&self, r: f64) -> Strain {
+        let plain = Strain::plain(self.strains(r));
+        Strain { trace: plain.trace + self.projection[0], shear: plain.shear + self.projection[1], ..plain }
+    }
 }
 
 /// Total stress of displacement `d` moving at `rate`: the elastic law of ε + μ ε̇ in `region`
 /// (Eqs. 2.3–2.6 with c = μE, Eq. 2.29; IOP excluded).
 pub fn total_stress(material: &Material, region: Region, r: f64, d: &Displacement, rate: &Displacement) -> [f64; 3] {
-    let (strain, strain_rate) = (d.strains(r), rate.strains(r));
-    let mu = damping(material, region);
-    elastic_stress(material, region, [0, 1, 2].map(|i| strain[i] + mu * strain_rate[i]))
+    stress(material, region, &d.strain(r).add_scaled(&rate.strain(r), damping(material, region)))
 }
 
 impl ModalBasis {
     /// Every mode's displacement at (r, φ*) on side `region`.
     pub fn mode_displacements(&self, r: f64, mapped_angle: f64, region: Region) -> Result<Vec<Displacement>> {
-        Ok(self.ring_displacements(r, &[mapped_angle], region)?.remove(0))
+        Ok(self.evaluate_modes(&[Location { r, mapped_angle, region }])?.remove(0))
     }
 
-    /// Every mode's displacement at radius r for each mapped angle (radial parts evaluated once):
-    /// result[angle][mode].
-    pub fn ring_displacements(&self, r: f64, mapped_angles: &[f64], region: Region) -> Result<Vec<Vec<Displacement>>> {
-        let scale = self.eye.angle_scale(r);
-        let radial: Vec<_> = self.trials.iter().map(|t| t.radial.eval(&self.eye, r, region)).collect::<Result<_>>()?;
-        Ok(mapped_angles
-            .iter()
-            .map(|&angle| {
-                let values: Vec<TrialValue> = self
-                    .trials
-                    .iter()
-                    .zip(&radial)
-                    .map(|(t, &rv)| TrialValue::combine(rv, Angular { n: t.n }.eval(angle), scale, angle).scaled(t.scale))
-                    .collect();
-                self.modes
-                    .iter()
-                    .map(|mode| {
-                        let mut d = Displacement::default();
-                        for ((trial, value), &c) in self.trials.iter().zip(&values).zip(&mode.coefficients) {
-                            if c != 0.0 {
-                                d.add_trial(trial.component, value, c);
-                            }
-                        }
-                        d
-                    })
-                    .collect()
-            })
-            .collect())
+    /// Every mode's displacement at each location: result[location][mode].
+    pub fn evaluate_modes(&self, locations: &[Location]) -> Result<Vec<Vec<Displacement>>> {
+        let vectors: Vec<&[f64]> = self.modes.iter().map(|m| m.coefficients.as_slice()).collect();
+        self.shapes.evaluate(locations, &vectors)
     }
 
     /// The oscillator of each mode.

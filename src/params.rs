@@ -39,6 +39,22 @@ impl ModelKind {
     pub fn radial_motion(self) -> bool {
         matches!(self, Self::Full)
     }
+
+    /// Whether the model can represent `law` in the detached region.
+    pub fn supports_law(self, law: DetachedLaw) -> bool {
+        match self {
+            Self::Constrained => law == DetachedLaw::Shear,
+            Self::Full | Self::Vonly => law != DetachedLaw::Incompressible,
+        }
+    }
+
+    /// Why the model cannot represent some detached-region laws (for messages).
+    pub fn law_limitation(self) -> &'static str {
+        match self {
+            Self::Constrained => "its closed-form modes assume the shear-only law (2.5)",
+            Self::Full | Self::Vonly => "its trials cannot keep the volume of S2 constant: an incompressible S2 locks them",
+        }
+    }
 }
 
 crate::choices! {
@@ -57,6 +73,8 @@ crate::choices! {
         Shear = "shear", "shear only (Eq. 2.5)", "Eq. (2.5): the detached region resists shear only.";
         Isotropic = "isotropic", "plane-strain isotropic",
             "The plane-strain law (2.4) with G2, ν2: a variant, not the seed's model.";
+        Incompressible = "incompressible", "incompressible (liquefied)",
+            "Shear modulus G2 and no volume change: liquefied vitreous (finite-element models only).";
     }
 }
 

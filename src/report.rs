@@ -178,7 +178,7 @@ impl ModeTable {
             detachment: solver.problem.detachment,
             count: modes.len(),
             modes,
-            trials: solver.basis.trials.iter().map(|t| TrialRow { field: t.component, n: t.n, j: t.j }).collect(),
+            trials: solver.basis.shapes.trials().iter().map(|t| TrialRow { field: t.component, n: t.n, j: t.j }).collect(),
         }
     }
 }

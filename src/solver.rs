@@ -9,7 +9,7 @@ use crate::error::{Result, VitreousError};
 use crate::full::ritz_basis;
 use crate::geometry::{Eye, QuadratureOrder};
 use crate::modal::{ModalBasis, ModalResponse};
-use crate::params::{DetachedLaw, Inputs, ModelKind, Problem, detachment_range};
+use crate::params::{Inputs, ModelKind, Problem, detachment_range};
 use crate::roots::{Tolerance, brent};
 use crate::saccade::Saccade;
 
@@ -45,10 +45,12 @@ pub struct Solver {
 /// closed-form modes need the shear-only law), and returns the nondimensional problem.
 pub fn check(inputs: &Inputs) -> Result<Problem> {
     let problem = inputs.problem()?;
-    if problem.model == ModelKind::Constrained && problem.material.detached_law != DetachedLaw::Shear {
+    let law = problem.material.detached_law;
+    if !problem.model.supports_law(law) {
+        let can: Vec<&str> = ModelKind::ALL.iter().filter(|m| m.supports_law(law)).map(|m| m.name()).collect();
         return Err(VitreousError::invalid(
             "detached_law",
-            "the constrained model's closed-form modes assume the shear-only law (2.5) in S2; use the full or v-only model for the isotropic variant",
+            format!("the {} model cannot represent the '{}' law of the detached region ({}); models that can: {}", problem.model, law, problem.model.law_limitation(), can.join(", ")),
         ));
     }
     Ok(problem)

@@ -11,7 +11,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::geometry::{AngleScale, Eye, Region};
-use crate::params::Material;
+use crate::params::{DetachedLaw, Material};
 use crate::special::{Cylinder, ValueAndSlope, bessel_j, bessel_jy, march_cylinder};
 
 /// Displacement component a trial function describes.
@@ -206,20 +206,60 @@ pub fn strains(r: f64, u: &TrialValue, v: &TrialValue) -> [f64; 3] {
     [u.d_r, (v.d_phi + u.value) / r, u.d_phi / r + v.d_r - v.value / r]
 }
 
-/// Elastic stresses (σ_rr, σ_φφ, σ_rφ) of strains (ε_rr, ε_φφ, γ) in `region` (Eqs. 2.4, 2.5).
-pub fn elastic_stress(material: &Material, region: Region, strain: [f64; 3]) -> [f64; 3] {
-    let [err, epp, gamma] = strain;
-    let (g, nu, normal) = match region {
-        Region::Attached => (material.g1, material.nu1, true),
-        Region::Detached => (material.g2, material.nu2, material.detached_law == crate::params::DetachedLaw::Isotropic),
-    };
-    if normal {
-        let c = 2.0 * g / (1.0 - 2.0 * nu);
-        [c * ((1.0 - nu) * err + nu * epp), c * ((1.0 - nu) * epp + nu * err), g * gamma]
-    } else {
-        [0.0, 0.0, g * gamma]
+/// The strain measures the laws use: (ε_rr, ε_φφ, γ) and the trace and shear strain the
+/// volumetric and shear-only parts of a law read. For the separable trials these are tr ε and γ
+/// themselves; the finite elements replace them by their projections onto discontinuous P1
+/// (locking-free mixed form, src/fe/mod.rs).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Strain {
+    pub components: [f64; 3],
+    /// tr ε as the volumetric part of a law reads it.
+    pub trace: f64,
+    /// γ as the shear-only law (2.5) reads it.
+    pub shear: f64,
+}
+
+impl Strain {
+    /// The measures of plain strains (no projection).
+    pub fn plain(components: [f64; 3]) -> Self {
+        Self { components, trace: components[0] + components[1], shear: components[2] }
+    }
+
+    /// self + factor·other.
+    pub fn add_scaled(&self, other: &Self, factor: f64) -> Self {
+        Self {
+            components: [0, 1, 2].map(|k| self.components[k] + factor * other.components[k]),
+            trace: self.trace + factor * other.trace,
+            shear: self.shear + factor * other.shear,
+        }
     }
 }
+
+/// Elastic stresses (σ_rr, σ_φφ, σ_rφ) of strains (ε_rr, ε_φφ, γ) in `region` (Eqs. 2.4, 2.5).
+pub fn elastic_stress(material: &Material, region: Region, strain: [f64; 3]) -> [f64; 3] {
+    stress(material, region, &Strain::plain(strain))
+}
+
+/// Elastic stresses of strain measures `strain` in `region`: the plane-strain law (2.4)
+/// σ = 2Gε + λ tr ε I (λ = 2Gν/(1 − 2ν)) in S1 and in an isotropic S2, the shear-only law (2.5)
+/// σ_rφ = G2 γ in S2, and in an incompressible S2 σ = 2G2 ε − p I with the pressure of the
+/// penalty form (src/fe/mod.rs), −p = λ_incompressible tr ε.
+pub fn stress(material: &Material, region: Region, strain: &Strain) -> [f64; 3] {
+    let [err, epp, gamma] = strain.components;
+    let (g, lambda) = match region {
+        Region::Attached => (material.g1, 2.0 * material.g1 * material.nu1 / (1.0 - 2.0 * material.nu1)),
+        Region::Detached => match material.detached_law {
+            DetachedLaw::Shear => return [0.0, 0.0, material.g2 * strain.shear],
+            DetachedLaw::Isotropic => (material.g2, 2.0 * material.g2 * material.nu2 / (1.0 - 2.0 * material.nu2)),
+            DetachedLaw::Incompressible => (material.g2, INCOMPRESSIBLE_PENALTY * material.g2),
+        },
+    };
+    [2.0 * g * err + lambda * strain.trace, 2.0 * g * epp + lambda * strain.trace, g * gamma]
+}
+
+/// λ/G of the incompressible detached region's penalty form: the constraint tr ε = 0 holds to
+/// O(G/λ) = 1e-6 in the eigenvalues (src/fe/mod.rs), far below the discretisation error.
+pub const INCOMPRESSIBLE_PENALTY: f64 = 1e6;
 
 /// Damping proportionality μ of `region` (Eq. 2.29).
 pub fn damping(material: &Material, region: Region) -> f64 {
