@@ -27,6 +27,7 @@ pub mod cli;
 pub mod constrained;
 pub mod detachment;
 pub mod error;
+pub mod fe;
 pub mod fields;
 pub mod full;
 pub mod geometry;

@@ -1,0 +1,235 @@
+//! The quadratic (P2) Lagrange triangle, isoparametric: shape functions on the reference triangle
+//! (0,0), (1,0), (0,1), the 12-point degree-6 Dunavant rule, the map to the physical element and
+//! its inverse, and the polar kinematics of a degree of freedom (u, v and their derivatives).
+//!
+//! Node order: the three vertices, then the midpoints of edges 0–1, 1–2, 2–0.
+
+use crate::trial::TrialValue;
+
+/// Values and reference gradients (∂/∂ξ, ∂/∂η) of the six P2 shape functions at (ξ, η).
+pub fn shape(xi: f64, eta: f64) -> ([f64; 6], [[f64; 2]; 6]) {
+    let l = [1.0 - xi - eta, xi, eta];
+    // ∂L_i/∂(ξ, η)
+    let dl = [[-1.0, -1.0], [1.0, 0.0], [0.0, 1.0]];
+    let mut n = [0.0; 6];
+    let mut dn = [[0.0; 2]; 6];
+    for i in 0..3 {
+        n[i] = l[i] * (2.0 * l[i] - 1.0);
+        for k in 0..2 {
+            dn[i][k] = (4.0 * l[i] - 1.0) * dl[i][k];
+        }
+    }
+    for (e, (i, j)) in [(0, 1), (1, 2), (2, 0)].into_iter().enumerate() {
+        n[3 + e] = 4.0 * l[i] * l[j];
+        for k in 0..2 {
+            dn[3 + e][k] = 4.0 * (dl[i][k] * l[j] + l[i] * dl[j][k]);
+        }
+    }
+    (n, dn)
+}
+
+/// Reference coordinates of the six nodes.
+pub const NODES: [[f64; 2]; 6] = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]];
+
+/// Dunavant's degree-6 rule on the reference triangle (D. A. Dunavant, Int. J. Numer. Meth. Eng.
+/// 21, 1985, table for p = 6): (ξ, η, weight), weights summing to the area 1/2.
+pub fn quadrature() -> Vec<(f64, f64, f64)> {
+    const ORBITS: [(f64, f64, f64, f64); 3] = [
+        (0.116_786_275_726_379, 0.501_426_509_658_179, 0.249_286_745_170_910, 0.249_286_745_170_910),
+        (0.050_844_906_370_207, 0.873_821_971_016_996, 0.063_089_014_491_502, 0.063_089_014_491_502),
+        (0.082_851_075_618_374, 0.053_145_049_844_817, 0.310_352_451_033_784, 0.636_502_499_121_399),
+    ];
+    let mut rule = Vec::with_capacity(12);
+    for (w, a, b, c) in ORBITS {
+        let perms: Vec<[f64; 3]> = if b == c { vec![[a, b, c], [b, a, c], [b, c, a]] } else { vec![[a, b, c], [a, c, b], [b, a, c], [b, c, a], [c, a, b], [c, b, a]] };
+        for p in perms {
+            rule.push((p[1], p[2], 0.5 * w));
+        }
+    }
+    rule
+}
+
+/// The map of one element at a reference point: physical position, Jacobian determinant and the
+/// physical gradients of the shape functions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MappedPoint {
+    pub x: [f64; 2],
+    pub det: f64,
+    pub values: [f64; 6],
+    /// ∂N_a/∂(x, y).
+    pub gradients: [[f64; 2]; 6],
+}
+
+/// The element with nodes `nodes` at reference point (ξ, η); None where the map degenerates.
+pub fn map(nodes: &[[f64; 2]; 6], xi: f64, eta: f64) -> Option<MappedPoint> {
+    let (values, dn) = shape(xi, eta);
+    let mut x = [0.0; 2];
+    let mut jac = [[0.0; 2]; 2]; // jac[i][k] = ∂x_i/∂ξ_k
+    for a in 0..6 {
+        for i in 0..2 {
+            x[i] += values[a] * nodes[a][i];
+            for k in 0..2 {
+                jac[i][k] += nodes[a][i] * dn[a][k];
+            }
+        }
+    }
+    let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+    if !(det.abs() > 0.0) {
+        return None;
+    }
+    // ∇_x N = J^{-T} ∇_ξ N
+    let inv = [[jac[1][1] / det, -jac[0][1] / det], [-jac[1][0] / det, jac[0][0] / det]]; // inv[k][i] = ∂ξ_k/∂x_i
+    let mut gradients = [[0.0; 2]; 6];
+    for a in 0..6 {
+        for i in 0..2 {
+            gradients[a][i] = dn[a][0] * inv[0][i] + dn[a][1] * inv[1][i];
+        }
+    }
+    Some(MappedPoint { x, det, values, gradients })
+}
+
+/// Reference coordinates of physical point `x` in the element, by Newton's method from the
+/// centroid; None if it does not converge or the point lies outside (beyond `slack` in barycentric terms).
+pub fn inverse_map(nodes: &[[f64; 2]; 6], x: [f64; 2], slack: f64) -> Option<[f64; 2]> {
+    let mut xi = [1.0 / 3.0, 1.0 / 3.0];
+    for _ in 0..30 {
+        let (values, dn) = shape(xi[0], xi[1]);
+        let mut f = [0.0; 2];
+        let mut jac = [[0.0; 2]; 2];
+        for a in 0..6 {
+            for i in 0..2 {
+                f[i] += values[a] * nodes[a][i];
+                for k in 0..2 {
+                    jac[i][k] += nodes[a][i] * dn[a][k];
+                }
+            }
+        }
+        let r = [x[0] - f[0], x[1] - f[1]];
+        let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+        if det == 0.0 {
+            return None;
+        }
+        let step = [(jac[1][1] * r[0] - jac[0][1] * r[1]) / det, (-jac[1][0] * r[0] + jac[0][0] * r[1]) / det];
+        xi = [xi[0] + step[0], xi[1] + step[1]];
+        if step[0].abs() + step[1].abs() < 1e-14 {
+            break;
+        }
+    }
+    let l0 = 1.0 - xi[0] - xi[1];
+    (xi[0] >= -slack && xi[1] >= -slack && l0 >= -slack).then_some(xi)
+}
+
+/// How a degree of freedom enters the displacement: a Cartesian component of the nodal
+/// displacement (`Cartesian(c)`, c = 0 for x, 1 for y), or the circumferential polar component v
+/// (`Circumferential`, the constrained problem, u ≡ 0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DofKind {
+    Cartesian(usize),
+    Circumferential,
+}
+
+/// (u, v) with their r- and φ-derivatives (at fixed r, φ respectively) of the shape function with
+/// value `n` and gradient `grad` times the unit dof `kind`, at physical point x:
+/// with ê the Cartesian unit vector of the component, d = N ê, u = d·e_r, v = d·e_φ,
+/// u_r = (ê·e_r)(∇N·e_r), u_φ = r(ê·e_r)(∇N·e_φ) + N(ê·e_φ), v_r = (ê·e_φ)(∇N·e_r),
+/// v_φ = r(ê·e_φ)(∇N·e_φ) − N(ê·e_r); for the circumferential dof v = N, v_r = ∇N·e_r, v_φ = r∇N·e_φ.
+/// (No second derivatives: λ is not defined for finite-element shapes.)
+pub fn polar_kinematics(kind: DofKind, x: [f64; 2], n: f64, grad: [f64; 2]) -> (TrialValue, TrialValue) {
+    let r = x[0].hypot(x[1]);
+    let (e_r, e_phi) = ([x[0] / r, x[1] / r], [-x[1] / r, x[0] / r]);
+    let dn_r = grad[0] * e_r[0] + grad[1] * e_r[1];
+    let dn_phi = grad[0] * e_phi[0] + grad[1] * e_phi[1];
+    match kind {
+        DofKind::Cartesian(c) => {
+            let (cr, cp) = (e_r[c], e_phi[c]);
+            (
+                TrialValue { value: n * cr, d_r: cr * dn_r, d_phi: r * cr * dn_phi + n * cp, d_r_phi: 0.0 },
+                TrialValue { value: n * cp, d_r: cp * dn_r, d_phi: r * cp * dn_phi - n * cr, d_r_phi: 0.0 },
+            )
+        }
+        DofKind::Circumferential => (TrialValue::default(), TrialValue { value: n, d_r: dn_r, d_phi: r * dn_phi, d_r_phi: 0.0 }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rule_integrates_every_monomial_up_to_degree_six() {
+        // ∫ ξ^a η^b over the reference triangle = a! b! / (a + b + 2)!.
+        let fact = |n: u32| (1..=n).map(f64::from).product::<f64>();
+        let rule = quadrature();
+        assert_eq!(rule.len(), 12);
+        for a in 0..=6u32 {
+            for b in 0..=(6 - a) {
+                let q: f64 = rule.iter().map(|&(x, y, w)| w * x.powi(a as i32) * y.powi(b as i32)).sum();
+                let exact = fact(a) * fact(b) / fact(a + b + 2);
+                assert!((q - exact).abs() < 1e-14, "ξ^{a} η^{b}: {q} vs {exact}");
+            }
+        }
+    }
+
+    #[test]
+    fn shape_functions_are_nodal_and_sum_to_one_with_consistent_gradients() {
+        for (k, p) in NODES.iter().enumerate() {
+            let (n, _) = shape(p[0], p[1]);
+            for (a, v) in n.iter().enumerate() {
+                assert!((v - if a == k { 1.0 } else { 0.0 }).abs() < 1e-15);
+            }
+        }
+        let (xi, eta, h) = (0.23, 0.41, 1e-6);
+        let (n, dn) = shape(xi, eta);
+        assert!((n.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        let (px, _) = shape(xi + h, eta);
+        let (mx, _) = shape(xi - h, eta);
+        let (py, _) = shape(xi, eta + h);
+        let (my, _) = shape(xi, eta - h);
+        for a in 0..6 {
+            assert!((dn[a][0] - (px[a] - mx[a]) / (2.0 * h)).abs() < 1e-9);
+            assert!((dn[a][1] - (py[a] - my[a]) / (2.0 * h)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn the_inverse_map_undoes_a_curved_map() {
+        let mut nodes = [[1.0, 0.2], [1.4, 0.3], [1.1, 0.7], [0.0; 2], [0.0; 2], [0.0; 2]];
+        nodes[3] = [1.2, 0.22]; // curved edge
+        nodes[4] = [1.25, 0.5];
+        nodes[5] = [1.05, 0.45];
+        for (xi, eta) in [(0.2, 0.3), (0.05, 0.9), (0.7, 0.1)] {
+            let p = map(&nodes, xi, eta).unwrap();
+            let back = inverse_map(&nodes, p.x, 1e-9).unwrap();
+            assert!((back[0] - xi).abs() < 1e-12 && (back[1] - eta).abs() < 1e-12);
+        }
+        assert!(inverse_map(&nodes, [3.0, 3.0], 1e-9).is_none());
+    }
+
+    #[test]
+    fn cartesian_dofs_give_the_polar_derivatives_of_d() {
+        // A displacement d(x, y) = N ê_x with N linear; compare u, v and their derivatives with
+        // finite differences of d·e_r, d·e_φ in (r, φ).
+        let grad = [0.7, -0.3];
+        let nval = |x: [f64; 2]| 0.2 + grad[0] * x[0] + grad[1] * x[1];
+        let (r, phi) = (1.1_f64, 0.4_f64);
+        let at = |r: f64, phi: f64| [r * phi.cos(), r * phi.sin()];
+        let uv = |r: f64, phi: f64| {
+            let x = at(r, phi);
+            let n = nval(x);
+            (n * phi.cos(), -n * phi.sin())
+        };
+        let (u, v) = polar_kinematics(DofKind::Cartesian(0), at(r, phi), nval(at(r, phi)), grad);
+        let h = 1e-6;
+        let fd_r = |k: usize| {
+            let (p, m) = (uv(r + h, phi), uv(r - h, phi));
+            if k == 0 { (p.0 - m.0) / (2.0 * h) } else { (p.1 - m.1) / (2.0 * h) }
+        };
+        let fd_phi = |k: usize| {
+            let (p, m) = (uv(r, phi + h), uv(r, phi - h));
+            if k == 0 { (p.0 - m.0) / (2.0 * h) } else { (p.1 - m.1) / (2.0 * h) }
+        };
+        assert!((u.d_r - fd_r(0)).abs() < 1e-8 && (u.d_phi - fd_phi(0)).abs() < 1e-8);
+        assert!((v.d_r - fd_r(1)).abs() < 1e-8 && (v.d_phi - fd_phi(1)).abs() < 1e-8);
+        assert!((u.value - uv(r, phi).0).abs() < 1e-14 && (v.value - uv(r, phi).1).abs() < 1e-14);
+    }
+}

@@ -1,0 +1,449 @@
+//! The mesh of the upper half section (y ≥ 0): structured, conforming to the lens plane C1, the
+//! wall, the interface C4 and the points O, a, with isoparametric quadratic (P2) geometry, and
+//! every triangle split at its centroid (Alfeld split) for the Scott–Vogelius pair.
+//!
+//! - S1 (r ≤ Rd): rings r_i with nodes at φ = t_j φw(r_i); the rings are graded towards O on
+//!   [0, d0] (d0, the eye centre, is a ring: the printed load turns there), uniform on [d0, r_c]
+//!   and graded towards Rd on [r_c, Rd]; t_j is graded towards the wall (t = 1) and a; a fan
+//!   closes O.
+//! - S2 (r ≥ Rd): straight rays φ_j = t_j φa from the C4 nodes to the wall, graded towards C4; the
+//!   ray through a has length zero, so the cells next to it are a fan at a. (Rings up to R0 would
+//!   invert cells near the pole, where the arcs and the wall curve oppositely.)
+//! - Curved edges: wall edges have their midpoint on the wall, C4 edges on the arc r = Rd.
+//! - The node positions depend smoothly on Rd at fixed counts ([`MeshCounts`]): θ = ∂X/∂Rd (by
+//!   central differences of the positions) is the virtual extension of the domain form of G.
+
+use std::collections::HashMap;
+use std::f64::consts::FRAC_PI_2;
+
+use crate::error::{Result, VitreousError};
+use crate::fe::element::{self, MappedPoint};
+use crate::geometry::{Eye, Region};
+
+/// Cell counts of a mesh (fixed counts make node positions smooth in Rd).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MeshCounts {
+    /// Ring cells on [0, d0].
+    pub inner: usize,
+    /// Ring cells on [d0, r_c].
+    pub middle: usize,
+    /// Ring cells on [r_c, Rd].
+    pub outer: usize,
+    /// Angular cells (each ring and C4).
+    pub angular: usize,
+    /// Cells along each S2 ray.
+    pub along_rays: usize,
+}
+
+/// Grading exponents: t^p clusters nodes near t = 0.
+const GRADE_TO_O: f64 = 1.3;
+const GRADE_TO_A: f64 = 1.5;
+const GRADE_TO_WALL: f64 = 1.3;
+const GRADE_TO_C4: f64 = 1.3;
+
+impl MeshCounts {
+    /// Counts for a target edge length `h` (nondimensional) on `eye`.
+    pub fn for_size(eye: &Eye, h: f64) -> Self {
+        let cells = |length: f64, least: usize| ((length / h).ceil() as usize).max(least);
+        let d0 = eye.lens_distance;
+        Self {
+            inner: cells(d0, 2),
+            middle: cells(eye.lens_edge_radius - d0, 2),
+            outer: cells(eye.detachment_radius - eye.lens_edge_radius, 2),
+            angular: cells(FRAC_PI_2 * eye.lens_edge_radius, 4),
+            along_rays: cells(eye.detachment(), 2),
+        }
+    }
+}
+
+/// One P2 triangle of the (split) mesh.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Triangle {
+    pub nodes: [usize; 6],
+    pub region: Region,
+}
+
+/// Where a node lies (for boundary conditions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct NodeTags {
+    /// On the lens plane x = 0.
+    pub lens_plane: bool,
+    /// On the retina |P − C| = 1.
+    pub wall: bool,
+    /// On the symmetry axis y = 0.
+    pub axis: bool,
+    /// On the attached part of the wall (r ≤ Rd) or the lens plane.
+    pub attached: bool,
+}
+
+/// The half-section mesh.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    pub eye: Eye,
+    pub counts: MeshCounts,
+    pub nodes: Vec<[f64; 2]>,
+    pub tags: Vec<NodeTags>,
+    pub triangles: Vec<Triangle>,
+    /// θ = ∂X/∂Rd at every node.
+    pub theta: Vec<[f64; 2]>,
+    locator: Locator,
+}
+
+/// r of the wall at polar angle φ about O: r² − 2 r d0 cos φ + d0² = 1.
+fn wall_radius(d0: f64, phi: f64) -> f64 {
+    d0 * phi.cos() + (1.0 - d0 * d0 * phi.sin().powi(2)).sqrt()
+}
+
+/// A macro triangle before the split.
+struct Macro {
+    vertices: [usize; 3],
+    region: Region,
+}
+
+/// Vertex positions and macro triangles of the unsplit mesh for `eye`.
+fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<[f64; 2]>, Vec<Macro>) {
+    let (d0, rc, rd) = (eye.lens_distance, eye.lens_edge_radius, eye.detachment_radius);
+    let mut radii = Vec::new();
+    radii.extend((1..=c.inner).map(|k| d0 * (k as f64 / c.inner as f64).powf(GRADE_TO_O)));
+    radii.extend((1..=c.middle).map(|k| d0 + (rc - d0) * k as f64 / c.middle as f64));
+    radii.extend((1..=c.outer).map(|k| rc + (rd - rc) * (1.0 - (1.0 - k as f64 / c.outer as f64).powf(GRADE_TO_A))));
+    let nr = radii.len();
+    let nt = c.angular;
+    let t: Vec<f64> = (0..=nt).map(|j| 1.0 - (1.0 - j as f64 / nt as f64).powf(GRADE_TO_WALL)).collect();
+    let mut points = vec![[0.0, 0.0]];
+    for &r in &radii {
+        let w = eye.wall_angle(r);
+        for &tj in &t {
+            let phi = tj * w;
+            // The last node of a ring lies exactly on C1 (x = 0) or on the wall.
+            points.push(match (tj == 1.0, r <= rc) {
+                (true, true) => [0.0, r],
+                (true, false) => {
+                    let on_wall = wall_radius(d0, phi);
+                    [on_wall * phi.cos(), on_wall * phi.sin()]
+                }
+                _ => [r * phi.cos(), r * phi.sin()],
+            });
+        }
+    }
+    let ring = |i: usize, j: usize| 1 + (i - 1) * (nt + 1) + j;
+    let phi_a = eye.detachment_point_angle();
+    let m = c.along_rays;
+    let ray_base = points.len();
+    for &tj in &t[..nt] {
+        let phi = tj * phi_a;
+        let end = wall_radius(d0, phi);
+        for k in 1..=m {
+            let s = (k as f64 / m as f64).powf(GRADE_TO_C4);
+            let r = rd + s * (end - rd);
+            points.push([r * phi.cos(), r * phi.sin()]);
+        }
+    }
+    let a = ring(nr, nt);
+    let ray = |j: usize, k: usize| if j == nt { a } else if k == 0 { ring(nr, j) } else { ray_base + j * m + (k - 1) };
+    let mut macros = Vec::new();
+    let mut push = |v: [usize; 3], region: Region| macros.push(Macro { vertices: v, region });
+    for j in 0..nt {
+        push([0, ring(1, j), ring(1, j + 1)], Region::Attached);
+    }
+    for i in 1..nr {
+        for j in 0..nt {
+            let (p, q, s, u) = (ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j + 1));
+            push([p, q, s], Region::Attached);
+            push([p, s, u], Region::Attached);
+        }
+    }
+    for j in 0..nt {
+        for k in 0..m {
+            let (p, q) = (ray(j, k), ray(j, k + 1));
+            if j + 1 == nt {
+                push([p, q, a], Region::Detached);
+            } else {
+                let (s, u) = (ray(j + 1, k + 1), ray(j + 1, k));
+                push([p, q, s], Region::Detached);
+                push([p, s, u], Region::Detached);
+            }
+        }
+    }
+    // Counter-clockwise orientation.
+    for t in &mut macros {
+        let [p, q, s] = t.vertices.map(|v| points[v]);
+        if (q[0] - p[0]) * (s[1] - p[1]) - (q[1] - p[1]) * (s[0] - p[0]) < 0.0 {
+            t.vertices.swap(1, 2);
+        }
+    }
+    (points, macros)
+}
+
+/// The midpoint of edge p–q: on the wall when both ends are on it, on C4 when both are on C4,
+/// else the chord's. (Point a, on both, is the only node where they meet; no interior edge of this
+/// mesh joins two wall nodes or two C4 nodes.)
+fn edge_midpoint(eye: &Eye, p: [f64; 2], q: [f64; 2]) -> [f64; 2] {
+    let d0 = eye.lens_distance;
+    let rd = eye.detachment_radius;
+    let on_wall = |x: [f64; 2]| ((x[0] - d0).hypot(x[1]) - 1.0).abs() < 1e-10;
+    let on_c4 = |x: [f64; 2]| (x[0].hypot(x[1]) - rd).abs() < 1e-10;
+    if on_wall(p) && on_wall(q) {
+        let mid = 0.5 * (p[1].atan2(p[0] - d0) + q[1].atan2(q[0] - d0));
+        return [d0 + mid.cos(), mid.sin()];
+    }
+    if on_c4(p) && on_c4(q) {
+        let mid = 0.5 * (p[1].atan2(p[0]) + q[1].atan2(q[0]));
+        return [rd * mid.cos(), rd * mid.sin()];
+    }
+    [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])]
+}
+
+impl Mesh {
+    /// The split P2 mesh of `eye` with counts `counts`, with θ = ∂X/∂Rd.
+    pub fn new(eye: &Eye, counts: MeshCounts) -> Result<Self> {
+        let (nodes, triangles) = Self::split(eye, &counts);
+        // θ by central differences of the node positions at Rd ± ε (same topology).
+        let eps = 1e-6 * eye.detachment().min(eye.detachment_radius - eye.lens_edge_radius).max(1e-9);
+        let shifted = |delta: f64| Eye::new(eye.lens_distance, eye.detachment() - delta, eye.metric);
+        let theta = match (shifted(eps), shifted(-eps)) {
+            (Ok(plus), Ok(minus)) => {
+                let (p, _) = Self::split(&plus, &counts);
+                let (q, _) = Self::split(&minus, &counts);
+                p.iter().zip(&q).map(|(p, q)| [(p[0] - q[0]) / (2.0 * eps), (p[1] - q[1]) / (2.0 * eps)]).collect()
+            }
+            _ => return Err(VitreousError::invalid("detachment", "too close to the end of its range for the finite-element mesh")),
+        };
+        let d0 = eye.lens_distance;
+        let rd = eye.detachment_radius;
+        let tags = nodes
+            .iter()
+            .map(|x| {
+                let lens_plane = x[0].abs() < 1e-12;
+                let wall = ((x[0] - d0).hypot(x[1]) - 1.0).abs() < 1e-10;
+                NodeTags { lens_plane, wall, axis: x[1].abs() < 1e-12, attached: lens_plane || (wall && x[0].hypot(x[1]) <= rd + 1e-12) }
+            })
+            .collect();
+        for t in &triangles {
+            let p: [[f64; 2]; 6] = t.nodes.map(|n| nodes[n]);
+            for &(xi, eta, _) in &element::quadrature() {
+                if !element::map(&p, xi, eta).is_some_and(|m| m.det > 0.0) {
+                    return Err(VitreousError::NonConvergence("the finite-element mesh has an inverted cell; use a smaller mesh size".into()));
+                }
+            }
+        }
+        let locator = Locator::new(&nodes, &triangles);
+        Ok(Self { eye: *eye, counts, nodes, tags, triangles, theta, locator })
+    }
+
+    /// Node positions and P2 triangles after the Alfeld split (node order independent of Rd).
+    fn split(eye: &Eye, counts: &MeshCounts) -> (Vec<[f64; 2]>, Vec<Triangle>) {
+        let (mut nodes, macros) = macro_mesh(eye, counts);
+        let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
+        let mut triangles = Vec::with_capacity(3 * macros.len());
+        for m in &macros {
+            let v = m.vertices;
+            let mut mid = [0usize; 3];
+            for (e, (i, j)) in [(0, 1), (1, 2), (2, 0)].into_iter().enumerate() {
+                let key = (v[i].min(v[j]), v[i].max(v[j]));
+                mid[e] = *edges.entry(key).or_insert_with(|| {
+                    nodes.push(edge_midpoint(eye, nodes[v[i]], nodes[v[j]]));
+                    nodes.len() - 1
+                });
+            }
+            let geometry: [[f64; 2]; 6] = [nodes[v[0]], nodes[v[1]], nodes[v[2]], nodes[mid[0]], nodes[mid[1]], nodes[mid[2]]];
+            let at = |xi: f64, eta: f64| {
+                let (n, _) = element::shape(xi, eta);
+                let mut x = [0.0; 2];
+                for a in 0..6 {
+                    x[0] += n[a] * geometry[a][0];
+                    x[1] += n[a] * geometry[a][1];
+                }
+                x
+            };
+            let third = 1.0 / 3.0;
+            let centroid = nodes.len();
+            nodes.push(at(third, third));
+            // Midpoints of the vertex–centroid edges, in the macro element's map.
+            let reference = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+            let spokes: Vec<usize> = reference
+                .iter()
+                .map(|r| {
+                    nodes.push(at(0.5 * (r[0] + third), 0.5 * (r[1] + third)));
+                    nodes.len() - 1
+                })
+                .collect();
+            for k in 0..3 {
+                let l = (k + 1) % 3;
+                triangles.push(Triangle { nodes: [v[k], v[l], centroid, mid[k], spokes[l], spokes[k]], region: m.region });
+            }
+        }
+        (nodes, triangles)
+    }
+
+    /// The six node positions of triangle `t`.
+    pub fn geometry(&self, t: usize) -> [[f64; 2]; 6] {
+        self.triangles[t].nodes.map(|n| self.nodes[n])
+    }
+
+    /// The triangle of `region` containing point `x` (y ≥ 0) and its reference coordinates; a
+    /// point just outside the curved boundary (the P2 wall is exact to O(h³)) is taken from the
+    /// nearest triangle, its reference point clamped into it.
+    pub fn locate(&self, x: [f64; 2], region: Region) -> Option<(usize, [f64; 2])> {
+        let mut best: Option<(f64, usize, [f64; 2])> = None;
+        for &t in self.locator.candidates(x) {
+            if self.triangles[t].region != region {
+                continue;
+            }
+            let Some(xi) = element::inverse_map(&self.geometry(t), x, f64::INFINITY) else { continue };
+            let outside = (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0).max(0.0);
+            if outside == 0.0 {
+                return Some((t, xi));
+            }
+            if best.is_none_or(|b| outside < b.0) {
+                best = Some((outside, t, xi));
+            }
+        }
+        best.filter(|b| b.0 < 1e-3).map(|(_, t, xi)| {
+            let (a, b) = (xi[0].max(0.0), xi[1].max(0.0));
+            let s = (a + b).max(1.0);
+            (t, [a / s, b / s])
+        })
+    }
+
+    /// The map of triangle `t` at reference point `xi`.
+    pub fn map(&self, t: usize, xi: [f64; 2]) -> Option<MappedPoint> {
+        element::map(&self.geometry(t), xi[0], xi[1])
+    }
+}
+
+/// A uniform bucket grid over the triangles' bounding boxes, for point location.
+#[derive(Debug, Clone)]
+struct Locator {
+    origin: [f64; 2],
+    cell: f64,
+    columns: usize,
+    rows: usize,
+    buckets: Vec<Vec<usize>>,
+}
+
+impl Locator {
+    fn new(nodes: &[[f64; 2]], triangles: &[Triangle]) -> Self {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in nodes {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let side = ((triangles.len() as f64).sqrt().ceil() as usize).max(1);
+        let cell = ((hi[0] - lo[0]).max(hi[1] - lo[1]) / side as f64).max(1e-12);
+        let columns = ((hi[0] - lo[0]) / cell).ceil() as usize + 1;
+        let rows = ((hi[1] - lo[1]) / cell).ceil() as usize + 1;
+        let mut buckets = vec![Vec::new(); columns * rows];
+        for (t, tri) in triangles.iter().enumerate() {
+            let (mut a, mut b) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for &n in &tri.nodes {
+                for k in 0..2 {
+                    a[k] = a[k].min(nodes[n][k]);
+                    b[k] = b[k].max(nodes[n][k]);
+                }
+            }
+            // Curved edges bulge at most a little beyond their nodes' box: widen by a fraction.
+            let pad = 0.1 * (b[0] - a[0]).max(b[1] - a[1]) + 1e-9;
+            let (c0, c1) = (((a[0] - pad - lo[0]) / cell).floor().max(0.0) as usize, (((b[0] + pad - lo[0]) / cell).floor() as usize).min(columns - 1));
+            let (r0, r1) = (((a[1] - pad - lo[1]) / cell).floor().max(0.0) as usize, (((b[1] + pad - lo[1]) / cell).floor() as usize).min(rows - 1));
+            for r in r0..=r1 {
+                for c in c0..=c1 {
+                    buckets[r * columns + c].push(t);
+                }
+            }
+        }
+        Self { origin: lo, cell, columns, rows, buckets }
+    }
+
+    fn candidates(&self, x: [f64; 2]) -> &[usize] {
+        let c = (((x[0] - self.origin[0]) / self.cell).floor().max(0.0) as usize).min(self.columns - 1);
+        let r = (((x[1] - self.origin[1]) / self.cell).floor().max(0.0) as usize).min(self.rows - 1);
+        &self.buckets[r * self.columns + c]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Metric;
+
+    fn mesh(delta: f64, h: f64) -> Mesh {
+        let eye = Eye::new(4.8 / 11.0, delta, Metric::True).unwrap();
+        Mesh::new(&eye, MeshCounts::for_size(&eye, h)).unwrap()
+    }
+
+    #[test]
+    fn the_mesh_covers_the_half_section_and_each_region_exactly() {
+        // The isoparametric wall and C4 are exact to O(h³) per edge: the areas converge at 4th order.
+        for delta in [0.036, 0.236, 0.436] {
+            let errors: Vec<[f64; 2]> = [0.08, 0.04]
+                .iter()
+                .map(|&h| {
+                    let m = mesh(delta, h);
+                    let d0 = m.eye.lens_distance;
+                    // Area of the half section: (π − (acos d0 − d0 sqrt(1 − d0²)))/2; of its S2 part: ∫ r φw(r) dr over [Rd, R0].
+                    let exact = 0.5 * (std::f64::consts::PI - (d0.acos() - d0 * (1.0 - d0 * d0).sqrt()));
+                    let rule = crate::geometry::radial_rule(&m.eye, Region::Detached, 48);
+                    let s2: f64 = rule.iter().map(|&(r, w)| w * r * m.eye.wall_angle(r)).sum();
+                    let mut area = [0.0; 2];
+                    for (t, tri) in m.triangles.iter().enumerate() {
+                        for &(xi, eta, w) in &element::quadrature() {
+                            area[usize::from(tri.region == Region::Detached)] += w * m.map(t, [xi, eta]).unwrap().det;
+                        }
+                    }
+                    [(area[0] + area[1] - exact).abs() / exact, (area[1] - s2).abs() / s2]
+                })
+                .collect();
+            for k in 0..2 {
+                assert!(errors[1][k] < 2e-6, "δ {delta}: relative area error {:e}", errors[1][k]);
+                assert!(errors[1][k] < errors[0][k] / 8.0 || errors[1][k] < 1e-10, "δ {delta}: area errors {:e} → {:e}", errors[0][k], errors[1][k]);
+            }
+        }
+    }
+
+    #[test]
+    fn theta_moves_c4_by_one_unit_and_slides_along_the_boundary() {
+        let m = mesh(0.236, 0.08);
+        let rd = m.eye.detachment_radius;
+        for (x, (th, tag)) in m.nodes.iter().zip(m.theta.iter().zip(&m.tags)) {
+            let r = x[0].hypot(x[1]);
+            if (r - rd).abs() < 1e-10 {
+                let radial = (th[0] * x[0] + th[1] * x[1]) / r;
+                assert!((radial - 1.0).abs() < 1e-6, "θ·e_r = {radial} on C4");
+            }
+            if tag.lens_plane {
+                assert!(th[0].abs() < 1e-9, "θ leaves the lens plane");
+            }
+            if tag.axis {
+                assert!(th[1].abs() < 1e-9, "θ leaves the axis");
+            }
+            if tag.wall {
+                let normal = [x[0] - m.eye.lens_distance, x[1]];
+                assert!((th[0] * normal[0] + th[1] * normal[1]).abs() < 1e-6, "θ leaves the wall");
+            }
+        }
+    }
+
+    #[test]
+    fn points_are_located_in_their_region() {
+        let m = mesh(0.236, 0.08);
+        let rd = m.eye.detachment_radius;
+        // Inside a region the located point maps back exactly; on C4 (true arc, P2 interface
+        // exact to O(h³)) within that error.
+        for (r, phi, region, tol) in [
+            (0.3, 0.4, Region::Attached, 1e-12),
+            (1.3, 0.1, Region::Detached, 1e-12),
+            (rd - 0.01, 0.2, Region::Attached, 1e-12),
+            (rd, 0.2, Region::Attached, 1e-4),
+            (rd, 0.2, Region::Detached, 1e-4),
+        ] {
+            let x = [r * f64::cos(phi), r * f64::sin(phi)];
+            let (t, xi) = m.locate(x, region).expect("located");
+            assert_eq!(m.triangles[t].region, region);
+            let p = m.map(t, xi).unwrap().x;
+            assert!((p[0] - x[0]).hypot(p[1] - x[1]) < tol, "{r} {phi}: off by {}", (p[0] - x[0]).hypot(p[1] - x[1]));
+        }
+    }
+}
