@@ -118,7 +118,7 @@ pub fn assemble(eye: &Eye, material: &Material, trials: &[Trial], order: Quadrat
             // f(r, −φ) = (−f_r, f_φ)(r, φ), and Φn is even for odd n, odd for even n: so ∫ f_r Φn
             // vanishes for odd n, ∫ f_φ Φn for even n, and the other is twice the integral over φ* > 0.
             for (direction, &k) in directions.iter_mut().zip(&upper_half) {
-                let (f_r, f_phi) = eye.loading_direction(r, angular[k].0 / scale.s);
+                let (f_r, f_phi) = eye.load_at(r, angular[k].0 / scale.s);
                 let w = 2.0 * angular[k].1;
                 *direction = (w * f_r, w * f_phi);
             }

@@ -256,7 +256,7 @@ pub fn number_text(x: f64) -> String {
     if text.len() > 12 { format!("{x:.6e}") } else { text }
 }
 
-use crate::params::{DetachedLaw, Metric, ModelKind};
+use crate::params::{DetachedLaw, DetachedWall, FeFamilies, LoadField, Metric, ModelKind, ReleaseRate};
 
 static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
     InputSpec {
@@ -475,6 +475,78 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         reason: "",
         help: "Constitutive law of the detached region.",
     },
+    InputSpec {
+        key: "detached_wall",
+        flag: "detached-wall",
+        url: "wall",
+        label: "Retina beyond the detachment",
+        symbol: "",
+        unit: "",
+        kind: InputKind::Choice { options: DetachedWall::options() },
+        rule: "",
+        reason: "",
+        help: "Whether the detached region is held on the retina or slides along it.",
+    },
+    InputSpec {
+        key: "load",
+        flag: "load",
+        url: "load",
+        label: "Load of the eye's rotation",
+        symbol: "",
+        unit: "",
+        kind: InputKind::Choice { options: LoadField::options() },
+        rule: "",
+        reason: "",
+        help: "The body force the saccade puts on the gel.",
+    },
+    InputSpec {
+        key: "release_rate",
+        flag: "err",
+        url: "err",
+        label: "Energy release rate",
+        symbol: "G",
+        unit: "",
+        kind: InputKind::Choice { options: ReleaseRate::options() },
+        rule: "",
+        reason: "",
+        help: "How G, the energy released per unit growth of the detachment, is computed.",
+    },
+    InputSpec {
+        key: "mesh_size",
+        flag: "mesh-size",
+        url: "h",
+        label: "Finite-element mesh size h",
+        symbol: "h",
+        unit: "",
+        kind: InputKind::Number { min: 0.015, max: 0.25 },
+        rule: "",
+        reason: "below 0.015 a basis takes tens of seconds and hundreds of MB",
+        help: "Target edge length of the finite-element mesh, as a fraction of the eye radius (finite-element models only).",
+    },
+    InputSpec {
+        key: "fe_modes",
+        flag: "fe-modes",
+        url: "nm",
+        label: "Finite-element modes per family",
+        symbol: "",
+        unit: "",
+        kind: InputKind::Count { min: 2, max: 200 },
+        rule: "",
+        reason: "",
+        help: "How many of the lowest modes the finite-element models keep (docs/VALIDATION.md: the modal sum's truncation error).",
+    },
+    InputSpec {
+        key: "fe_families",
+        flag: "fe-families",
+        url: "fam",
+        label: "Finite-element symmetry families",
+        symbol: "",
+        unit: "",
+        kind: InputKind::Choice { options: FeFamilies::options() },
+        rule: "",
+        reason: "",
+        help: "The other family is never excited by a saccade; compute it to see its modes.",
+    },
 ]);
 
 /// Every input, in the order the page shows them.
@@ -506,8 +578,14 @@ pub struct ModelInfo {
     pub help: &'static str,
     /// Whether the basis counts (v_n, v_j, u_n, u_j) apply.
     pub uses_basis: bool,
+    /// Whether the mesh inputs apply.
+    pub uses_mesh: bool,
     /// Whether it has radial displacement.
     pub radial_motion: bool,
+    /// Whether its answers are converged (not properties of a fixed small basis).
+    pub converged: bool,
+    /// What it assumes beyond the seed's equations.
+    pub assumptions: &'static str,
 }
 
 /// The catalog.
@@ -515,7 +593,19 @@ pub fn catalog() -> Catalog {
     Catalog {
         inputs: inputs(),
         defaults: Inputs::default(),
-        models: ModelKind::ALL.iter().map(|&m| ModelInfo { name: m.name(), label: m.label(), help: m.help(), uses_basis: m.uses_basis(), radial_motion: m.radial_motion() }).collect(),
+        models: ModelKind::ALL
+            .iter()
+            .map(|&m| ModelInfo {
+                name: m.name(),
+                label: m.label(),
+                help: m.help(),
+                uses_basis: m.uses_basis(),
+                uses_mesh: m.uses_mesh(),
+                radial_motion: m.radial_motion(),
+                converged: m.converged(),
+                assumptions: m.assumptions(),
+            })
+            .collect(),
         quantities: crate::fields::Quantity::ALL.iter().map(|&q| q.info()).collect(),
     }
 }

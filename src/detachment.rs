@@ -9,7 +9,7 @@ use crate::geometry::{Region, gauss_legendre};
 use crate::modal::{Displacement, Location, ModalBasis, total_stress};
 use crate::oscillator::State;
 use crate::saccade::FrameMotion;
-use crate::trial::{damping, density, elastic_stress, strains};
+use crate::trial::{TrialValue, damping, density, stress};
 
 /// σ·ε = σ_rr ε_rr + σ_φφ ε_φφ + σ_rφ γ.
 fn contract(stress: [f64; 3], strain: [f64; 3]) -> f64 {
@@ -76,7 +76,7 @@ impl EnergyReleaseProbe {
             let locations: Vec<Location> = rule.iter().map(|p| Location { r: rd, mapped_angle: p.0, region: Region::Attached }).collect();
             for ((_, w), shapes) in rule.iter().zip(basis.evaluate_modes(&locations)?) {
                 let ds = w * rd / s;
-                let sigma: Vec<f64> = shapes.iter().map(|d| elastic_stress(&basis.material, Region::Attached, strains(rd, &d.u, &d.v))[0]).collect();
+                let sigma: Vec<f64> = shapes.iter().map(|d| stress(&basis.material, Region::Attached, &d.strain(rd))[0]).collect();
                 for m in 0..count {
                     for n in 0..count {
                         interface_form[(m, n)] += ds * sigma[m] * shapes[n].u.d_r;
@@ -85,7 +85,7 @@ impl EnergyReleaseProbe {
             }
         }
         let phi_a = eye.detachment_point_angle();
-        let loading = [eye.loading_direction(rd, phi_a), eye.loading_direction(rd, -phi_a)];
+        let loading = [eye.load_at(rd, phi_a), eye.load_at(rd, -phi_a)];
         Ok(Self { points, interface_form, has_radial_trials, loading, radius: rd, tangent_projection: eye.wall_tangent_projection() })
     }
 
@@ -147,6 +147,177 @@ impl EnergyReleaseProbe {
     }
 }
 
+/// Cartesian gradient of a polar component q: ∇q = q_r e_r + (q_φ/r) e_φ.
+fn gradient(q: &TrialValue, r: f64, e_r: [f64; 2], e_phi: [f64; 2]) -> [f64; 2] {
+    [q.d_r * e_r[0] + q.d_phi / r * e_phi[0], q.d_r * e_r[1] + q.d_phi / r * e_phi[1]]
+}
+
+/// The change of the strains (ε_rr, ε_φφ, γ) of a field whose polar components are carried with
+/// the virtual extension x → x + hθ, per unit h (docs/MODEL.md, "Energy release rate as an energy
+/// derivative"): the gradients rotate, ∇q → −(∇θ)ᵀ∇q, and the frame moves under them,
+/// D_θ e_r = ω e_φ, D_θ e_φ = −ω e_r, D_θ(1/r) = −θ_r/r², ω = θ_φ/r:
+/// ```text
+/// dε_rr = e_r·g_u + ω e_φ·∇u
+/// dε_φφ = e_φ·g_v − ω e_r·∇v − u θ_r/r²
+/// dγ    = e_φ·g_u + e_r·g_v − ω e_r·∇u + ω e_φ·∇v + v θ_r/r²,   g_q = −(∇θ)ᵀ∇q.
+/// ```
+fn strain_change(d: &Displacement, r: f64, e_r: [f64; 2], e_phi: [f64; 2], theta: [f64; 2], grad_theta: &[[f64; 2]; 2]) -> [f64; 3] {
+    let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    let (gu, gv) = (gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi));
+    let rotate = |g: [f64; 2]| [0, 1].map(|j| -(grad_theta[0][j] * g[0] + grad_theta[1][j] * g[1]));
+    let (hu, hv) = (rotate(gu), rotate(gv));
+    let (theta_r, omega) = (dot(theta, e_r), dot(theta, e_phi) / r);
+    [
+        dot(e_r, hu) + omega * dot(e_phi, gu),
+        dot(e_phi, hv) - omega * dot(e_r, gv) - d.u.value * theta_r / (r * r),
+        dot(e_phi, hu) + dot(e_r, hv) - omega * dot(e_r, gu) + omega * dot(e_phi, gv) + d.v.value * theta_r / (r * r),
+    ]
+}
+
+/// The energy release rate as the derivative of the energy with respect to the detachment size,
+/// evaluated as a domain integral over the support of a virtual extension θ of the detachment
+/// (G-θ / virtual crack extension; docs/MODEL.md, "Energy release rate as an energy derivative").
+/// With the detachment growing by da at a and b, dRd = −τ da (τ = e_t·(−e_r) = d0 sin φa, Eq.
+/// 2.36), so G = −dΠ/da = τ dΠ/dRd, and for the moving modes (η, η̇, η̈):
+/// ```text
+/// G(t) = τ [ Σ_mn (η_m + μ η̇_m) η_n A_mn  +  ü_o Σ_n η_n L_n  −  Σ_mn η̈_m η_n I_mn ]
+/// A_mn = sym ∫ [ ½ σ_m:ε_n div θ + σ_m:dε_n ] dA          (strain energy and viscous work, per region)
+/// L_n  = ∫ ρ [ (g·q_n) div θ + (D_θ g)·q_n ] dA            (the frame's load −ρ ü_o g, transported)
+/// I_mn = ∫ ρ q_m·(∇q_n θ) dA                                (inertia −ρ q̈, fixed in space)
+/// ```
+/// The kinetic-energy terms of the transversality condition cancel identically: ρ1 = ρ2 and the
+/// velocity is continuous across C4, so −∫ div(Tθ) dA = 0.
+#[derive(Debug, Clone)]
+pub struct DomainProbe {
+    /// The modes in motion (nonzero participation).
+    moving: Vec<usize>,
+    /// A per region [S1, S2] over the moving modes.
+    strain_forms: [DMatrix<f64>; 2],
+    load_form: Vec<f64>,
+    inertia_form: DMatrix<f64>,
+    tangent_projection: f64,
+}
+
+impl DomainProbe {
+    /// The forms of `basis` over its modes with nonzero participation.
+    pub fn new(basis: &ModalBasis) -> Result<Self> {
+        let largest = basis.modes.iter().fold(0.0_f64, |m, mode| m.max(mode.participation.abs()));
+        let moving: Vec<usize> = (0..basis.modes.len()).filter(|&k| basis.modes[k].participation.abs() > 1e-12 * largest).collect();
+        let count = moving.len();
+        let vectors: Vec<&[f64]> = moving.iter().map(|&k| basis.modes[k].coefficients.as_slice()).collect();
+        let m = &basis.material;
+        let eye = &basis.eye;
+        let mut strain_forms = [DMatrix::<f64>::zeros(count, count), DMatrix::<f64>::zeros(count, count)];
+        let mut load_form = vec![0.0; count];
+        let mut inertia_form = DMatrix::<f64>::zeros(count, count);
+        for (point, shapes) in basis.shapes.extension(&vectors)? {
+            let at = point.at;
+            let r = at.r;
+            let phi = at.mapped_angle / eye.angle_scale(r).s;
+            let (e_r, e_phi) = ([phi.cos(), phi.sin()], [-phi.sin(), phi.cos()]);
+            let (theta, grad) = (point.theta, point.grad_theta);
+            let div = grad[0][0] + grad[1][1];
+            let rho = density(m, at.region);
+            let w = point.weight;
+            let slot = usize::from(at.region == Region::Detached);
+            // g and its derivative along θ (central differences of the analytic field).
+            let g = eye.load_at(r, phi);
+            let h = 1e-6;
+            let shifted = |sign: f64| {
+                let (x, y) = (r * phi.cos() + sign * h * theta[0], r * phi.sin() + sign * h * theta[1]);
+                eye.load_at(x.hypot(y), y.atan2(x))
+            };
+            let (gp, gm) = (shifted(1.0), shifted(-1.0));
+            let dg = ((gp.0 - gm.0) / (2.0 * h), (gp.1 - gm.1) / (2.0 * h));
+            let sigma: Vec<[f64; 3]> = shapes.iter().map(|d| stress(m, at.region, &d.strain(r))).collect();
+            let eps: Vec<[f64; 3]> = shapes.iter().map(|d| d.strains(r)).collect();
+            let deps: Vec<[f64; 3]> = shapes.iter().map(|d| strain_change(d, r, e_r, e_phi, theta, &grad)).collect();
+            let transport: Vec<[f64; 2]> = shapes
+                .iter()
+                .map(|d| {
+                    let (gu, gv) = (gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi));
+                    [gu[0] * theta[0] + gu[1] * theta[1], gv[0] * theta[0] + gv[1] * theta[1]]
+                })
+                .collect();
+            for a in 0..count {
+                let (ua, va) = (shapes[a].u.value, shapes[a].v.value);
+                load_form[a] += w * rho * ((g.0 * ua + g.1 * va) * div + dg.0 * ua + dg.1 * va);
+                for b in 0..count {
+                    strain_forms[slot][(a, b)] += w * (0.5 * contract(sigma[a], eps[b]) * div + contract(sigma[a], deps[b]));
+                    inertia_form[(a, b)] += w * rho * (ua * transport[b][0] + va * transport[b][1]);
+                }
+            }
+        }
+        for form in &mut strain_forms {
+            *form = (&*form + form.transpose()) * 0.5;
+        }
+        Ok(Self { moving, strain_forms, load_form, inertia_form, tangent_projection: eye.wall_tangent_projection() })
+    }
+
+    /// G(t) for modal states `states` at time t.
+    pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame: &FrameMotion, t: f64) -> f64 {
+        let m = &basis.material;
+        let acceleration = frame.acceleration_at(t);
+        let eta: Vec<f64> = self.moving.iter().map(|&k| states[k].displacement).collect();
+        let rate: Vec<f64> = self.moving.iter().map(|&k| states[k].velocity).collect();
+        let accel: Vec<f64> = self
+            .moving
+            .iter()
+            .zip(eta.iter().zip(&rate))
+            .map(|(&k, (&e, &v))| {
+                let mode = &basis.modes[k];
+                -mode.participation * acceleration - 2.0 * mode.zeta * mode.omega * v - mode.omega * mode.omega * e
+            })
+            .collect();
+        let mut total = 0.0;
+        for (slot, mu) in [m.mu1, m.mu2].into_iter().enumerate() {
+            let form = &self.strain_forms[slot];
+            for a in 0..eta.len() {
+                let row: f64 = (0..eta.len()).map(|b| form[(a, b)] * eta[b]).sum();
+                total += (eta[a] + mu * rate[a]) * row;
+            }
+        }
+        for a in 0..eta.len() {
+            total += acceleration * self.load_form[a] * eta[a];
+            let row: f64 = (0..eta.len()).map(|b| self.inertia_form[(a, b)] * eta[b]).sum();
+            total -= accel[a] * row;
+        }
+        self.tangent_projection * total
+    }
+
+    /// G of a static displacement with coefficients `c` (one vector over the basis's shape
+    /// functions) under a constant frame acceleration `acceleration`: the compliance check.
+    pub fn static_release(basis: &ModalBasis, c: &[f64], acceleration: f64) -> Result<f64> {
+        let single = ModalBasis { modes: vec![crate::modal::Mode { participation: 1.0, coefficients: c.to_vec(), ..basis.modes[0].clone() }], ..basis.clone() };
+        let probe = Self::new(&single)?;
+        Ok(probe.tangent_projection * (probe.strain_forms[0][(0, 0)] + probe.strain_forms[1][(0, 0)] + acceleration * probe.load_form[0]))
+    }
+}
+
+/// How G(t) is evaluated for a basis (the input `release_rate`).
+#[derive(Debug, Clone)]
+pub enum ReleaseRateProbe {
+    Point(EnergyReleaseProbe),
+    Domain(DomainProbe),
+}
+
+impl ReleaseRateProbe {
+    pub fn new(basis: &ModalBasis, kind: crate::params::ReleaseRate) -> Result<Self> {
+        Ok(match kind {
+            crate::params::ReleaseRate::Point => Self::Point(EnergyReleaseProbe::new(basis)?),
+            crate::params::ReleaseRate::Domain => Self::Domain(DomainProbe::new(basis)?),
+        })
+    }
+
+    /// G at time t.
+    pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame: &FrameMotion, t: f64) -> f64 {
+        match self {
+            Self::Point(p) => p.evaluate(basis, states, frame, t).total,
+            Self::Domain(p) => p.evaluate(basis, states, frame, t),
+        }
+    }
+}
+
 /// A sampled curve G(t) and its refined maximum.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EnergyReleaseCurve {
@@ -161,15 +332,15 @@ pub struct EnergyReleaseCurve {
 /// Samples G on [0, t_end] and refines the maximum by golden-section search around the best sample.
 pub fn energy_release_curve(
     basis: &ModalBasis,
-    probe: &EnergyReleaseProbe,
+    probe: &ReleaseRateProbe,
     response: &crate::modal::ModalResponse,
     samples: usize,
 ) -> Result<EnergyReleaseCurve> {
     let t_end = response.settling_time(6.0);
-    let g_at = |t: f64| probe.evaluate(basis, &response.states(t), &response.frame, t).total;
+    let g_at = |t: f64| probe.evaluate(basis, &response.states(t), &response.frame, t);
     let samples = samples.max(16);
     let time: Vec<f64> = (0..samples).map(|k| t_end * k as f64 / (samples - 1) as f64).collect();
-    let g: Vec<f64> = time.iter().zip(response.states_along(&time)).map(|(&t, states)| probe.evaluate(basis, &states, &response.frame, t).total).collect();
+    let g: Vec<f64> = time.iter().zip(response.states_along(&time)).map(|(&t, states)| probe.evaluate(basis, &states, &response.frame, t)).collect();
     if g.iter().any(|v| !v.is_finite()) {
         return Err(VitreousError::NonConvergence("the energy release rate is not finite".into()));
     }

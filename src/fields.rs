@@ -220,7 +220,7 @@ fn constraint_force(basis: &ModalBasis, region: Region, r: f64, phi: f64, d: &Di
         Region::Attached => m.g1 / (1.0 - 2.0 * m.nu1) / r * ((3.0 - 4.0 * m.nu1) * v_phi / r - v_rphi),
         Region::Detached => -m.g2 / r * (v_rphi - v_phi / r),
     };
-    let (f_r, _) = basis.eye.loading_direction(r, phi);
+    let (f_r, _) = basis.eye.load_at(r, phi);
     k12 + density(m, region) * f_r * frame_acceleration
 }
 

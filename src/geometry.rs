@@ -7,7 +7,7 @@ use std::num::NonZeroUsize;
 use gauss_quad::legendre::GaussLegendre;
 
 use crate::error::{Result, VitreousError};
-use crate::params::{Metric, detachment_range};
+use crate::params::{LoadField, Metric, detachment_range};
 
 /// Which region a point belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -31,6 +31,8 @@ pub struct Eye {
     pub lens_edge_radius: f64,
     /// Which angle the quadrature and the chain rule use.
     pub metric: Metric,
+    /// The body force of the frame's motion (the printed field unless [`Eye::with_load`] says otherwise).
+    pub load: LoadField,
 }
 
 /// s(r) = (π/2)/φw(r) and its derivative, so that φ* = s φ (Eq. 3.13).
@@ -57,7 +59,13 @@ impl Eye {
             max_radius,
             lens_edge_radius: (1.0 - lens_distance * lens_distance).sqrt(),
             metric,
+            load: LoadField::Printed,
         })
+    }
+
+    /// The same eye under the load field `load`.
+    pub fn with_load(self, load: LoadField) -> Self {
+        Self { load, ..self }
     }
 
     /// δ = R0 − Rd.
@@ -124,6 +132,22 @@ impl Eye {
             return (0.0, 0.0);
         }
         (d0 * sin / distance, (r - d0 * cos) / distance)
+    }
+
+    /// The load direction field g of the eye's load at (r, φ), polar components: the body force
+    /// of the frame's motion is −ρ ü_o g with ü_o = d0 ψ̈ (Eq. 2.12). Printed: f of (2.13).
+    /// Rotation: ẑ × (P − C)/d0 = (−d0 sin φ, r − d0 cos φ)/d0, so that ü_o g = ψ̈ ẑ × (P − C),
+    /// the Euler acceleration of the eye-fixed frame (its radial part has the opposite sign of
+    /// f's, and its size grows with the distance from the eye centre C). Both are mirror
+    /// symmetric: g(r, −φ) = (−g_r, g_φ)(r, φ).
+    pub fn load_at(&self, r: f64, phi: f64) -> (f64, f64) {
+        match self.load {
+            LoadField::Printed => self.loading_direction(r, phi),
+            LoadField::Rotation => {
+                let d0 = self.lens_distance;
+                (-d0 * phi.sin() / d0, (r - d0 * phi.cos()) / d0)
+            }
+        }
     }
 
     /// Cartesian position (x along the axis towards the posterior pole, y lateral) of (r, φ).

@@ -83,8 +83,9 @@ pub trait ShapeSpace: std::fmt::Debug + Send + Sync {
     fn evaluate(&self, locations: &[Location], vectors: &[&[f64]]) -> Result<Vec<Vec<Displacement>>>;
     /// `locations` prepared for repeated evaluation.
     fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>>;
-    /// Quadrature of the virtual detachment extension θ over its support.
-    fn extension_rule(&self) -> Result<Vec<ExtensionPoint>>;
+    /// The quadrature of the virtual detachment extension θ over its support, with the
+    /// displacement of each coefficient vector of `vectors` at each of its points.
+    fn extension(&self, vectors: &[&[f64]]) -> Result<Vec<(ExtensionPoint, Vec<Displacement>)>>;
     /// The separable trials, in order (empty for finite elements).
     fn trials(&self) -> &[Trial];
 }

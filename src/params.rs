@@ -26,6 +26,10 @@ crate::choices! {
             "Radial and circumferential motion by Rayleigh–Ritz over the seed's trial functions (Chapter 4).";
         Vonly = "vonly", "v-only Ritz",
             "Rayleigh–Ritz with the circumferential trials only: the constrained model made consistent on the true eye shape.";
+        Fe = "fe", "Finite elements (converged)",
+            "Radial and circumferential motion by finite elements on the eye's true section, converged in the mesh: the same equations as the seed's, solved without its trial functions.";
+        FeVonly = "fe-vonly", "Finite elements, u ≡ 0",
+            "The constrained problem (circumferential motion only) solved by finite elements on the true section.";
     }
 }
 
@@ -35,16 +39,38 @@ impl ModelKind {
         matches!(self, Self::Full | Self::Vonly)
     }
 
+    /// Whether the mesh inputs (mesh size, number of modes) apply.
+    pub fn uses_mesh(self) -> bool {
+        matches!(self, Self::Fe | Self::FeVonly)
+    }
+
     /// Whether the model has radial displacement u.
     pub fn radial_motion(self) -> bool {
-        matches!(self, Self::Full)
+        matches!(self, Self::Full | Self::Fe)
+    }
+
+    /// Whether its answers are converged (in the mesh), not properties of a fixed small basis.
+    pub fn converged(self) -> bool {
+        self.uses_mesh()
+    }
+
+    /// What the model assumes beyond the seed's equations (for the page's result card).
+    pub fn assumptions(self) -> &'static str {
+        match self {
+            Self::Constrained => "No radial motion (u ≡ 0); separable modes that are exact on a mapped half-disk, not on the eye's shape; 18 modes.",
+            Self::Full => "The seed's 42 trial functions (one coefficient drives u on both sides of C4); far from converged.",
+            Self::Vonly => "No radial motion (u ≡ 0); the seed's 18 circumferential trials on the true shape.",
+            Self::Fe => "None beyond the seed's equations: mesh-converged finite elements (mixed, locking-free) on the true section.",
+            Self::FeVonly => "No radial motion (u ≡ 0); mesh-converged finite elements on the true section.",
+        }
     }
 
     /// Whether the model can represent `law` in the detached region.
     pub fn supports_law(self, law: DetachedLaw) -> bool {
         match self {
             Self::Constrained => law == DetachedLaw::Shear,
-            Self::Full | Self::Vonly => law != DetachedLaw::Incompressible,
+            Self::Full | Self::Vonly | Self::FeVonly => law != DetachedLaw::Incompressible,
+            Self::Fe => true,
         }
     }
 
@@ -53,7 +79,14 @@ impl ModelKind {
         match self {
             Self::Constrained => "its closed-form modes assume the shear-only law (2.5)",
             Self::Full | Self::Vonly => "its trials cannot keep the volume of S2 constant: an incompressible S2 locks them",
+            Self::FeVonly => "with u ≡ 0 an incompressible S2 could not move at all",
+            Self::Fe => "",
         }
+    }
+
+    /// Whether the model can let the detached region slide along the retina (a free wall).
+    pub fn supports_free_wall(self) -> bool {
+        self.uses_mesh()
     }
 }
 
@@ -75,6 +108,36 @@ crate::choices! {
             "The plane-strain law (2.4) with G2, ν2: a variant, not the seed's model.";
         Incompressible = "incompressible", "incompressible (liquefied)",
             "Shear modulus G2 and no volume change: liquefied vitreous (finite-element models only).";
+    }
+}
+
+crate::choices! {
+    /// The body force of the frame's motion, −ρ ü_o g (Eq. 2.24 with the printed g = f of 2.13).
+    pub enum LoadField for "load" {
+        Printed = "printed", "as printed (Eq. 2.13)",
+            "g = f of (2.13): a unit vector field; every point gets the speed of O (the seed's model).";
+        Rotation = "rotation", "rigid rotation about the eye centre",
+            "g = ẑ × (P − C)/d0: the inertial (Euler) load of the eye-fixed frame; the centripetal ψ̇² term is left out (it acts on the other symmetry family).";
+    }
+}
+
+crate::choices! {
+    /// The retina beyond the detachment points, where the cortex has come off.
+    pub enum DetachedWall for "detached_wall" {
+        Clamped = "clamped", "clamped (the seed's trials)",
+            "Zero displacement on the whole retina: what the seed's separable modes and Ritz trials satisfy.";
+        Free = "free", "traction-free (Eqs. 3.7′–3.8′)",
+            "The detached region slides along the retina: the boundary condition the seed states (finite-element models only).";
+    }
+}
+
+crate::choices! {
+    /// How the energy release rate is evaluated.
+    pub enum ReleaseRate for "release_rate" {
+        Point = "point", "point values at a and b (Eq. 2.38)",
+            "The seed's formula: strain-energy and kinetic terms at the detachment points plus the C4 term. Does not converge: the stresses at a are singular.";
+        Domain = "domain", "energy derivative (domain integral)",
+            "−dΠ/da as a domain integral around C4, a and b (virtual extension of the detachment, docs/MODEL.md): converges with basis and mesh.";
     }
 }
 
@@ -132,7 +195,29 @@ pub struct Inputs {
     pub basis: BasisSize,
     pub metric: Metric,
     pub detached_law: DetachedLaw,
+    pub detached_wall: DetachedWall,
+    pub load: LoadField,
+    pub release_rate: ReleaseRate,
+    /// Target edge length of the finite-element mesh, as a fraction of the eye radius.
+    pub mesh_size: f64,
+    /// Modes the finite-element models keep per symmetry family.
+    pub fe_modes: usize,
+    /// Which symmetry families the finite-element models compute.
+    pub fe_families: FeFamilies,
 }
+
+crate::choices! {
+    /// The symmetry families the finite-element models compute.
+    pub enum FeFamilies for "fe_families" {
+        Excited = "excited", "the excited family only",
+            "v even in φ: the only family a saccade moves (the other has zero participation).";
+        Both = "both", "both families", "Also the modes with v odd in φ (for the mode table and shapes; twice the cost).";
+    }
+}
+
+/// The finite-element models' default mesh size (docs/VALIDATION.md: ω1 and G_max converged
+/// there to the stated tolerance; docs/PERFORMANCE.md: its cost).
+pub const DEFAULT_MESH_SIZE: f64 = 0.06;
 
 impl Default for Inputs {
     fn default() -> Self {
@@ -152,8 +237,22 @@ impl Default for Inputs {
             basis: BasisSize::default(),
             metric: Metric::True,
             detached_law: DetachedLaw::Shear,
+            detached_wall: DetachedWall::Clamped,
+            load: LoadField::Printed,
+            release_rate: ReleaseRate::Point,
+            mesh_size: DEFAULT_MESH_SIZE,
+            fe_modes: 24,
+            fe_families: FeFamilies::Excited,
         }
     }
+}
+
+/// The finite-element settings of a problem.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FeSettings {
+    pub mesh_size: f64,
+    pub modes: usize,
+    pub families: FeFamilies,
 }
 
 /// Nondimensional material parameters of the two regions (k = 1: attached S1, k = 2: detached S2).
@@ -222,6 +321,10 @@ pub struct Problem {
     pub scales: Scales,
     pub basis: BasisSize,
     pub metric: Metric,
+    pub detached_wall: DetachedWall,
+    pub load: LoadField,
+    pub release_rate: ReleaseRate,
+    pub fe: FeSettings,
     /// Critical energy release rate 4γ (2γ at a + 2γ at b), nondimensional.
     pub critical_energy_release: f64,
 }
@@ -296,6 +399,8 @@ impl Inputs {
             number("peak_velocity_deg_s", peak)?;
         }
         validate_amplitude(self.amplitude_deg)?;
+        let mesh_size = number("mesh_size", self.mesh_size)?;
+        let fe_modes = input("fe_modes").check_count(self.fe_modes)?;
         let scales = Scales::new(eye_radius);
         let rho = density / REFERENCE_DENSITY_KG_M3;
         Ok(Problem {
@@ -316,6 +421,10 @@ impl Inputs {
             scales,
             basis: self.basis,
             metric: self.metric,
+            detached_wall: self.detached_wall,
+            load: self.load,
+            release_rate: self.release_rate,
+            fe: FeSettings { mesh_size, modes: fe_modes, families: self.fe_families },
             critical_energy_release: 4.0 * bond / scales.energy_release_j_m2,
         })
     }

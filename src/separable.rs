@@ -102,8 +102,10 @@ impl ShapeSpace for SeparableShapes {
         Ok(Box::new(SeparablePlan { trials: self.trials.iter().map(|t| (t.component, t.n)).collect(), rings, angular, count: locations.len() }))
     }
 
-    fn extension_rule(&self) -> Result<Vec<ExtensionPoint>> {
-        Ok(ring_extension_rule(&self.eye))
+    fn extension(&self, vectors: &[&[f64]]) -> Result<Vec<(ExtensionPoint, Vec<Displacement>)>> {
+        let rule = ring_extension_rule(&self.eye);
+        let locations: Vec<Location> = rule.iter().map(|p| p.at).collect();
+        Ok(rule.into_iter().zip(self.evaluate(&locations, vectors)?).collect())
     }
 
     fn trials(&self) -> &[Trial] {

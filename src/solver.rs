@@ -4,12 +4,12 @@
 use serde::Serialize;
 
 use crate::constrained::constrained_basis;
-use crate::detachment::{EnergyReleaseCurve, EnergyReleaseProbe, energy_release_curve};
+use crate::detachment::{EnergyReleaseCurve, ReleaseRateProbe, energy_release_curve};
 use crate::error::{Result, VitreousError};
 use crate::full::ritz_basis;
 use crate::geometry::{Eye, QuadratureOrder};
 use crate::modal::{ModalBasis, ModalResponse};
-use crate::params::{Inputs, ModelKind, Problem, detachment_range};
+use crate::params::{DetachedWall, Inputs, ModelKind, Problem, detachment_range};
 use crate::roots::{Tolerance, brent};
 use crate::saccade::Saccade;
 
@@ -38,7 +38,7 @@ pub struct Solver {
     pub inputs: Inputs,
     pub problem: Problem,
     pub basis: ModalBasis,
-    probe: EnergyReleaseProbe,
+    probe: ReleaseRateProbe,
 }
 
 /// Checks every input and every rule that ties inputs to a model (e.g. the constrained model's
@@ -53,16 +53,24 @@ pub fn check(inputs: &Inputs) -> Result<Problem> {
             format!("the {} model cannot represent the '{}' law of the detached region ({}); models that can: {}", problem.model, law, problem.model.law_limitation(), can.join(", ")),
         ));
     }
+    if problem.detached_wall == DetachedWall::Free && !problem.model.supports_free_wall() {
+        let can: Vec<&str> = ModelKind::ALL.iter().filter(|m| m.supports_free_wall()).map(|m| m.name()).collect();
+        return Err(VitreousError::invalid(
+            "detached_wall",
+            format!("the {} model cannot leave the detached wall free: its trial functions vanish on the whole retina; models that can: {}", problem.model, can.join(", ")),
+        ));
+    }
     Ok(problem)
 }
 
 /// The modal basis of a checked problem, by model.
 pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
-    let eye = Eye::new(problem.lens_distance, problem.detachment, problem.metric)?;
+    let eye = Eye::new(problem.lens_distance, problem.detachment, problem.metric)?.with_load(problem.load);
     let order = QuadratureOrder::default();
     match problem.model {
         ModelKind::Constrained => constrained_basis(&eye, &problem.material, problem.basis.v_n, problem.basis.v_j, order),
         ModelKind::Full | ModelKind::Vonly => ritz_basis(&eye, &problem.material, problem.basis, problem.model, order),
+        ModelKind::Fe | ModelKind::FeVonly => crate::fe::model::fe_basis(problem, &eye),
     }
 }
 
@@ -71,7 +79,7 @@ impl Solver {
     pub fn new(inputs: &Inputs) -> Result<Self> {
         let problem = check(inputs)?;
         let basis = modal_basis(&problem)?;
-        let probe = EnergyReleaseProbe::new(&basis)?;
+        let probe = ReleaseRateProbe::new(&basis, problem.release_rate)?;
         Ok(Self { inputs: inputs.clone(), problem, basis, probe })
     }
 

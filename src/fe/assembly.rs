@@ -1,0 +1,283 @@
+//! Degrees of freedom, boundary conditions and the sparse matrices of the half-section problem.
+//!
+//! Energies (2.13)–(2.15) with the laws of `trial::stress`, in the mixed (Scott–Vogelius) form
+//! on the Alfeld-split mesh: on every triangle the volumetric strain tr ε (S1, and an isotropic
+//! or incompressible S2) and, for the shear-only S2, the shear strain γ are replaced by their L2
+//! projections Π onto discontinuous P1,
+//! ```text
+//! 2W1 = 2G1(ε_rr² + ε_φφ²) + G1 γ² + λ1 (Π tr ε)²,        2W2 = G2 (Π γ)²  (shear-only law)
+//! ```
+//! — the pressure of the mixed u–p form eliminated triangle by triangle, so ν → 0.5 does not lock,
+//! and the shear-only law's zero-energy deformations are exactly those with Π γ = 0.
+
+use faer::sparse::{SparseColMat, Triplet};
+use nalgebra::{DMatrix, Matrix3};
+
+use crate::error::{Result, VitreousError};
+use crate::fe::element::{self, DofKind, polar_kinematics};
+use crate::fe::mesh::Mesh;
+use crate::geometry::Region;
+use crate::params::{DetachedLaw, DetachedWall, Material};
+use crate::trial::{INCOMPRESSIBLE_PENALTY, TrialValue, strains};
+
+/// Which displacement components are unknowns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Representation {
+    /// Both Cartesian components at every node (the `fe` model).
+    Cartesian,
+    /// The circumferential component v only, u ≡ 0 (the `fe-vonly` model).
+    Circumferential,
+}
+
+impl Representation {
+    /// The dof kinds of one node.
+    pub fn kinds(self) -> &'static [DofKind] {
+        match self {
+            Self::Cartesian => &[DofKind::Cartesian(0), DofKind::Cartesian(1)],
+            Self::Circumferential => &[DofKind::Circumferential],
+        }
+    }
+}
+
+/// The two symmetry families of the half section.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// v even in φ, u odd: the family the saccade excites (u = d_x = 0 on the axis).
+    Excited,
+    /// v odd, u even (v = d_y = 0 on the axis).
+    Other,
+}
+
+impl Family {
+    /// Sign of (u, v) at the mirror point (r, −φ): u(−φ) = s_u u(φ), v(−φ) = s_v v(φ).
+    pub fn mirror(self) -> (f64, f64) {
+        match self {
+            Self::Excited => (-1.0, 1.0),
+            Self::Other => (1.0, -1.0),
+        }
+    }
+}
+
+/// Free degrees of freedom of one family: `index[node·per_node + c]` is the unknown of
+/// component c at the node, None where a boundary condition fixes it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DofMap {
+    pub representation: Representation,
+    pub family: Family,
+    pub index: Vec<Option<usize>>,
+    pub count: usize,
+}
+
+impl DofMap {
+    /// Fixed: every component on the lens plane and the attached wall (Eqs. 2.30–2.32), on the
+    /// detached wall when it is clamped; on the axis the component the family makes odd.
+    pub fn new(mesh: &Mesh, representation: Representation, family: Family, wall: DetachedWall) -> Self {
+        let kinds = representation.kinds();
+        let mut index = Vec::with_capacity(mesh.nodes.len() * kinds.len());
+        let mut count = 0;
+        for tags in &mesh.tags {
+            for &kind in kinds {
+                let clamped = tags.attached || (tags.wall && wall == DetachedWall::Clamped);
+                let odd_on_axis = tags.axis
+                    && match (kind, family) {
+                        (DofKind::Cartesian(c), Family::Excited) => c == 0,
+                        (DofKind::Cartesian(c), Family::Other) => c == 1,
+                        (DofKind::Circumferential, f) => f == Family::Other,
+                    };
+                if clamped || odd_on_axis {
+                    index.push(None);
+                } else {
+                    index.push(Some(count));
+                    count += 1;
+                }
+            }
+        }
+        Self { representation, family, index, count }
+    }
+
+    /// Components per node.
+    pub fn per_node(&self) -> usize {
+        self.representation.kinds().len()
+    }
+
+    /// The nodal values of all components (zeros where fixed) of a free-dof vector.
+    pub fn expand(&self, free: &[f64]) -> Vec<f64> {
+        self.index.iter().map(|k| k.map_or(0.0, |k| free[k])).collect()
+    }
+}
+
+/// The pieces of one triangle at one quadrature point: weight (area included), position and,
+/// per local dof, (u, v) and the strains (ε_rr, ε_φφ, γ).
+pub(crate) struct PointKinematics {
+    pub weight: f64,
+    pub x: [f64; 2],
+    /// Barycentric coordinates: the P1 basis of the projections.
+    pub barycentric: [f64; 3],
+    pub uv: Vec<(TrialValue, TrialValue)>,
+    pub strain: Vec<[f64; 3]>,
+}
+
+/// Kinematics of every local dof of triangle `t` at every quadrature point.
+pub(crate) fn kinematics(mesh: &Mesh, t: usize, representation: Representation) -> Result<Vec<PointKinematics>> {
+    let geometry = mesh.geometry(t);
+    let kinds = representation.kinds();
+    element::quadrature()
+        .into_iter()
+        .map(|(xi, eta, w)| {
+            let p = element::map(&geometry, xi, eta).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+            let r = p.x[0].hypot(p.x[1]);
+            let mut uv = Vec::with_capacity(6 * kinds.len());
+            let mut strain = Vec::with_capacity(6 * kinds.len());
+            for a in 0..6 {
+                for &kind in kinds {
+                    let (u, v) = polar_kinematics(kind, p.x, p.values[a], p.gradients[a]);
+                    strain.push(strains(r, &u, &v));
+                    uv.push((u, v));
+                }
+            }
+            Ok(PointKinematics { weight: w * p.det, x: p.x, barycentric: [1.0 - xi - eta, xi, eta], uv, strain })
+        })
+        .collect()
+}
+
+/// The L2 projections onto P1 of one triangle: the P1 mass matrix M_p and M_p⁻¹ B for the trace
+/// and for γ (3 × local dofs), so that Π q = Σ_p (M_p⁻¹ B d)_p ψ_p.
+pub(crate) fn projections(points: &[PointKinematics]) -> Result<(DMatrix<f64>, [DMatrix<f64>; 2])> {
+    let local = points[0].strain.len();
+    let mut mass = Matrix3::<f64>::zeros();
+    let mut trace = DMatrix::<f64>::zeros(3, local);
+    let mut shear = DMatrix::<f64>::zeros(3, local);
+    for q in points {
+        for i in 0..3 {
+            for j in 0..3 {
+                mass[(i, j)] += q.weight * q.barycentric[i] * q.barycentric[j];
+            }
+            for (a, e) in q.strain.iter().enumerate() {
+                trace[(i, a)] += q.weight * q.barycentric[i] * (e[0] + e[1]);
+                shear[(i, a)] += q.weight * q.barycentric[i] * e[2];
+            }
+        }
+    }
+    let inverse = mass.try_inverse().ok_or_else(|| VitreousError::NonConvergence("singular projection on a finite element".into()))?;
+    let inverse = DMatrix::from_fn(3, 3, |i, j| inverse[(i, j)]);
+    Ok((DMatrix::from_fn(3, 3, |i, j| mass[(i, j)]), [&inverse * trace, &inverse * shear]))
+}
+
+/// The assembled half-section problem of one family.
+#[derive(Debug, Clone)]
+pub struct System {
+    pub dofs: DofMap,
+    /// Strain energy of S1 (K1) and of S2 (K2), lower triangles.
+    pub stiffness: [SparseColMat<usize, f64>; 2],
+    pub mass: SparseColMat<usize, f64>,
+    /// P_a = ∫ ρ g·w_a dA over the half section (the modal force is −P ü_o).
+    pub load: Vec<f64>,
+    /// Number of triangles of S2 whose shear strain is projected (for the kernel count).
+    pub projected_shear_triangles: usize,
+}
+
+/// Shear modulus and Lamé λ of the law of `region` (λ = 0 for the shear-only law).
+fn moduli(material: &Material, region: Region) -> (f64, f64) {
+    let lame = |g: f64, nu: f64| 2.0 * g * nu / (1.0 - 2.0 * nu);
+    match region {
+        Region::Attached => (material.g1, lame(material.g1, material.nu1)),
+        Region::Detached => match material.detached_law {
+            DetachedLaw::Shear => (material.g2, 0.0),
+            DetachedLaw::Isotropic => (material.g2, lame(material.g2, material.nu2)),
+            DetachedLaw::Incompressible => (material.g2, INCOMPRESSIBLE_PENALTY * material.g2),
+        },
+    }
+}
+
+/// K1, K2, M and P of one family on `mesh`.
+pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System> {
+    let per_node = dofs.per_node();
+    let mut k_entries: [Vec<Triplet<usize, usize, f64>>; 2] = [Vec::new(), Vec::new()];
+    let mut m_entries = Vec::new();
+    let mut p = vec![0.0; dofs.count];
+    let mut projected_shear_triangles = 0;
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        let points = kinematics(mesh, t, dofs.representation)?;
+        let local: Vec<Option<usize>> = tri.nodes.iter().flat_map(|&n| (0..per_node).map(move |c| n * per_node + c)).map(|k| dofs.index[k]).collect();
+        let nl = local.len();
+        let (g, lambda) = moduli(material, tri.region);
+        let rho = if tri.region == Region::Attached { material.rho1 } else { material.rho2 };
+        let shear_only = tri.region == Region::Detached && material.detached_law == DetachedLaw::Shear;
+        let mut ke = DMatrix::<f64>::zeros(nl, nl);
+        let mut me = DMatrix::<f64>::zeros(nl, nl);
+        for q in &points {
+            let (g_r, g_phi) = mesh.eye.load_at(q.x[0].hypot(q.x[1]), q.x[1].atan2(q.x[0]));
+            for a in 0..nl {
+                let Some(ia) = local[a] else { continue };
+                let (ua, va) = q.uv[a];
+                p[ia] += q.weight * rho * (g_r * ua.value + g_phi * va.value);
+                for b in 0..=a {
+                    let (ub, vb) = q.uv[b];
+                    me[(a, b)] += q.weight * rho * (ua.value * ub.value + va.value * vb.value);
+                    if !shear_only {
+                        let (ea, eb) = (q.strain[a], q.strain[b]);
+                        ke[(a, b)] += q.weight * (2.0 * g * (ea[0] * eb[0] + ea[1] * eb[1]) + g * ea[2] * eb[2]);
+                    }
+                }
+            }
+        }
+        // ∫ (Π q_a)(Π q_b) = B̂_aᵀ M_p B̂_b with B̂ = M_p⁻¹ B.
+        let (mass_p, [trace, shear]) = projections(&points)?;
+        let (projected, modulus) = if shear_only {
+            projected_shear_triangles += 1;
+            (shear, g)
+        } else {
+            (trace, lambda)
+        };
+        if modulus != 0.0 {
+            let term = projected.transpose() * &mass_p * &projected * modulus;
+            for a in 0..nl {
+                for b in 0..=a {
+                    ke[(a, b)] += term[(a, b)];
+                }
+            }
+        }
+        let slot = usize::from(tri.region == Region::Detached);
+        for a in 0..nl {
+            let Some(ia) = local[a] else { continue };
+            for b in 0..=a {
+                let Some(ib) = local[b] else { continue };
+                let (row, col) = (ia.max(ib), ia.min(ib));
+                if ke[(a, b)] != 0.0 {
+                    k_entries[slot].push(Triplet::new(row, col, ke[(a, b)]));
+                }
+                if me[(a, b)] != 0.0 {
+                    m_entries.push(Triplet::new(row, col, me[(a, b)]));
+                }
+            }
+        }
+    }
+    let n = dofs.count;
+    let build = |entries: &[Triplet<usize, usize, f64>]| {
+        SparseColMat::try_new_from_triplets(n, n, entries).map_err(|e| VitreousError::NonConvergence(format!("sparse assembly: {e:?}")))
+    };
+    Ok(System {
+        stiffness: [build(&k_entries[0])?, build(&k_entries[1])?],
+        mass: build(&m_entries)?,
+        load: p,
+        dofs,
+        projected_shear_triangles,
+    })
+}
+
+/// y = A x for a symmetric matrix stored as its lower triangle.
+pub fn symmetric_product(lower: &SparseColMat<usize, f64>, x: &[f64]) -> Vec<f64> {
+    let mut y = vec![0.0; x.len()];
+    let a = lower.as_ref();
+    let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
+    for j in 0..x.len() {
+        for k in col_ptr[j]..col_ptr[j + 1] {
+            let (i, v) = (row_idx[k], values[k]);
+            y[i] += v * x[j];
+            if i != j {
+                y[j] += v * x[i];
+            }
+        }
+    }
+    y
+}

@@ -1,0 +1,254 @@
+//! The lowest modes of K x = λ M x (K positive semi-definite, M positive definite, both sparse
+//! and stored as lower triangles) by shift-invert Lanczos with full reorthogonalisation in the
+//! M inner product, over a sparse Cholesky factor of K + sM (faer, AMD-ordered, supernodal).
+//!
+//! | operator                 | eigenvalues        | used when                                    |
+//! |--------------------------|--------------------|----------------------------------------------|
+//! | T = (K + sM)⁻¹M          | 1/(λ + s)          | K is positive definite                       |
+//! | T′ = Q T, Q = I − sT     | λ/(λ + s)²         | K has a null space (shear-only S2)           |
+//!
+//! Q = (K + sM)⁻¹K annihilates the null space of K and keeps every other eigenvector (factor
+//! λ/(λ + s) ≈ 1 for s ≪ λ), so T′ never lets a zero-energy deformation into the Krylov space —
+//! a null space of hundreds of dimensions costs two solves a step instead of hundreds of spurious
+//! Ritz values. The shift s is chosen far below λ1 (fe/model.rs).
+
+use faer::linalg::solvers::Solve;
+use faer::sparse::SparseColMat;
+use faer::sparse::linalg::solvers::Llt;
+use faer::{MatMut, Side};
+use nalgebra::{DMatrix, SymmetricEigen};
+
+use crate::error::{Result, VitreousError};
+use crate::fe::assembly::symmetric_product;
+
+/// Eigenvalues (ascending) and M-orthonormal eigenvectors.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Eigenpairs {
+    pub values: Vec<f64>,
+    pub vectors: Vec<Vec<f64>>,
+}
+
+/// Relative residual to which Ritz pairs are converged (eigenvalues then to ~its square).
+const TOLERANCE: f64 = 1e-9;
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += a * xi;
+    }
+}
+
+/// K + sM from their lower triangles (same pattern union).
+fn shifted(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<usize, f64>, shift: f64) -> Result<SparseColMat<usize, f64>> {
+    let mut entries = Vec::with_capacity(stiffness.compute_nnz() + mass.compute_nnz());
+    for (matrix, factor) in [(stiffness, 1.0), (mass, shift)] {
+        let a = matrix.as_ref();
+        let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
+        for j in 0..a.ncols() {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                entries.push(faer::sparse::Triplet::new(row_idx[k], j, factor * values[k]));
+            }
+        }
+    }
+    SparseColMat::try_new_from_triplets(stiffness.nrows(), stiffness.ncols(), &entries).map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))
+}
+
+/// The `count` lowest eigenpairs. `shift` is s > 0 (see the module docs); `null_space` selects
+/// T′. Fails (never returns unconverged values) if the Krylov space reaches its limit first.
+pub fn lowest_modes(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<usize, f64>, count: usize, shift: f64, null_space: bool) -> Result<Eigenpairs> {
+    let n = stiffness.nrows();
+    if count == 0 || count > n {
+        return Err(VitreousError::invalid("fe_modes", format!("must be from 1 to {n} for this mesh (got {count})")));
+    }
+    let started = std::time::Instant::now();
+    let factor: Llt<usize, f64> = shifted(stiffness, mass, shift)?
+        .sp_cholesky(Side::Lower)
+        .map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
+    if std::env::var_os("VITREOUS_DEBUG_LANCZOS").is_some() {
+        eprintln!("factor {:.3} s", started.elapsed().as_secs_f64());
+    }
+    let solve = |rhs: &[f64]| -> Vec<f64> {
+        let mut x = rhs.to_vec();
+        factor.solve_in_place(MatMut::from_column_major_slice_mut(&mut x, n, 1));
+        x
+    };
+    let m_times = |x: &[f64]| symmetric_product(mass, x);
+    // T x = (K + sM)⁻¹ M x; Q y = y − s (K + sM)⁻¹ M y.
+    let t = |x: &[f64]| solve(&m_times(x));
+    let project = |y: Vec<f64>| {
+        let mut out = y.clone();
+        axpy(&mut out, -shift, &t(&y));
+        out
+    };
+    let operator = |x: &[f64]| if null_space { project(t(x)) } else { t(x) };
+    let m_norm = |x: &[f64]| dot(x, &m_times(x)).sqrt();
+
+    // A deterministic start with every component present, cleared of the null space.
+    let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut start: Vec<f64> = (0..n)
+        .map(|_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect();
+    if null_space {
+        start = project(start);
+    }
+    let norm = m_norm(&start);
+    start.iter_mut().for_each(|x| *x /= norm);
+
+    let limit = n.min((4 * count + 60).max(count + 40));
+    let mut basis: Vec<Vec<f64>> = vec![start];
+    // M v_i of every basis vector: reorthogonalisation coefficients are (M v_i)·w.
+    let mut m_basis: Vec<Vec<f64>> = vec![m_times(&basis[0])];
+    let mut alpha: Vec<f64> = Vec::new();
+    let mut beta: Vec<f64> = Vec::new();
+    loop {
+        let j = basis.len() - 1;
+        let mut w = operator(&basis[j]);
+        alpha.push(dot(&m_basis[j], &w));
+        // Full reorthogonalisation; a second pass only where the first cancelled much of w
+        // (Kahan–Parlett: "twice is enough").
+        let mut before = m_norm(&w);
+        let mut b = before;
+        for _ in 0..2 {
+            for (v, mv) in basis.iter().zip(&m_basis) {
+                let c = dot(mv, &w);
+                axpy(&mut w, -c, v);
+            }
+            b = m_norm(&w);
+            if b > 0.7 * before {
+                break;
+            }
+            before = b;
+        }
+        let size = alpha.len();
+        let check = size >= count + 8 && (size % 4 == 0 || size == limit || b == 0.0);
+        if check || size == limit {
+            let tri = DMatrix::from_fn(size, size, |r, c| if r == c { alpha[r] } else if r + 1 == c || c + 1 == r { beta[r.min(c)] } else { 0.0 });
+            let eigen = SymmetricEigen::new(tri);
+            let mut order: Vec<usize> = (0..size).collect();
+            order.sort_by(|&x, &y| eigen.eigenvalues[y].total_cmp(&eigen.eigenvalues[x]));
+            let wanted = &order[..count];
+            let converged = wanted.iter().all(|&i| (b * eigen.eigenvectors[(size - 1, i)]).abs() <= TOLERANCE * eigen.eigenvalues[i].abs());
+            if std::env::var_os("VITREOUS_DEBUG_LANCZOS").is_some() {
+                eprintln!("size {size} at {:.3} s, converged {converged}", started.elapsed().as_secs_f64());
+            }
+            if converged || size == limit || b == 0.0 {
+                if !converged && b != 0.0 {
+                    return Err(VitreousError::NonConvergence(format!(
+                        "the finite-element eigensolver did not converge {count} modes within {limit} Lanczos vectors; ask for fewer modes"
+                    )));
+                }
+                return ritz_pairs(stiffness, mass, &basis, &eigen, wanted);
+            }
+        }
+        if b == 0.0 {
+            return Err(VitreousError::NonConvergence("the Krylov space closed before the modes converged".into()));
+        }
+        beta.push(b);
+        w.iter_mut().for_each(|x| *x /= b);
+        m_basis.push(m_times(&w));
+        basis.push(w);
+    }
+}
+
+/// Ritz vectors V s_i for the selected Ritz values, their Rayleigh quotients, sorted ascending,
+/// with their residuals checked.
+fn ritz_pairs(
+    stiffness: &SparseColMat<usize, f64>,
+    mass: &SparseColMat<usize, f64>,
+    basis: &[Vec<f64>],
+    eigen: &SymmetricEigen<f64, nalgebra::Dyn>,
+    wanted: &[usize],
+) -> Result<Eigenpairs> {
+    let n = basis[0].len();
+    let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(wanted.len());
+    for &i in wanted {
+        let mut x = vec![0.0; n];
+        for (k, v) in basis.iter().enumerate() {
+            axpy(&mut x, eigen.eigenvectors[(k, i)], v);
+        }
+        let (kx, mx) = (symmetric_product(stiffness, &x), symmetric_product(mass, &x));
+        let (xkx, xmx) = (dot(&x, &kx), dot(&x, &mx));
+        let lambda = xkx / xmx;
+        let scale = 1.0 / xmx.sqrt();
+        x.iter_mut().for_each(|v| *v *= scale);
+        let residual = kx.iter().zip(&mx).map(|(a, b)| (a - lambda * b).powi(2)).sum::<f64>().sqrt();
+        let size = dot(&kx, &kx).sqrt() + lambda.abs() * dot(&mx, &mx).sqrt();
+        if !(lambda.is_finite() && residual <= 1e-6 * size) {
+            return Err(VitreousError::NonConvergence(format!("a finite-element mode failed its residual check (λ = {lambda:e}, residual {:e})", residual / size)));
+        }
+        pairs.push((lambda, x));
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(Eigenpairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::Triplet;
+
+    /// The 1D Laplacian on n interior points of (0, π) with lumped unit mass: λ_k = (2 − 2cos(kh))/h².
+    fn laplacian(n: usize) -> (SparseColMat<usize, f64>, SparseColMat<usize, f64>) {
+        let h = std::f64::consts::PI / (n + 1) as f64;
+        let mut k = Vec::new();
+        let mut m = Vec::new();
+        for i in 0..n {
+            k.push(Triplet::new(i, i, 2.0 / (h * h)));
+            if i + 1 < n {
+                k.push(Triplet::new(i + 1, i, -1.0 / (h * h)));
+            }
+            m.push(Triplet::new(i, i, 1.0));
+        }
+        (SparseColMat::try_new_from_triplets(n, n, &k).unwrap(), SparseColMat::try_new_from_triplets(n, n, &m).unwrap())
+    }
+
+    #[test]
+    fn finds_the_lowest_eigenvalues_of_a_laplacian() {
+        let n = 400;
+        let (k, m) = laplacian(n);
+        let h = std::f64::consts::PI / (n + 1) as f64;
+        let pairs = lowest_modes(&k, &m, 12, 1e-3, false).unwrap();
+        for (i, &l) in pairs.values.iter().enumerate() {
+            let exact = (2.0 - 2.0 * ((i + 1) as f64 * h).cos()) / (h * h);
+            assert!((l - exact).abs() <= 1e-9 * exact, "λ{i} = {l} vs {exact}");
+        }
+        for (i, x) in pairs.vectors.iter().enumerate() {
+            for (j, y) in pairs.vectors.iter().enumerate() {
+                let mxy = dot(x, &symmetric_product(&m, y));
+                assert!((mxy - f64::from(u8::from(i == j))).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn a_null_space_is_skipped_by_the_projected_operator() {
+        // K = diag(Laplacian, 0·I_k): a k-dimensional null space below the Laplacian's spectrum.
+        let n = 300;
+        let (k, _) = laplacian(n);
+        let extra = 50;
+        let mut entries: Vec<Triplet<usize, usize, f64>> = Vec::new();
+        let a = k.as_ref();
+        for j in 0..n {
+            for p in a.symbolic().col_ptr()[j]..a.symbolic().col_ptr()[j + 1] {
+                entries.push(Triplet::new(a.symbolic().row_idx()[p], j, a.val()[p]));
+            }
+        }
+        let total = n + extra;
+        let stiffness = SparseColMat::try_new_from_triplets(total, total, &entries).unwrap();
+        let mass = SparseColMat::try_new_from_triplets(total, total, &(0..total).map(|i| Triplet::new(i, i, 1.0)).collect::<Vec<_>>()).unwrap();
+        let h = std::f64::consts::PI / (n + 1) as f64;
+        let pairs = lowest_modes(&stiffness, &mass, 8, 1e-3, true).unwrap();
+        for (i, &l) in pairs.values.iter().enumerate() {
+            let exact = (2.0 - 2.0 * ((i + 1) as f64 * h).cos()) / (h * h);
+            assert!((l - exact).abs() <= 1e-8 * exact, "λ{i} = {l} vs {exact}");
+        }
+    }
+}

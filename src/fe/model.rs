@@ -1,0 +1,185 @@
+//! The finite-element modal basis: mesh → per family K1, K2, M, P → lowest modes → [`ModalBasis`].
+
+use std::sync::Arc;
+
+use faer::sparse::{SparseColMat, Triplet};
+
+use crate::error::{Result, VitreousError};
+use crate::fe::assembly::{DofMap, Family, Representation, System, assemble, symmetric_product};
+use crate::fe::eigen::lowest_modes;
+use crate::fe::mesh::{Mesh, MeshCounts};
+use crate::fe::space::FeSpace;
+use crate::geometry::{Eye, Region};
+use crate::modal::{Dominant, ModalBasis, Mode};
+use crate::params::{DetachedLaw, DetachedWall, FeFamilies, ModelKind, Problem};
+use crate::trial::Component;
+
+/// Lanczos shift s relative to the slowest shear-wave scale min G/ρ: λ1 lies far above it (ω1 ≳
+/// 1 for G/ρ = 1), and a near-kernel deformation (λ ≲ 1e-6, see `kernel_dimension`) maps to
+/// λ/s² ≪ 1/λ1 under T′ (eigen.rs), so it never competes with the genuine modes.
+const SHIFT_FRACTION: f64 = 0.05;
+
+/// Width of the virtual extension's support beyond C4, in mesh sizes (and at most 0.1).
+const EXTENSION_CELLS: f64 = 3.0;
+
+fn sum(a: &SparseColMat<usize, f64>, b: &SparseColMat<usize, f64>) -> Result<SparseColMat<usize, f64>> {
+    let mut entries = Vec::with_capacity(a.compute_nnz() + b.compute_nnz());
+    for m in [a, b] {
+        let r = m.as_ref();
+        for j in 0..r.ncols() {
+            for k in r.symbolic().col_ptr()[j]..r.symbolic().col_ptr()[j + 1] {
+                entries.push(Triplet::new(r.symbolic().row_idx()[k], j, r.val()[k]));
+            }
+        }
+    }
+    SparseColMat::try_new_from_triplets(a.nrows(), a.ncols(), &entries).map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))
+}
+
+/// The dimension of the zero-energy kernel of the shear-only detached region in one family:
+/// fields that vanish on every S1 triangle (S1's energy is positive definite there) with Π γ = 0
+/// on every S2 triangle — N_S2 free dofs of S2 alone under 3 constraints per triangle. The
+/// constraints are independent except, with a clamped detached wall, for one combination (the
+/// discrete trace of ∫ r⁻² γ dA = ∮ F·n ds = 0 for F = r⁻²(v e_r + u e_φ), γ = r² div F), which
+/// leaves one more deformation of vanishing energy (λ ≈ 1e-7, → 0 with h): so the count is
+/// N_S2 − 3 n_S2 + 1 (clamped) or N_S2 − 3 n_S2 (free). tests/fe.rs checks it against the zero
+/// eigenvalues of a dense solve.
+pub fn kernel_dimension(mesh: &Mesh, dofs: &DofMap, wall: DetachedWall) -> usize {
+    let per_node = dofs.per_node();
+    let mut in_s1 = vec![false; mesh.nodes.len()];
+    for t in mesh.triangles.iter().filter(|t| t.region == Region::Attached) {
+        for &n in &t.nodes {
+            in_s1[n] = true;
+        }
+    }
+    let free = dofs.index.iter().enumerate().filter(|(k, f)| f.is_some() && !in_s1[k / per_node]).count();
+    let triangles = mesh.triangles.iter().filter(|t| t.region == Region::Detached).count();
+    (free + usize::from(wall == DetachedWall::Clamped)).saturating_sub(3 * triangles)
+}
+
+/// The finite-element basis of a checked problem on `eye`.
+pub fn fe_basis(problem: &Problem, eye: &Eye) -> Result<ModalBasis> {
+    fe_basis_on(problem, eye, MeshCounts::for_size(eye, problem.fe.mesh_size))
+}
+
+fn representation(problem: &Problem) -> Representation {
+    if problem.model == ModelKind::FeVonly { Representation::Circumferential } else { Representation::Cartesian }
+}
+
+/// The basis on a mesh with explicit cell counts (fixed counts make it smooth in δ).
+pub fn fe_basis_on(problem: &Problem, eye: &Eye, counts: MeshCounts) -> Result<ModalBasis> {
+    let representation = representation(problem);
+    let material = problem.material;
+    let mesh = Arc::new(Mesh::new(eye, counts)?);
+    let families: &[Family] = match problem.fe.families {
+        FeFamilies::Excited => &[Family::Excited],
+        FeFamilies::Both => &[Family::Excited, Family::Other],
+    };
+    let null_space = representation == Representation::Cartesian && material.detached_law == DetachedLaw::Shear;
+    let shift = SHIFT_FRACTION * material.g1.min(material.g2) / material.rho1.max(material.rho2);
+    let mut blocks = Vec::new();
+    let mut offset = 0;
+    let mut kernel = 0;
+    let mut solved: Vec<(System, crate::fe::eigen::Eigenpairs, usize)> = Vec::new();
+    for &family in families {
+        let dofs = DofMap::new(&mesh, representation, family, problem.detached_wall);
+        if null_space {
+            kernel += kernel_dimension(&mesh, &dofs, problem.detached_wall);
+        }
+        let system = assemble(&mesh, &material, dofs.clone())?;
+        let stiffness = sum(&system.stiffness[0], &system.stiffness[1])?;
+        let count = problem.fe.modes.min(dofs.count.saturating_sub(1)).max(1);
+        let pairs = lowest_modes(&stiffness, &system.mass, count, shift, null_space)?;
+        blocks.push((dofs, offset));
+        solved.push((system, pairs, offset));
+        offset += blocks.last().map_or(0, |b| b.0.count);
+    }
+    let dimension = offset;
+    // Half-section vectors x have unit mass on the half; the whole section's unit-mass mode is
+    // x/√2 there and its mirror image, so P = 2 Pᵀ(x/√2) and k̃ = xᵀKx.
+    let mut modes = Vec::new();
+    for (system, pairs, offset) in &solved {
+        for (lambda, x) in pairs.values.iter().zip(&pairs.vectors) {
+            let omega = lambda.sqrt();
+            let k1: f64 = x.iter().zip(symmetric_product(&system.stiffness[0], x)).map(|(a, b)| a * b).sum();
+            let k2: f64 = x.iter().zip(symmetric_product(&system.stiffness[1], x)).map(|(a, b)| a * b).sum();
+            let largest = x.iter().copied().fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
+            let sign = if largest < 0.0 { -1.0 } else { 1.0 };
+            let scale = sign / std::f64::consts::SQRT_2;
+            let mut coefficients = vec![0.0; dimension];
+            for (k, v) in x.iter().enumerate() {
+                coefficients[offset + k] = scale * v;
+            }
+            let participation = 2.0 * scale * x.iter().zip(&system.load).map(|(a, b)| a * b).sum::<f64>();
+            let excited = system.dofs.family == Family::Excited;
+            modes.push(Mode {
+                omega,
+                zeta: (material.mu1 * k1 + material.mu2 * k2) / (2.0 * omega),
+                participation,
+                stiffness_attached: k1,
+                stiffness_detached: k2,
+                rayleigh_quotient: *lambda,
+                symmetric: excited,
+                dominant: Dominant { field: dominant_component(&mesh, &system.dofs, x), n: 0, j: 0 },
+                coefficients,
+            });
+        }
+    }
+    modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
+    let extension_width = (EXTENSION_CELLS * problem.fe.mesh_size).min(0.1).min(eye.detachment());
+    let shapes = FeSpace { mesh, representation, families: blocks, extension_width };
+    Ok(ModalBasis { model: problem.model, eye: *eye, material, shapes: Arc::new(shapes), modes, kernel_dimension: kernel })
+}
+
+/// u or v, whichever carries more of the mode's nodal values (in the polar frame at each node).
+fn dominant_component(mesh: &Mesh, dofs: &DofMap, x: &[f64]) -> Component {
+    if dofs.representation == Representation::Circumferential {
+        return Component::Circumferential;
+    }
+    let nodal = dofs.expand(x);
+    let (mut radial, mut circumferential) = (0.0, 0.0);
+    for (p, d) in mesh.nodes.iter().zip(nodal.chunks(2)) {
+        let r = p[0].hypot(p[1]);
+        if r == 0.0 {
+            continue;
+        }
+        let (u, v) = ((d[0] * p[0] + d[1] * p[1]) / r, (-d[0] * p[1] + d[1] * p[0]) / r);
+        radial += u * u;
+        circumferential += v * v;
+    }
+    if radial > circumferential { Component::Radial } else { Component::Circumferential }
+}
+
+/// The static response of the excited family to a constant frame acceleration `acceleration`
+/// (K d = −ü_o P on the half section): its shape space, nodal vector and the total potential
+/// energy of the whole section, Π = ½dᵀKd − Fᵀd = −½ Fᵀd (×2 for both halves). Independent of any
+/// formula for G: −dΠ/da from two detachment sizes is the compliance method.
+pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceleration: f64) -> Result<(ModalBasis, Vec<f64>, f64)> {
+    let representation = representation(problem);
+    let mesh = Arc::new(Mesh::new(eye, counts)?);
+    let dofs = DofMap::new(&mesh, representation, Family::Excited, problem.detached_wall);
+    let system = assemble(&mesh, &problem.material, dofs.clone())?;
+    let stiffness = sum(&system.stiffness[0], &system.stiffness[1])?;
+    let factor = stiffness
+        .sp_cholesky(faer::Side::Lower)
+        .map_err(|e| VitreousError::NonConvergence(format!("the static problem is singular ({e:?}): a shear-only detached region has no static equilibrium under this load")))?;
+    let force: Vec<f64> = system.load.iter().map(|p| -acceleration * p).collect();
+    let mut d = force.clone();
+    use faer::linalg::solvers::Solve;
+    factor.solve_in_place(faer::MatMut::from_column_major_slice_mut(&mut d, dofs.count, 1));
+    let energy = -force.iter().zip(&d).map(|(f, x)| f * x).sum::<f64>();
+    let extension_width = (EXTENSION_CELLS * problem.fe.mesh_size).min(0.1).min(eye.detachment());
+    let shapes = FeSpace { mesh, representation, families: vec![(dofs, 0)], extension_width };
+    let mode = Mode {
+        omega: 1.0,
+        zeta: 0.0,
+        participation: 1.0,
+        stiffness_attached: 0.0,
+        stiffness_detached: 0.0,
+        rayleigh_quotient: 1.0,
+        symmetric: true,
+        dominant: Dominant { field: Component::Circumferential, n: 0, j: 0 },
+        coefficients: d.clone(),
+    };
+    let basis = ModalBasis { model: problem.model, eye: *eye, material: problem.material, shapes: Arc::new(shapes), modes: vec![mode], kernel_dimension: 0 };
+    Ok((basis, d, energy))
+}

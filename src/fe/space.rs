@@ -1,0 +1,216 @@
+//! Finite-element shapes as a [`ShapeSpace`]: a mode's coefficients are its free nodal values on
+//! the half section, one block per computed symmetry family; the other half is the mirror image
+//! with the family's parities (u odd, v even for the excited family).
+
+use std::sync::Arc;
+
+use nalgebra::DMatrix;
+
+use crate::error::{Result, VitreousError};
+use crate::fe::assembly::{DofMap, Family, Representation, kinematics, projections};
+use crate::fe::element::{self, polar_kinematics};
+use crate::fe::mesh::Mesh;
+use crate::geometry::Eye;
+use crate::modal::{Displacement, EvaluationPlan, ExtensionPoint, Location, ShapeSpace};
+use crate::trial::{Trial, TrialValue, strains};
+
+/// The projections of one triangle (see assembly.rs): M_p⁻¹B for the trace and for γ.
+type Projections = [DMatrix<f64>; 2];
+
+/// Finite-element shape functions of one basis.
+#[derive(Debug, Clone)]
+pub struct FeSpace {
+    pub mesh: Arc<Mesh>,
+    pub representation: Representation,
+    /// Each computed family's dofs and the offset of its block in a coefficient vector.
+    pub families: Vec<(DofMap, usize)>,
+    /// Half-width of the virtual extension's support beyond C4 (θ = ψ ∂X/∂Rd, ψ = 1 on C4).
+    pub extension_width: f64,
+}
+
+/// Where one location sits in the mesh: triangle, reference point, mirrored or not.
+#[derive(Debug, Clone, Copy)]
+struct Sited {
+    triangle: usize,
+    xi: [f64; 2],
+    mirrored: bool,
+}
+
+impl FeSpace {
+    fn site(&self, at: &Location) -> Result<Sited> {
+        let eye: &Eye = &self.mesh.eye;
+        let (x, y) = Eye::position(at.r, at.mapped_angle / eye.angle_scale(at.r).s);
+        let (triangle, xi) = self
+            .mesh
+            .locate([x, y.abs()], at.region)
+            .ok_or_else(|| VitreousError::invalid("location", format!("the point (r = {:.6}, φ* = {:.6}) is outside the finite-element mesh", at.r, at.mapped_angle)))?;
+        Ok(Sited { triangle, xi, mirrored: y < 0.0 })
+    }
+
+    fn projections_of(&self, triangle: usize) -> Result<Projections> {
+        Ok(projections(&kinematics(&self.mesh, triangle, self.representation)?)?.1)
+    }
+
+    /// The displacement at a sited point for coefficient vector `c`, with its projections.
+    fn displacement(&self, sited: &Sited, point: &element::MappedPoint, projection: &Projections, c: &[f64]) -> Displacement {
+        let kinds = self.representation.kinds();
+        let per_node = kinds.len();
+        let nodes = self.mesh.triangles[sited.triangle].nodes;
+        let barycentric = [1.0 - sited.xi[0] - sited.xi[1], sited.xi[0], sited.xi[1]];
+        let r = point.x[0].hypot(point.x[1]);
+        let mut total = Displacement::default();
+        for (dofs, offset) in &self.families {
+            let mut d = Displacement::default();
+            let mut projected = [0.0; 2];
+            for (a, &node) in nodes.iter().enumerate() {
+                for (comp, &kind) in kinds.iter().enumerate() {
+                    let local = a * per_node + comp;
+                    let Some(k) = dofs.index[node * per_node + comp] else { continue };
+                    let value = c[offset + k];
+                    if value == 0.0 {
+                        continue;
+                    }
+                    let (u, v) = polar_kinematics(kind, point.x, point.values[a], point.gradients[a]);
+                    d.u.add_scaled(&u, value);
+                    d.v.add_scaled(&v, value);
+                    for (slot, matrix) in projection.iter().enumerate() {
+                        projected[slot] += value * (0..3).map(|p| matrix[(p, local)] * barycentric[p]).sum::<f64>();
+                    }
+                }
+            }
+            let e = strains(r, &d.u, &d.v);
+            d.projection = [projected[0] - (e[0] + e[1]), projected[1] - e[2]];
+            if sited.mirrored {
+                mirror(&mut d, dofs.family);
+            }
+            total.add_scaled(&d, 1.0);
+        }
+        total
+    }
+}
+
+/// The field at (r, −φ) of a family's shape from its value at (r, φ): u and v with the family's
+/// parities, their φ-derivatives with the opposite ones; tr ε has u's parity, γ v's.
+fn mirror(d: &mut Displacement, family: Family) {
+    let (su, sv) = family.mirror();
+    let flip = |t: &mut TrialValue, s: f64| {
+        *t = TrialValue { value: s * t.value, d_r: s * t.d_r, d_phi: -s * t.d_phi, d_r_phi: -s * t.d_r_phi };
+    };
+    flip(&mut d.u, su);
+    flip(&mut d.v, sv);
+    d.projection = [su * d.projection[0], sv * d.projection[1]];
+}
+
+impl ShapeSpace for FeSpace {
+    fn dimension(&self) -> usize {
+        self.families.iter().map(|(d, _)| d.count).sum()
+    }
+
+    fn has_radial(&self) -> bool {
+        self.representation == Representation::Cartesian
+    }
+
+    fn has_second_derivatives(&self) -> bool {
+        false
+    }
+
+    fn evaluate(&self, locations: &[Location], vectors: &[&[f64]]) -> Result<Vec<Vec<Displacement>>> {
+        let mut cache: std::collections::HashMap<usize, Projections> = std::collections::HashMap::new();
+        locations
+            .iter()
+            .map(|at| {
+                let sited = self.site(at)?;
+                let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+                if let std::collections::hash_map::Entry::Vacant(slot) = cache.entry(sited.triangle) {
+                    slot.insert(self.projections_of(sited.triangle)?);
+                }
+                let projection = &cache[&sited.triangle];
+                Ok(vectors.iter().map(|c| self.displacement(&sited, &point, projection, c)).collect())
+            })
+            .collect()
+    }
+
+    fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>> {
+        let mut cache: std::collections::HashMap<usize, Arc<Projections>> = std::collections::HashMap::new();
+        let mut points = Vec::with_capacity(locations.len());
+        for at in locations {
+            let sited = self.site(at)?;
+            let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+            let projection = match cache.get(&sited.triangle) {
+                Some(p) => p.clone(),
+                None => {
+                    let p = Arc::new(self.projections_of(sited.triangle)?);
+                    cache.insert(sited.triangle, p.clone());
+                    p
+                }
+            };
+            points.push((sited, point, projection));
+        }
+        Ok(Box::new(FePlan { space: self.clone(), points }))
+    }
+
+    fn extension(&self, vectors: &[&[f64]]) -> Result<Vec<(ExtensionPoint, Vec<Displacement>)>> {
+        let mesh = &self.mesh;
+        let rd = mesh.eye.detachment_radius;
+        let hat = |x: [f64; 2]| (1.0 - (x[0].hypot(x[1]) - rd).max(0.0) / self.extension_width).max(0.0);
+        let theta: Vec<[f64; 2]> = mesh.nodes.iter().zip(&mesh.theta).map(|(x, t)| [hat(*x) * t[0], hat(*x) * t[1]]).collect();
+        let mut out = Vec::new();
+        for (t, tri) in mesh.triangles.iter().enumerate() {
+            if tri.nodes.iter().all(|&n| theta[n] == [0.0, 0.0]) {
+                continue;
+            }
+            let projection = self.projections_of(t)?;
+            for (xi, eta, w) in element::quadrature() {
+                let point = mesh.map(t, [xi, eta]).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+                let mut th = [0.0; 2];
+                let mut grad = [[0.0; 2]; 2];
+                for (a, &n) in tri.nodes.iter().enumerate() {
+                    for i in 0..2 {
+                        th[i] += point.values[a] * theta[n][i];
+                        for j in 0..2 {
+                            grad[i][j] += theta[n][i] * point.gradients[a][j];
+                        }
+                    }
+                }
+                let r = point.x[0].hypot(point.x[1]);
+                let phi = point.x[1].atan2(point.x[0]);
+                let s = mesh.eye.angle_scale(r).s;
+                for mirrored in [false, true] {
+                    let sited = Sited { triangle: t, xi: [xi, eta], mirrored };
+                    let sign = if mirrored { -1.0 } else { 1.0 };
+                    let at = Location { r, mapped_angle: sign * phi * s, region: tri.region };
+                    let extension = ExtensionPoint {
+                        at,
+                        weight: w * point.det,
+                        theta: [th[0], sign * th[1]],
+                        grad_theta: [[grad[0][0], sign * grad[0][1]], [sign * grad[1][0], grad[1][1]]],
+                    };
+                    out.push((extension, vectors.iter().map(|c| self.displacement(&sited, &point, &projection, c)).collect()));
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    fn trials(&self) -> &[Trial] {
+        &[]
+    }
+}
+
+/// A field grid's points sited in the mesh.
+#[derive(Debug)]
+struct FePlan {
+    space: FeSpace,
+    points: Vec<(Sited, element::MappedPoint, Arc<Projections>)>,
+}
+
+impl EvaluationPlan for FePlan {
+    fn for_each(&self, a: &[f64], b: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement)) {
+        for (k, (sited, point, projection)) in self.points.iter().enumerate() {
+            let d = self.space.displacement(sited, point, projection, a);
+            let rate = self.space.displacement(sited, point, projection, b);
+            visit(k, &d, &rate);
+        }
+    }
+}
+
