@@ -3,11 +3,14 @@
 // (r, φ) grid, drawn as ImageData) on a Layer over the plot, and the outline and labels on another
 // above it, so a new field repaints the heat map only. The colour bar is a slim uPlot whose only
 // axis is the value.
-import { uPlot, Layer, flatten, theme, fmt, tickValues } from './charts.js';
+// @ts-check
+import { uPlot, Layer, theme, fmt, tickValues, fontPx } from './charts.js';
 import { makeScale } from './colormap.js';
-import { compose, toCsv, toJson, download, downloadCanvas } from './export.js';
+import { figure, toCanvas, toSvg, toCsv, toJson, download, downloadCanvas, PNG_SCALE, round6 } from './export.js';
 
-const fontPx = () => (theme.big ? 18 : 13);
+const themeKey = () => [theme.big, theme.presentHeight, theme.narrow].join();
+/** A value for the read-out: rounding noise (|x| below 1e-9 of the field's range) shows as 0. */
+const val = (x, f) => fmt(Math.abs(x) <= 1e-9 * Math.max(Math.abs(f.min), Math.abs(f.max)) ? 0 : x);
 
 export class EyeView {
   /** el: container; cfg: {title, filename} */
@@ -71,7 +74,7 @@ export class EyeView {
     this.dirty = true;
     const ext = this.extents(content.geometry);
     const extKey = ext.join(',');
-    if (!this.u || this.extKey !== extKey || this.big !== theme.big) {
+    if (!this.u || this.extKey !== extKey || this.themeKey !== themeKey()) {
       this.extKey = extKey;
       this.ext = ext;
       this.build();
@@ -81,7 +84,7 @@ export class EyeView {
       if (prev.geometry !== content.geometry || content.arrows || prev.arrows) this.drawMarks();
     }
     this.updateBar();
-    this.plotEl.setAttribute('aria-label', `Eye section, heat map of ${content.label}${content.unit === '1' ? ' (normalised mode shape)' : ' in ' + content.unit}; range ${fmt(f.min)} to ${fmt(f.max)}. Arrow keys move a probe.`);
+    this.plotEl.setAttribute('aria-label', `Eye section, heat map of ${content.label}${content.unit === '1' ? ' (normalised mode shape)' : ' in ' + content.unit}; range ${val(f.min, f)} to ${val(f.max, f)}. Arrow keys move a probe.`);
     if (!this.probe) this.readout.textContent = this.defaultReadout();
   }
 
@@ -89,7 +92,7 @@ export class EyeView {
 
   defaultReadout() {
     const f = this.c.field;
-    return `${this.c.label}: min ${fmt(f.min)}${this.unitText}, max ${fmt(f.max)}${this.unitText}${this.c.unit === '1' ? ' (normalised mode shape)' : ''}. Hover (or focus and use arrow keys) to read a value.`;
+    return `${this.c.label}: min ${val(f.min, f)}${this.unitText}, max ${val(f.max, f)}${this.unitText}${this.c.unit === '1' ? ' (normalised mode shape)' : ''}. Hover (or focus and use arrow keys) to read a value.`;
   }
 
   extents(g) {
@@ -104,14 +107,16 @@ export class EyeView {
 
   sizes() {
     const f = fontPx();
-    const barW = theme.big ? 150 : 118;
-    const W = Math.max(260, this.el.clientWidth);
+    const barW = theme.presentHeight || theme.big ? 150 : theme.narrow ? 92 : 118;
+    const W = Math.max(240, this.el.clientWidth);
     const pw = W - barW;
     const xAxis = f * 2 + 22, yAxis = f * 3 + 26, pad = 12;
     const [x0, x1, y0, y1] = this.ext;
     let areaW = pw - yAxis - pad;
     let areaH = areaW * (y1 - y0) / (x1 - x0);
-    const cap = Math.max(260, window.innerHeight * 0.75);
+    // the whole card (title, read-out, note) must fit the screen: in present mode the height the
+    // page leaves for a figure, else 60 % of the window
+    const cap = Math.max(200, theme.presentHeight ? theme.presentHeight - xAxis - pad : window.innerHeight * 0.6);
     if (areaH > cap) { areaH = cap; areaW = areaH * (x1 - x0) / (y1 - y0); }
     return { barW, pw: Math.round(areaW + yAxis + pad), h: Math.round(areaH + xAxis + pad), xAxis, yAxis, pad };
   }
@@ -119,7 +124,7 @@ export class EyeView {
   build() {
     if (this.u) this.u.destroy();
     if (this.bar) { this.bar.destroy(); this.bar = null; }
-    this.big = theme.big;
+    this.themeKey = themeKey();
     const s = this.sizes();
     const f = fontPx();
     const font = `${f}px system-ui, sans-serif`, labelFont = `bold ${f}px system-ui, sans-serif`;
@@ -265,15 +270,27 @@ export class EyeView {
   rasterize(u) {
     const { left, top, width, height } = u.bbox;
     const W = Math.max(1, Math.floor(width)), H = Math.max(1, Math.floor(height));
+    this.raster = this.shade(this.coverage(u, this.c.field, W, H), this.raster);
+    this.raster.left = left; this.raster.top = top;
+  }
+
+  /** The heat map at W × H pixels over the current view (for export at a higher resolution). */
+  rasterAt(W, H) {
+    const keep = this.cov;
+    const cov = this.coverage(this.u, this.c.field, W, H);
+    this.cov = keep;
+    return this.shade(cov, null);
+  }
+
+  /** Shades a coverage with the current values and colour scale (reusing `r`'s image when it fits). */
+  shade(cov, r) {
+    const { W } = cov, H = cov.tri.length / W;
     const f = this.c.field;
-    const cov = this.coverage(u, f, W, H);
-    let r = this.raster;
     if (!r || r.cov !== cov) {
       // pixels outside the vitreous stay transparent: only covered ones are written below
       const img = new ImageData(W, H);
-      r = { img, px: new Int32Array(img.data.buffer), aff: new Float64Array(cov.corners.length), cov, W, H };
+      r = { img, px: new Int32Array(img.data.buffer), aff: new Float64Array(cov.corners.length), cov, W, H, left: 0, top: 0 };
     }
-    r.left = left; r.top = top;
     const { corners, geo, start, runs, rim } = cov, { px, aff } = r, val = f.values;
     const { rgba, lo, hi } = this.scale, last = rgba.length - 1, k = last / (hi - lo);
     for (let t = 0, g = 0; t + 1 < start.length; t++, g += 6) {
@@ -292,7 +309,7 @@ export class EyeView {
       }
     }
     for (let i = 0; i < rim.length; i += 2) px[rim[i]] = px[rim[i + 1]];
-    this.raster = r;
+    return r;
   }
 
   drawHeat() {
@@ -308,62 +325,93 @@ export class EyeView {
   drawMarks() {
     if (!this.marks || !this.c || this.c.error) return;
     const u = this.marks.u;
-    const ctx = this.marks.begin(), dpr = devicePixelRatio, big = theme.big ? 1.4 : 1;
+    const ctx = this.marks.begin();
+    ctx.save();
     const { left, top, width, height } = u.bbox;
-    ctx.save();
     ctx.beginPath(); ctx.rect(left, top, width, height); ctx.clip();
-    const X = x => u.valToPos(x, 'x', true), Y = y => u.valToPos(y, 'y', true);
-    const g = this.c.geometry;
-    const path = (xs, ys) => { ctx.beginPath(); for (let i = 0; i < xs.length; i++) { const a = X(xs[i]), b = Y(ys[i]); i ? ctx.lineTo(a, b) : ctx.moveTo(a, b); } };
-    const label = (text, x, y, { align = 'left', color = '#111', bold = true } = {}) => {
-      ctx.font = `${bold ? 'bold ' : ''}${fontPx() * dpr}px system-ui, sans-serif`;
-      ctx.textAlign = align; ctx.textBaseline = 'middle';
-      ctx.lineWidth = 4 * dpr; ctx.strokeStyle = 'rgba(255,255,255,0.9)'; ctx.lineJoin = 'round';
-      ctx.strokeText(text, x, y); ctx.fillStyle = color; ctx.fillText(text, x, y);
-    };
-    // displacement arrows
-    if (this.c.arrows) this.drawArrows(u, ctx);
-    // retina + lens plane outline
-    path(g.outline.x_mm, g.outline.y_mm);
-    ctx.strokeStyle = '#222'; ctx.lineWidth = 2.2 * dpr * big; ctx.setLineDash([]); ctx.stroke();
-    // lens plane (x = 0 between the lens edges)
-    const le = g.lens_edge_radius_mm;
-    ctx.beginPath(); ctx.moveTo(X(0), Y(-le)); ctx.lineTo(X(0), Y(le));
-    ctx.strokeStyle = '#5e3c99'; ctx.lineWidth = 4 * dpr * big; ctx.stroke();
-    // interface C4
-    path(g.interface.x_mm, g.interface.y_mm);
-    ctx.strokeStyle = '#000'; ctx.lineWidth = 2.5 * dpr * big; ctx.setLineDash([7 * dpr, 4 * dpr]); ctx.stroke();
-    ctx.setLineDash([]);
-    // labels
-    ctx.save();
-    ctx.translate(X(0) - 12 * dpr * big, Y(0));
-    ctx.rotate(-Math.PI / 2);
-    label('lens plane', 0, 0, { align: 'center', color: '#5e3c99' });
-    ctx.restore();
-    const rd = g.detachment_radius_mm, r0 = g.max_radius_mm;
-    const mid = Math.floor(g.interface.x_mm.length / 2);
-    label('C4', X(g.interface.x_mm[mid]) - 8 * dpr, Y(g.interface.y_mm[mid]) - 14 * dpr * big, { align: 'right' });
-    label('S1 attached', X(rd * 0.42), Y(0), { align: 'center', bold: false });
-    if ((X(r0) - X(rd)) > 34 * dpr) label('S2', X((rd + r0) / 2), Y(0), { align: 'center', bold: false });
-    for (const [p, name] of [[g.point_a, 'a'], [g.point_b, 'b']]) {
-      ctx.beginPath(); ctx.arc(X(p.x_mm), Y(p.y_mm), 5.5 * dpr * big, 0, 2 * Math.PI);
-      ctx.fillStyle = '#000'; ctx.fill(); ctx.lineWidth = 2 * dpr; ctx.strokeStyle = '#fff'; ctx.stroke();
-      label(name, X(p.x_mm) + 10 * dpr * big, Y(p.y_mm) + (p.y_mm >= 0 ? -12 : 12) * dpr * big);
-    }
-    // origin O
-    ctx.beginPath(); ctx.arc(X(0), Y(0), 3.5 * dpr * big, 0, 2 * Math.PI); ctx.fillStyle = '#000'; ctx.fill();
-    label('O', X(0) + 8 * dpr, Y(0) + 14 * dpr * big);
-    // keyboard probe
-    if (this.probe) {
-      const a = X(this.probe.x), b = Y(this.probe.y);
-      ctx.strokeStyle = '#000'; ctx.lineWidth = 2 * dpr;
-      ctx.beginPath(); ctx.moveTo(a - 10 * dpr, b); ctx.lineTo(a + 10 * dpr, b); ctx.moveTo(a, b - 10 * dpr); ctx.lineTo(a, b + 10 * dpr); ctx.stroke();
-    }
+    this.paintMarks(ctx, { X: x => u.valToPos(x, 'x', true), Y: y => u.valToPos(y, 'y', true), px: devicePixelRatio, box: u.bbox });
     ctx.restore();
   }
 
-  drawArrows(u, ctx) {
-    const f = this.c.field, dpr = devicePixelRatio;
+  /**
+   * Outline, anatomy labels, C4, a, b, O, arrows and the probe, through `T` (mm → pixels of ctx).
+   * Labels are placed by priority and dropped where they would collide with one already placed or
+   * leave the plot, so a small (phone, side-by-side) section stays legible.
+   * @param {CanvasRenderingContext2D} ctx
+   * @param {{X: (x: number) => number, Y: (y: number) => number, px: number, box: {left: number, top: number, width: number, height: number}}} T
+   */
+  paintMarks(ctx, T) {
+    const { X, Y, px } = T, big = theme.big || theme.presentHeight ? 1.4 : 1;
+    const g = this.c.geometry;
+    const path = (xs, ys) => { ctx.beginPath(); for (let i = 0; i < xs.length; i++) { const a = X(xs[i]), b = Y(ys[i]); i ? ctx.lineTo(a, b) : ctx.moveTo(a, b); } };
+    if (this.c.arrows) this.drawArrows(ctx, T);
+    // retina + lens outline
+    path(g.outline.x_mm, g.outline.y_mm);
+    ctx.strokeStyle = '#222'; ctx.lineWidth = 2.2 * px * big; ctx.setLineDash([]); ctx.stroke();
+    const le = g.lens_edge_radius_mm;
+    ctx.beginPath(); ctx.moveTo(X(0), Y(-le)); ctx.lineTo(X(0), Y(le));
+    ctx.strokeStyle = '#5e3c99'; ctx.lineWidth = 4 * px * big; ctx.stroke();
+    // interface C4
+    path(g.interface.x_mm, g.interface.y_mm);
+    ctx.strokeStyle = '#000'; ctx.lineWidth = 2.5 * px * big; ctx.setLineDash([7 * px, 4 * px]); ctx.stroke();
+    ctx.setLineDash([]);
+    // points a, b and O
+    for (const p of [g.point_a, g.point_b]) {
+      ctx.beginPath(); ctx.arc(X(p.x_mm), Y(p.y_mm), 5.5 * px * big, 0, 2 * Math.PI);
+      ctx.fillStyle = '#000'; ctx.fill(); ctx.lineWidth = 2 * px; ctx.strokeStyle = '#fff'; ctx.stroke();
+    }
+    ctx.beginPath(); ctx.arc(X(0), Y(0), 3.5 * px * big, 0, 2 * Math.PI); ctx.fillStyle = '#000'; ctx.fill();
+    // labels, most important first
+    const fs = fontPx() * px;
+    const rd = g.detachment_radius_mm, r0 = g.max_radius_mm;
+    const mid = Math.floor(g.interface.x_mm.length / 2);
+    const n = g.outline.x_mm.length, q = Math.floor(n * 0.3);
+    const s = 10 * px * big;
+    const ya = g.point_a.y_mm >= 0 ? -1 : 1;
+    /** @type {{text: string, x: number, y: number, align?: CanvasTextAlign, color?: string, bold?: boolean, rotate?: boolean}[]} */
+    const labels = [
+      { text: 'a', x: X(g.point_a.x_mm) + s, y: Y(g.point_a.y_mm) + ya * 1.2 * s },
+      { text: 'b', x: X(g.point_b.x_mm) + s, y: Y(g.point_b.y_mm) - ya * 1.2 * s },
+      { text: 'attached gel S1', x: X(rd * 0.45), y: Y(0) - 1.4 * s, align: 'center', bold: false },
+      { text: 'detached layer S2', x: X((rd + r0) / 2), y: Y(0) + 1.6 * s, align: 'center', bold: false },
+      { text: 'S2', x: X((rd + r0) / 2), y: Y(0) + 1.6 * s, align: 'center', bold: false },
+      { text: 'lens', x: X(0) - 1.2 * s, y: Y(0), align: 'center', color: '#5e3c99', rotate: true },
+      { text: 'retina', x: X(g.outline.x_mm[q]), y: Y(g.outline.y_mm[q]) - 1.2 * s, align: 'center', color: '#333' },
+      { text: 'vitreous base', x: X(g.outline.x_mm[0]) + 0.6 * s, y: Y(g.outline.y_mm[0]) + (g.outline.y_mm[0] >= 0 ? 1.4 : -1.4) * s },
+      { text: 'C4', x: X(g.interface.x_mm[mid]) - 0.8 * s, y: Y(g.interface.y_mm[mid]) - 1.4 * s, align: 'right' },
+      { text: 'O', x: X(0) + 0.8 * s, y: Y(0) + 1.4 * s },
+    ];
+    const placed = [];
+    const { left, top, width, height } = T.box;
+    for (const l of labels) {
+      ctx.font = `${l.bold === false ? '' : 'bold '}${fs}px system-ui, sans-serif`;
+      const w = ctx.measureText(l.text).width, h = fs * 1.1;
+      const align = l.align || 'left';
+      let x0 = align === 'center' ? l.x - w / 2 : align === 'right' ? l.x - w : l.x;
+      let box = l.rotate ? [l.x - h / 2, l.y - w / 2, h, w] : [x0, l.y - h / 2, w, h];
+      const inside = box[0] >= left && box[1] >= top && box[0] + box[2] <= left + width && box[1] + box[3] <= top + height;
+      const hit = placed.some(b => box[0] < b[0] + b[2] && b[0] < box[0] + box[2] && box[1] < b[1] + b[3] && b[1] < box[1] + box[3]);
+      if (!inside || hit) continue;
+      if (l.text === 'S2' && placed.some(b => b.text === 'detached layer S2')) continue;
+      placed.push(Object.assign(box, { text: l.text }));
+      ctx.save();
+      ctx.translate(l.x, l.y);
+      if (l.rotate) ctx.rotate(-Math.PI / 2);
+      ctx.textAlign = align; ctx.textBaseline = 'middle';
+      ctx.lineWidth = 4 * px; ctx.strokeStyle = 'rgba(255,255,255,0.9)'; ctx.lineJoin = 'round';
+      ctx.strokeText(l.text, 0, 0); ctx.fillStyle = l.color || '#111'; ctx.fillText(l.text, 0, 0);
+      ctx.restore();
+    }
+    this.placedLabels = placed.map(b => b.text);
+    if (this.probe) {
+      const a = X(this.probe.x), b = Y(this.probe.y);
+      ctx.strokeStyle = '#000'; ctx.lineWidth = 2 * px;
+      ctx.beginPath(); ctx.moveTo(a - 10 * px, b); ctx.lineTo(a + 10 * px, b); ctx.moveTo(a, b - 10 * px); ctx.lineTo(a, b + 10 * px); ctx.stroke();
+    }
+  }
+
+  drawArrows(ctx, T) {
+    const f = this.c.field, dpr = T.px;
     const si = Math.max(1, Math.round((f.nr - 1) / 9)), sk = Math.max(1, Math.round((f.nphi - 1) / 14));
     let m = 0;
     const pts = [];
@@ -384,7 +432,7 @@ export class EyeView {
     ctx.save();
     ctx.strokeStyle = '#111'; ctx.fillStyle = '#111'; ctx.lineWidth = 1.4 * dpr;
     for (const [x, y, dx, dy] of pts) {
-      const ax = u.valToPos(x, 'x', true), ay = u.valToPos(y, 'y', true);
+      const ax = T.X(x), ay = T.Y(y);
       const len = Math.hypot(dx, dy) / m * L;
       if (len < 1.5 * dpr) continue;
       const ux = dx / Math.hypot(dx, dy), uy = -dy / Math.hypot(dx, dy);
@@ -408,12 +456,12 @@ export class EyeView {
   }
 
   describe(x, y) {
-    const val = this.valueAt(x, y);
+    const v = this.valueAt(x, y);
     const pos = `x = ${x.toFixed(2)} mm, y = ${y.toFixed(2)} mm`;
-    if (Number.isNaN(val)) return `${pos}: outside the vitreous`;
+    if (Number.isNaN(v)) return `${pos}: outside the vitreous`;
     const r = Math.hypot(x, y);
     const region = r > this.c.geometry.detachment_radius_mm ? 'S2, detached region' : 'S1, attached gel';
-    return `${pos} (r = ${r.toFixed(2)} mm, ${region}): ${this.c.label} = ${fmt(val)}${this.unitText}`;
+    return `${pos} (r = ${r.toFixed(2)} mm, ${region}): ${this.c.label} = ${val(v, this.c.field)}${this.unitText}`;
   }
 
   hover(u) {
@@ -500,14 +548,70 @@ export class EyeView {
   }
 
   // ---------- export ----------
-  canvases() { return this.u ? [flatten(this.u), this.bar.ctx.canvas] : []; }
+  /**
+   * The section (heat map re-shaded at PNG_SCALE, outline and labels as vectors, axes, colour bar)
+   * as a drawing at CSS size, for PNG and SVG.
+   * @returns {import('./export.js').Drawing}
+   */
+  drawing() {
+    const u = this.u, d = devicePixelRatio;
+    const left = u.bbox.left / d, top = u.bbox.top / d, pw = u.bbox.width / d, ph = u.bbox.height / d;
+    const barW = 90, W = u.width + barW, H = u.height;
+    const sx = u.scales.x, sy = u.scales.y;
+    const X = x => left + (x - sx.min) / (sx.max - sx.min) * pw, Y = y => top + (sy.max - y) / (sy.max - sy.min) * ph;
+    const k = PNG_SCALE;
+    const r = this.rasterAt(Math.round(pw * k), Math.round(ph * k));
+    const heat = document.createElement('canvas');
+    heat.width = r.W; heat.height = r.H; heat.getContext('2d').putImageData(r.img, 0, 0);
+    const sc = this.scale;
+    return {
+      width: W, height: H,
+      draw: ctx => {
+        const f = 13;
+        ctx.save();
+        ctx.drawImage(heat, left, top, pw, ph);
+        this.paintMarks(ctx, { X, Y, px: 1, box: { left, top, width: pw, height: ph } });
+        ctx.strokeStyle = '#222'; ctx.lineWidth = 1; ctx.strokeRect(left, top, pw, ph);
+        ctx.fillStyle = '#222'; ctx.font = `${f}px system-ui, sans-serif`;
+        u.axes.forEach((ax, i) => {
+          const splits = /** @type {any} */ (ax)._splits;
+          if (!splits) return;
+          const labels = tickValues(u, splits, i, 0, splits.length > 1 ? splits[1] - splits[0] : 0);
+          splits.forEach((v, j) => {
+            if (i === 0) { const x = X(v); if (x < left || x > left + pw) return; ctx.textAlign = 'center'; ctx.textBaseline = 'top'; ctx.fillText(labels[j], x, top + ph + 5); }
+            else { const y = Y(v); if (y < top || y > top + ph) return; ctx.textAlign = 'right'; ctx.textBaseline = 'middle'; ctx.fillText(labels[j], left - 5, y); }
+          });
+        });
+        ctx.font = `bold ${f}px system-ui, sans-serif`; ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
+        ctx.fillText('x (mm), eye axis → posterior pole', left + pw / 2, H - 2);
+        ctx.save(); ctx.translate(10, top + ph / 2); ctx.rotate(-Math.PI / 2); ctx.textBaseline = 'top'; ctx.fillText('y (mm), lateral', 0, 0); ctx.restore();
+        // colour bar
+        const bx = u.width + 10, bw = 18;
+        const ramp = this.rampCanvas(Math.round(ph * k));
+        ctx.imageSmoothingEnabled = false;
+        ctx.drawImage(ramp, bx, top, bw, ph);
+        ctx.strokeRect(bx, top, bw, ph);
+        ctx.font = `${f}px system-ui, sans-serif`; ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
+        const ticks = [sc.lo, (sc.lo + sc.hi) / 2, sc.hi];
+        ticks.forEach(t => ctx.fillText(fmt(t, 3), bx + bw + 4, top + (sc.hi - t) / (sc.hi - sc.lo) * ph));
+        ctx.save(); ctx.translate(W - 4, top + ph / 2); ctx.rotate(Math.PI / 2); ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
+        ctx.font = `bold ${f}px system-ui, sans-serif`; ctx.fillText(this.barLabel(), 0, 0); ctx.restore();
+        ctx.restore();
+      },
+    };
+  }
 
+  /** Columns of the CSV: grid indices, node positions, the value and the displacement components. */
   csvColumns() {
-    const f = this.c.field;
+    const f = this.c.field, n = f.nr * f.nphi;
+    const i = new Array(n), k = new Array(n);
+    for (let p = 0; p < n; p++) { i[p] = Math.floor(p / f.nphi); k[p] = p % f.nphi; }
+    const unit = this.c.unit === '1' ? 'normalised' : this.c.unit;
     return [
+      { name: 'i', values: i }, { name: 'k', values: k },
       { name: 'x_mm', values: Array.from(f.x_mm) }, { name: 'y_mm', values: Array.from(f.y_mm) },
-      { name: `${this.c.quantity}_${this.c.unit}`, values: Array.from(f.values) },
-      { name: 'u_um', values: Array.from(f.u_um || []) }, { name: 'v_um', values: Array.from(f.v_um || []) },
+      { name: `${this.c.quantity} (${unit})`, values: Array.from(f.values) },
+      { name: `u (${this.c.unit === '1' ? 'normalised' : 'µm'})`, values: Array.from(f.u_um || []) }, { name: `v (${this.c.unit === '1' ? 'normalised' : 'µm'})`, values: Array.from(f.v_um || []) },
     ];
   }
 }
@@ -547,16 +651,41 @@ function pixelValue({ cov, aff }, p) {
   return aff[t] + aff[t + 1] * (p - y * cov.W + 0.5) + aff[t + 2] * (y + 0.5);
 }
 
-export function exportEyeViews(views, { title, subtitle, filename, kind, extra }) {
+/**
+ * Exports the shown sections side by side (PNG at 3×, SVG), or their data (CSV with the time and
+ * the grid size, JSON).
+ * @param {EyeView[]} views
+ * @param {{title: string, subtitle: string, filename: string, kind: string, time_s: number | null, extra: object}} o
+ */
+export function exportEyeViews(views, { title, subtitle, filename, kind, time_s, extra }) {
   const ok = views.filter(v => v.c && !v.c.error && v.u);
   if (!ok.length) return;
-  if (kind === 'png') {
-    downloadCanvas(filename + '.png', compose({ title, subtitle, rows: [ok.flatMap(v => v.canvases())] }));
+  if (kind === 'png' || kind === 'svg') {
+    const parts = ok.map(v => v.drawing());
+    const gap = 24;
+    const body = {
+      width: parts.reduce((s, p) => s + p.width, 0) + gap * (parts.length - 1),
+      height: Math.max(...parts.map(p => p.height)) + (ok.length > 1 ? 22 : 0),
+      draw: ctx => {
+        let x = 0;
+        parts.forEach((p, i) => {
+          ctx.save(); ctx.translate(x, 0);
+          if (ok.length > 1) { ctx.fillStyle = '#111'; ctx.font = 'bold 14px system-ui, sans-serif'; ctx.textAlign = 'left'; ctx.textBaseline = 'top'; ctx.fillText(ok[i].c.modelLabel || ok[i].c.model, 4, 0); ctx.translate(0, 22); }
+          p.draw(ctx); ctx.restore(); x += p.width + gap;
+        });
+      },
+    };
+    const fig = figure({ title, subtitle, body });
+    if (kind === 'png') downloadCanvas(filename + '.png', toCanvas(fig));
+    else download(filename + '.svg', toSvg(fig), 'image/svg+xml');
   } else if (kind === 'csv') {
     const cols = [];
-    for (const v of ok) for (const c of v.csvColumns()) cols.push({ name: (ok.length > 1 ? v.c.model + ':' : '') + c.name, values: c.values });
-    download(filename + '.csv', toCsv(cols, subtitle + '\ngrid node (i, k) at row i*nphi + k'), 'text/csv');
+    const f0 = ok[0].c.field;
+    cols.push({ name: 't_s', values: new Array(f0.nr * f0.nphi).fill(time_s === null ? 'mode shape' : round6(time_s)) });
+    for (const v of ok) for (const c of v.csvColumns()) cols.push({ name: (ok.length > 1 ? v.c.model + ': ' : '') + c.name, values: c.values });
+    const grid = `grid: nr = ${f0.nr} radial × nphi = ${f0.nphi} angular nodes; node (i, k) is row i·nphi + k; ${time_s === null ? 'mode shape (normalised)' : `t = ${round6(time_s)} s`}`;
+    download(filename + '.csv', toCsv(cols, [title, subtitle, grid].join('\n')), 'text/csv');
   } else {
-    download(filename + '.json', toJson({ title, context: subtitle, ...extra, views: ok.map(v => ({ model: v.c.model, label: v.c.label, unit: v.c.unit, field: v.c.field, geometry: v.c.geometry })) }), 'application/json');
+    download(filename + '.json', toJson({ title, context: subtitle, time_s, ...extra, views: ok.map(v => ({ model: v.c.model, label: v.c.label, unit: v.c.unit, field: v.c.field, geometry: v.c.geometry })) }), 'application/json');
   }
 }

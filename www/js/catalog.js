@@ -1,0 +1,161 @@
+// @ts-check
+// The solver's catalog (wasm `catalog()`: inputs, models, quantities) as the page reads it, and
+// the words around it: which model to lead with, what each assumes, plain-language messages.
+// Everything the controls, URL keys and validation hints show comes from here, so a model or an
+// input the solver adds appears without a page edit.
+
+/** @typedef {import('../pkg/vitreous.js').Catalog} RawCatalog */
+/** @typedef {import('../pkg/vitreous.js').InputSpec} InputSpec */
+/** @typedef {import('../pkg/vitreous.js').Inputs} Inputs */
+
+/**
+ * A model as the catalog lists it, with the fields the solver side is adding (all optional here:
+ * the page shows what is there and says "not yet …" for what is not).
+ * @typedef {import('../pkg/vitreous.js').ModelInfo & {
+ *   converged?: boolean,
+ *   assumptions?: string,
+ *   why_it_differs?: string,
+ *   slow?: boolean,
+ * }} ModelInfo
+ */
+
+/**
+ * Until the catalog carries `assumptions` and `why_it_differs` for the seed's three models, these
+ * sentences (from docs/MODEL.md and docs/VALIDATION.md §9) stand in for them. A catalog value
+ * always wins.
+ * @type {Record<string, {assumptions: string, why_it_differs: string}>}
+ */
+const SEED_MODEL_NOTES = {
+  constrained: {
+    assumptions: 'The gel moves only around the eye (no radial motion); closed-form vibration shapes that are exact for a simplified, mapped shape of the eye, not its true shape.',
+    why_it_differs: 'Its vibration shapes solve a mapped problem, not the true eye shape: its frequencies are 9–31 % below the finite-element values and its G is about 4–6 times the Ritz models’ (VALIDATION §9, §10).',
+  },
+  full: {
+    assumptions: 'Radial and circumferential motion on the true eye shape, by Rayleigh–Ritz over the seed’s 42 trial functions.',
+    why_it_differs: 'Consistent on the true eye shape but with the seed’s small basis, which is not converged: ω₁ still moves by about 10 % and G max by about 6 % as the basis grows (VALIDATION §7).',
+  },
+  vonly: {
+    assumptions: 'Circumferential motion only, like the constrained model, but solved consistently on the true eye shape (Rayleigh–Ritz).',
+    why_it_differs: 'It isolates the cost of the constrained model’s shortcut: same physics, true eye shape; within about 4 % of finite elements for the lowest frequency (VALIDATION §10).',
+  },
+};
+
+/** Amplitudes of the threshold sweeps and of the saccade law's fit (the solver's A_cr window). */
+export const FIT_RANGE = { min: 10, max: 50 };
+export const SWEEP_AMPLITUDES = [10, 15, 20, 25, 30, 35, 40, 45, 50];
+
+export class Catalog {
+  /** @param {RawCatalog} raw */
+  constructor(raw) {
+    this.raw = raw;
+    /** @type {InputSpec[]} */
+    this.inputs = raw.inputs;
+    /** @type {Inputs} */
+    this.defaults = raw.defaults;
+    /** @type {ModelInfo[]} */
+    this.models = raw.models;
+    this.quantities = raw.quantities;
+    /** @type {Map<string, InputSpec>} */
+    this.byKey = new Map(raw.inputs.map(i => [i.key, i]));
+    /** @type {Map<string, InputSpec>} */
+    this.byUrl = new Map(raw.inputs.map(i => [i.url, i]));
+  }
+
+  /** @param {string} name @returns {ModelInfo | undefined} */
+  model(name) { return this.models.find(m => m.name === name); }
+  /** @param {string} name */
+  quantity(name) { return this.quantities.find(q => q.name === name); }
+  /** @param {string} name */
+  modelLabel(name) { const m = this.model(name); return m ? m.label : name; }
+  /** The converged model(s), best first (the ones the result card leads with). */
+  converged() { return this.models.filter(m => m.converged === true); }
+  /** @param {string} name */
+  assumptions(name) { const m = this.model(name); return (m && m.assumptions) || (SEED_MODEL_NOTES[name] || {}).assumptions || (m ? m.help : ''); }
+  /** @param {string} name */
+  whyItDiffers(name) { const m = this.model(name); return (m && m.why_it_differs) || (SEED_MODEL_NOTES[name] || {}).why_it_differs || ''; }
+  /** Whether the model's basis is slow enough to build in a worker (catalog flag, or converged FE). @param {string} name */
+  slow(name) { const m = this.model(name); return !!(m && (m.slow ?? m.converged)); }
+  /** The advanced inputs: every input except the ones with their own controls. */
+  advanced() { return this.inputs.filter(i => !['model', 'detachment', 'amplitude_deg'].includes(i.key)); }
+  /** Inputs that apply to a model (basis counts only for Ritz models). @param {InputSpec} spec @param {string[]} models */
+  applies(spec, models) {
+    if (!spec.key.startsWith('basis.')) return true;
+    return models.some(m => { const i = this.model(m); return !i || i.uses_basis; });
+  }
+  /** The amplitude fit range: the catalog's `fitted_min/max` when it has them, else 10°–50°. */
+  fitRange() {
+    const a = /** @type {any} */ (this.byKey.get('amplitude_deg')) || {};
+    return { min: a.fitted_min ?? FIT_RANGE.min, max: a.fitted_max ?? FIT_RANGE.max };
+  }
+}
+
+// ---------------------------------------------------------------- paths into Inputs
+/** @param {any} o @param {string} p */
+export const getPath = (o, p) => p.split('.').reduce((a, k) => (a == null ? a : a[k]), o);
+/** @param {any} o @param {string} p @param {unknown} val */
+export function setPath(o, p, val) {
+  const ks = p.split('.');
+  let a = o;
+  for (const k of ks.slice(0, -1)) a = a[k] = a[k] || {};
+  a[ks[ks.length - 1]] = val;
+}
+/** @template T @param {T} o @returns {T} */
+export const clone = o => JSON.parse(JSON.stringify(o));
+
+// ---------------------------------------------------------------- plain-language messages
+/** Equation references "(2.4)", "Eq. 2.5", "(2.7)–(2.8)" taken out of a message for the plain line. */
+export function withoutEquations(text) {
+  return String(text)
+    .replace(/\s*\((?:Eqs?\.\s*)?\d+\.\d+[a-z]?\)(?:\s*[–-]\s*\((?:Eqs?\.\s*)?\d+\.\d+[a-z]?\))?/g, '')
+    .replace(/\s*\bEqs?\.\s*\(?\d+\.\d+[a-z]?\)?/g, '')
+    .replace(/\s{2,}/g, ' ')
+    .trim();
+}
+
+/** @param {number} x */
+const num = x => String(Number(Number(x).toPrecision(6)));
+
+/**
+ * A message a clinician can act on, with the solver's own wording (equation numbers and all) as
+ * the detail line.
+ * @param {Catalog} cat
+ * @param {{field: string | null, message: string}} problem
+ * @param {Inputs} inputs
+ * @param {{min: number, max: number} | null} [detachmentRange]
+ * @returns {{field: string | null, plain: string, detail: string}}
+ */
+export function plainProblem(cat, problem, inputs, detachmentRange = null) {
+  const field = problem.field && problem.field !== 'inputs' ? problem.field : guessField(cat, problem.message);
+  const spec = field ? cat.byKey.get(field) : null;
+  const detail = problem.message;
+  if (!spec) return { field, plain: withoutEquations(stripField(problem.message)), detail };
+  const label = spec.label;
+  const value = getPath(inputs, spec.key);
+  const unit = spec.unit && spec.unit !== '1' ? (spec.unit === '°' ? '°' : ' ' + spec.unit) : '';
+  if (spec.kind === 'choice') return { field, plain: `${label}: choose one of the listed options.`, detail };
+  if (typeof value !== 'number' || !Number.isFinite(value)) return { field, plain: `${label}: enter a number.`, detail };
+  if (spec.kind === 'count' && !Number.isInteger(value)) return { field, plain: `${label}: enter a whole number from ${spec.min} to ${spec.max}.`, detail };
+  let lo = 'min' in spec ? spec.min : null, hi = 'max' in spec ? spec.max : null;
+  if (spec.key === 'detachment' && detachmentRange) { lo = detachmentRange.min; hi = detachmentRange.max; }
+  if ((lo != null && value < lo) || (hi != null && value > hi)) {
+    let range = lo != null && hi != null ? `between ${num(lo)} and ${num(hi)}${unit}` : lo != null ? `at least ${num(lo)}${unit}` : `at most ${num(hi)}${unit}`;
+    if (spec.key === 'detachment' && lo != null && hi != null) {
+      const R = inputs.eye_radius_mm;
+      range += ` (${(lo * R).toFixed(2)}–${(hi * R).toFixed(2)} mm for this eye: the detached layer must end on the retina)`;
+    }
+    const why = spec.reason ? ` ${capital(withoutEquations(spec.reason))}.` : '';
+    return { field, plain: `${label} must be ${range}; you entered ${num(value)}${unit}.${why}`, detail };
+  }
+  return { field, plain: capital(withoutEquations(stripField(problem.message))), detail };
+}
+
+/** @param {string} s */
+const capital = s => (s ? s[0].toUpperCase() + s.slice(1) : s);
+/** "poisson: must …" → "must …" @param {string} m */
+const stripField = m => String(m).replace(/^[a-z_.]+:\s*/, '');
+/** The input a message names ("inputs: … basis.v_n …" for a malformed value). @param {Catalog} cat @param {string} m */
+function guessField(cat, m) {
+  const head = (String(m).match(/^([a-z_.]+):/) || [])[1];
+  if (head && cat.byKey.has(head)) return head;
+  return null;
+}

@@ -1,0 +1,193 @@
+// @ts-check
+// The compute pipeline's back ends and caches. A modal basis depends on the inputs without the
+// amplitude; the page keeps one per such input set (LRU). A fast model (1–15 ms) is built on the
+// main thread and answers synchronously; a slow one (ModelInfo.slow / converged, e.g. finite
+// elements, up to ~1 s) is built in its own worker (solver-worker.js), with a progress line and
+// cancel, and answers asynchronously. Callers `await` either kind.
+import { makeWorker } from './platform.js';
+import { clone } from './catalog.js';
+
+/** @typedef {import('../pkg/vitreous.js').Inputs} Inputs */
+/** @typedef {import('../pkg/vitreous.js').GeometryReport} GeometryReport */
+/** @typedef {import('../pkg/vitreous.js').ModeTable} ModeTable */
+/** @typedef {import('../pkg/vitreous.js').FieldFrameWithPositions} FieldFrame */
+/** @typedef {{sac: import('../pkg/vitreous.js').SaccadeReport, resp: import('../pkg/vitreous.js').ResponseReport, energy: import('../pkg/vitreous.js').EnergyReleaseReport}} Results */
+
+/**
+ * @typedef {object} Backend
+ * @property {'main' | 'worker'} where
+ * @property {GeometryReport} geometry
+ * @property {ModeTable} modes
+ * @property {number} buildMs
+ * @property {(A: number) => Results | Promise<Results>} results
+ * @property {(A: number, t: number, q: string, nr: number, nphi: number) => FieldFrame | Promise<FieldFrame>} field
+ * @property {(k: number, q: string, nr: number, nphi: number) => FieldFrame | Promise<FieldFrame>} modeField
+ * @property {() => void} free
+ */
+
+/** The key of a basis: the inputs without the amplitude. @param {Inputs} inp */
+export function basisKey(inp) { const c = clone(inp); delete c.amplitude_deg; return JSON.stringify(c); }
+
+/** A Solver on this thread. */
+class MainBackend {
+  /** @param {typeof import('../pkg/vitreous.js')} v @param {Inputs} inputs */
+  constructor(v, inputs) {
+    const t0 = performance.now();
+    this.solver = new v.Solver(inputs);
+    this.buildMs = performance.now() - t0;
+    /** @type {'main'} */
+    this.where = 'main';
+    this.geometry = this.solver.geometry();
+    this.modes = this.solver.modes();
+    /** @type {Map<number, Results>} the last few amplitudes */
+    this.memo = new Map();
+  }
+  /** @param {number} A @returns {Results} */
+  results(A) {
+    let r = this.memo.get(A);
+    if (!r) {
+      r = { sac: this.solver.saccade(A), resp: this.solver.response(A), energy: this.solver.energyRelease(A) };
+      this.memo.set(A, r);
+      if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
+    }
+    return r;
+  }
+  field(A, t, q, nr, nphi) { return this.solver.field(A, t, q, nr, nphi); }
+  modeField(k, q, nr, nphi) { return this.solver.modeField(k, q, nr, nphi); }
+  free() { try { this.solver.free(); } catch { /* freed */ } }
+}
+
+/** A Solver in a worker of its own. */
+class WorkerBackend {
+  /** @param {WebAssembly.Module} module @param {Inputs} inputs @param {(stage: string, fraction: number | null) => void} onStage */
+  constructor(module, inputs, onStage) {
+    /** @type {'worker'} */
+    this.where = 'worker';
+    this.worker = makeWorker('solver-worker');
+    this.id = 0;
+    /** @type {Map<number, {resolve: (m: any) => void, reject: (e: any) => void}>} */
+    this.pending = new Map();
+    this.worker.onmessage = (/** @type {MessageEvent<import('./messages.js').SolverWorkerMessage>} */ ev) => {
+      const msg = ev.data;
+      if (msg.type === 'stage') { onStage(msg.stage, msg.fraction); return; }
+      const p = this.pending.get(msg.id);
+      if (!p) return;
+      this.pending.delete(msg.id);
+      if (msg.type === 'error') p.reject(Object.assign(new Error(msg.error.message), { field: msg.error.field }));
+      else if (msg.type === 'field' && msg.error) p.reject(Object.assign(new Error(msg.error.message), { field: msg.error.field }));
+      else p.resolve(msg);
+    };
+    this.worker.onerror = e => { for (const p of this.pending.values()) p.reject(new Error('the solver worker failed: ' + (e.message || 'it could not load'))); this.pending.clear(); };
+    const t0 = performance.now();
+    /** @type {Promise<WorkerBackend>} */
+    this.ready = this.ask({ type: 'build', id: 0, module, inputs }).then(m => {
+      this.geometry = m.geometry;
+      this.modes = m.modes;
+      this.buildMs = performance.now() - t0;
+      return this;
+    });
+    /** @type {Map<number, Promise<Results>>} */
+    this.memo = new Map();
+  }
+  /** @param {import('./messages.js').SolverWorkerRequest} req */
+  ask(req) {
+    req.id = ++this.id;
+    return new Promise((resolve, reject) => { this.pending.set(req.id, { resolve, reject }); this.worker.postMessage(req); });
+  }
+  /** @param {number} A @returns {Promise<Results>} */
+  results(A) {
+    let r = this.memo.get(A);
+    if (!r) {
+      r = this.ask({ type: 'results', id: 0, amplitude_deg: A }).then(m => ({ sac: m.sac, resp: m.resp, energy: m.energy }));
+      this.memo.set(A, r);
+      if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
+    }
+    return r;
+  }
+  field(A, t, q, nr, nphi) { return this.ask({ type: 'field', id: 0, amplitude_deg: A, time_s: t, mode: 0, quantity: q, nr, nphi }).then(m => m.field); }
+  modeField(k, q, nr, nphi) { return this.ask({ type: 'field', id: 0, amplitude_deg: 0, time_s: null, mode: k, quantity: q, nr, nphi }).then(m => m.field); }
+  cancel() {
+    this.worker.terminate();
+    for (const p of this.pending.values()) p.reject(Object.assign(new Error('cancelled'), { cancelled: true }));
+    this.pending.clear();
+  }
+  free() { this.cancel(); }
+}
+
+export class Compute {
+  /**
+   * @param {typeof import('../pkg/vitreous.js')} v the instantiated wasm module
+   * @param {WebAssembly.Module} module its compiled form, for the workers
+   * @param {{slow: (model: string) => boolean, onStage?: (model: string, stage: string, fraction: number | null) => void, max?: number}} opts
+   */
+  constructor(v, module, opts) {
+    this.v = v;
+    this.module = module;
+    this.opts = opts;
+    /** @type {Map<string, Backend | WorkerBackend>} insertion order = LRU */
+    this.cache = new Map();
+    /** bases being built in workers: key → promise */
+    this.building = new Map();
+    this.stats = { solversCreated: 0, workerBuilds: 0, lastSolverMs: 0 };
+    /** keys in use by the current view: never evicted */
+    this.pinned = new Set();
+  }
+
+  /** @param {Inputs} inp @param {boolean} forceWorker */
+  isCached(inp, forceWorker = false) { const k = basisKey(inp) + (forceWorker ? '#w' : ''); return this.cache.has(k); }
+
+  /**
+   * The basis for `inp`, built if needed (main thread, or a worker for slow models / forceWorker).
+   * @param {Inputs} inp @param {boolean} forceWorker
+   * @returns {Backend | Promise<Backend>}
+   */
+  basis(inp, forceWorker = false) {
+    const inWorker = forceWorker || this.opts.slow(inp.model);
+    const key = basisKey(inp) + (forceWorker ? '#w' : '');
+    const hit = this.cache.get(key);
+    if (hit) { this.cache.delete(key); this.cache.set(key, hit); return /** @type {Backend} */ (hit); }
+    if (!inWorker) {
+      const b = new MainBackend(this.v, inp);
+      this.stats.solversCreated++;
+      this.stats.lastSolverMs = b.buildMs;
+      this.store(key, b);
+      return b;
+    }
+    if (this.building.has(key)) return this.building.get(key).promise;
+    const w = new WorkerBackend(this.module, clone(inp), (stage, f) => this.opts.onStage && this.opts.onStage(inp.model, stage, f));
+    this.stats.workerBuilds++;
+    const promise = w.ready.then(b => {
+      this.building.delete(key);
+      this.stats.solversCreated++;
+      this.stats.lastSolverMs = b.buildMs;
+      this.store(key, b);
+      return /** @type {Backend} */ (/** @type {unknown} */ (b));
+    }, e => { this.building.delete(key); w.cancel(); throw e; });
+    this.building.set(key, { promise, worker: w });
+    return promise;
+  }
+
+  /** Whether a worker build is under way. */
+  get busy() { return this.building.size > 0; }
+
+  /** Stops every worker build (their promises reject with `cancelled`). */
+  cancelBuilds() {
+    for (const { worker } of this.building.values()) worker.cancel();
+    this.building.clear();
+  }
+
+  /** @param {string} key @param {Backend | WorkerBackend} b */
+  store(key, b) {
+    this.cache.set(key, b);
+    const max = this.opts.max || 8;
+    for (const [k, old] of this.cache) {
+      if (this.cache.size <= max) break;
+      if (this.pinned.has(k) || k === key) continue;
+      this.cache.delete(k);
+      old.free();
+    }
+  }
+
+  /** Keeps these bases (the ones on screen) out of eviction. @param {Inputs[]} inputs @param {boolean} forceWorker */
+  pin(inputs, forceWorker = false) { this.pinned = new Set(inputs.map(i => basisKey(i) + (forceWorker ? '#w' : ''))); }
+}

@@ -1,0 +1,163 @@
+// @ts-check
+// The messages between the page and its workers (types only; `tsc --checkJs` checks both sides).
+//
+// sweep-worker.js — threshold sweeps and the predicted progression (long loops, cancelled by
+// terminating the worker):
+//   page → worker  SweepRequest | ProgressionRequest
+//   worker → page  RowMessage* StabilityMessage … DoneMessage   (for a sweep)
+//                  RowNowMessage* ProgressionMessage* DoneMessage (for a progression)
+//                  ErrorMessage when the solver cannot start
+// solver-worker.js — a modal basis that is slow to build (ModelInfo.slow, e.g. finite elements),
+// kept in the worker and asked for results:
+//   page → worker  BuildRequest, then ResultsRequest | FieldRequest (each with a fresh id)
+//   worker → page  StageMessage* BuiltMessage | ErrorMessage; ResultsMessage; FieldMessage
+// Every message carries the request's `id`; the page ignores answers to requests it has replaced.
+export {};
+
+/** @typedef {import('../pkg/vitreous.js').Inputs} Inputs */
+
+/** @typedef {{message: string, field: string | null}} ErrorInfo */
+
+/** @typedef {{model: string, inputs: Inputs}} Job */
+
+/**
+ * @typedef {object} SweepRequest
+ * @property {'sweep'} type
+ * @property {number} id
+ * @property {WebAssembly.Module | null} module  the page's compiled solver (saves compiling it again)
+ * @property {Job[]} jobs
+ * @property {number[]} detachments
+ * @property {number[]} amplitudes
+ * @property {boolean} symmetry  also the symmetry of every frequency (builds each basis once more)
+ */
+
+/**
+ * @typedef {object} ProgressionRequest
+ * @property {'progression'} type
+ * @property {number} id
+ * @property {WebAssembly.Module | null} module
+ * @property {Job[]} jobs
+ * @property {number[]} amplitudes
+ */
+
+/**
+ * One detachment size of a threshold sweep, as the page keeps it.
+ * @typedef {object} SweepRow
+ * @property {number} detachment
+ * @property {number[]} g_max_j_m2              per amplitude
+ * @property {number} critical_amplitude_deg    NaN when none in 10°–50°
+ * @property {number[]} frequency_hz            every mode, ascending
+ * @property {boolean[] | null} symmetric       per frequency, when the worker could tell
+ */
+
+/**
+ * @typedef {object} RowMessage
+ * @property {'row'} type
+ * @property {number} id
+ * @property {string} model
+ * @property {number} index
+ * @property {SweepRow | null} row
+ * @property {ErrorInfo | null} error
+ * @property {number} done
+ * @property {number} total
+ * @property {number} ms
+ */
+
+/**
+ * @typedef {object} StabilityMessage
+ * @property {'stability'} type
+ * @property {number} id
+ * @property {string} model
+ * @property {import('../pkg/vitreous.js').Stability[] | null} stability
+ * @property {ErrorInfo | null} error
+ */
+
+/**
+ * @typedef {object} RowNowMessage
+ * @property {'row-now'} type
+ * @property {number} id
+ * @property {string} model
+ * @property {SweepRow} [row]
+ * @property {ErrorInfo} [error]
+ */
+
+/**
+ * @typedef {object} ProgressionResult
+ * @property {number[]} detachment
+ * @property {number} stopped_at
+ * @property {string} reason
+ */
+
+/**
+ * @typedef {object} ProgressionMessage
+ * @property {'progression'} type
+ * @property {number} id
+ * @property {string} model
+ * @property {ProgressionResult} [result]
+ * @property {ErrorInfo} [error]
+ */
+
+/** @typedef {{type: 'done', id: number}} DoneMessage */
+/** @typedef {{type: 'error', id: number, error: ErrorInfo}} ErrorMessage */
+
+/** @typedef {RowMessage | StabilityMessage | RowNowMessage | ProgressionMessage | DoneMessage | ErrorMessage} SweepWorkerMessage */
+
+/**
+ * @typedef {object} BuildRequest
+ * @property {'build'} type
+ * @property {number} id
+ * @property {WebAssembly.Module | null} module
+ * @property {Inputs} inputs
+ */
+
+/** @typedef {{type: 'results', id: number, amplitude_deg: number}} ResultsRequest */
+
+/**
+ * @typedef {object} FieldRequest
+ * @property {'field'} type
+ * @property {number} id
+ * @property {number} amplitude_deg
+ * @property {number | null} time_s      null: a mode shape
+ * @property {number} mode               mode index when time_s is null
+ * @property {string} quantity
+ * @property {number} nr
+ * @property {number} nphi
+ */
+
+/** @typedef {BuildRequest | ResultsRequest | FieldRequest} SolverWorkerRequest */
+
+/**
+ * @typedef {object} StageMessage
+ * @property {'stage'} type
+ * @property {number} id
+ * @property {string} stage       what the worker does now, for the progress line
+ * @property {number | null} fraction  0…1 when the solver reports it, else null
+ */
+
+/**
+ * @typedef {object} BuiltMessage
+ * @property {'built'} type
+ * @property {number} id
+ * @property {number} ms
+ * @property {import('../pkg/vitreous.js').GeometryReport} geometry
+ * @property {import('../pkg/vitreous.js').ModeTable} modes
+ */
+
+/**
+ * @typedef {object} ResultsMessage
+ * @property {'results'} type
+ * @property {number} id
+ * @property {import('../pkg/vitreous.js').SaccadeReport} sac
+ * @property {import('../pkg/vitreous.js').ResponseReport} resp
+ * @property {import('../pkg/vitreous.js').EnergyReleaseReport} energy
+ */
+
+/**
+ * @typedef {object} FieldMessage
+ * @property {'field'} type
+ * @property {number} id
+ * @property {import('../pkg/vitreous.js').FieldFrameWithPositions} [field]
+ * @property {ErrorInfo} [error]
+ */
+
+/** @typedef {StageMessage | BuiltMessage | ResultsMessage | FieldMessage | ErrorMessage} SolverWorkerMessage */

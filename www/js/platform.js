@@ -1,0 +1,75 @@
+// @ts-check
+// Where the page's resources come from. Hosted (any static server, the service worker's cache):
+// files next to index.html. Standalone (dist/vitreous-standalone.html, opened from disk): the
+// build inlines the wasm, the worker scripts and the data files into globalThis.__VITREOUS_STANDALONE__
+// (scripts/build-standalone.mjs), because a file:// page may not fetch or start workers from files.
+
+/**
+ * @typedef {object} StandaloneBundle
+ * @property {string} wasmBase64          the solver, vitreous_bg.wasm, base64
+ * @property {Record<string, string>} workers  worker name → its bundled source (classic script)
+ * @property {Record<string, unknown>} data    data file name (e.g. "uncertainty.json") → its parsed content
+ */
+
+/** @type {StandaloneBundle | undefined} */
+// @ts-ignore: set by the standalone build before this module runs
+const STANDALONE = globalThis.__VITREOUS_STANDALONE__;
+
+export const standalone = !!STANDALONE;
+
+/** Base URL of the page's files (this module sits in js/). */
+const BASE = standalone ? null : new URL('../', import.meta.url);
+
+/** The compiled solver module (compiled once; the page hands it to every worker). */
+export async function compileWasm() {
+  if (STANDALONE) {
+    const bin = atob(STANDALONE.wasmBase64);
+    const bytes = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+    return WebAssembly.compile(bytes);
+  }
+  const url = new URL('pkg/vitreous_bg.wasm', BASE);
+  try {
+    return await WebAssembly.compileStreaming(fetch(url));
+  } catch {
+    const r = await fetch(url);
+    if (!r.ok) throw new Error(`${url.pathname}: HTTP ${r.status}`);
+    return WebAssembly.compile(await r.arrayBuffer());
+  }
+}
+
+/**
+ * A worker running js/<name>.js (a module worker) or, standalone, its inlined bundle.
+ * @param {'sweep-worker' | 'solver-worker'} name
+ */
+export function makeWorker(name) {
+  if (STANDALONE) {
+    const src = STANDALONE.workers[name];
+    if (!src) throw new Error(`worker ${name} missing from the standalone build`);
+    return new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })));
+  }
+  return new Worker(new URL(`js/${name}.js`, BASE), { type: 'module' });
+}
+
+/**
+ * A data file of www/data/ (JSON), or null when it does not exist (yet).
+ * @param {string} name
+ * @returns {Promise<any>}
+ */
+export async function loadData(name) {
+  if (STANDALONE) return STANDALONE.data[name] ?? null;
+  try {
+    const r = await fetch(new URL(`data/${name}`, BASE));
+    if (!r.ok) return null;
+    return await r.json();
+  } catch {
+    return null;
+  }
+}
+
+/** Registers the offline cache (sw.js) on a hosted page; never on file:// or the standalone file. */
+export function registerServiceWorker() {
+  if (standalone || !('serviceWorker' in navigator) || !/^https?:$/.test(location.protocol)) return;
+  if (new URLSearchParams(location.search).get('sw') === '0') return;
+  navigator.serviceWorker.register(new URL('sw.js', BASE), { scope: BASE.pathname }).catch(() => { /* offline use only */ });
+}

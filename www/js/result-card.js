@@ -1,0 +1,139 @@
+// @ts-check
+// The result card: one answer with its evidence. It leads with the converged model's verdict when
+// the catalog has one, shows every other model beside it with what it assumes, its uncertainty
+// (www/data/uncertainty.json, format in www/README.md; "not yet measured" without it) and why it
+// differs, says so plainly when the models disagree, and adds the γ-free statement where it holds.
+import { term } from './glossary.js';
+import { fmt, siPrefix } from './charts.js';
+
+/** @typedef {import('./catalog.js').Catalog} Catalog */
+
+/**
+ * One model's answer as the card shows it.
+ * @typedef {object} Answer
+ * @property {string} model
+ * @property {'ok' | 'pending' | 'error'} status
+ * @property {string} [stage]            what a pending worker build is doing
+ * @property {string} [error]
+ * @property {import('../pkg/vitreous.js').EnergyReleaseReport} [energy]
+ * @property {import('../pkg/vitreous.js').ModeTable} [modes]
+ * @property {string} acr                A_cr at this δ, in words
+ * @property {boolean | null} runaway    G max rises with δ at every amplitude from here on (null: not known yet)
+ */
+
+/**
+ * A row of a table in uncertainty.json.
+ * @typedef {{detachment: number, amplitude_deg?: number | null, value?: number | null, reference?: number | null, relative?: number | null, value_text?: string, reference_text?: string}} UncertaintyRow
+ */
+
+/**
+ * @typedef {object} UncertaintyFile
+ * @property {number} schema
+ * @property {string} [generated_by]
+ * @property {string} [reference]    the model the errors are measured against
+ * @property {Record<string, {basis?: string, headline: Record<string, UncertaintyRow[]>}>} models
+ */
+
+const esc = s => String(s).replace(/[&<>"]/g, c => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
+
+/** The row nearest (δ, A). @param {UncertaintyRow[]} rows */
+function nearest(rows, delta, A) {
+  let best = null, bd = Infinity;
+  for (const r of rows || []) {
+    const d = Math.abs(r.detachment - delta) * 100 + (r.amplitude_deg != null ? Math.abs(r.amplitude_deg - A) / 100 : 0);
+    if (d < bd) { bd = d; best = r; }
+  }
+  return best;
+}
+
+const HEADLINE = { omega1: 'ω₁', g_max: 'G max', a_cr: 'A_cr' };
+
+/**
+ * The uncertainty line of one model.
+ * @param {UncertaintyFile | null} file @param {string} model @param {number} delta @param {number} A
+ */
+export function uncertaintyText(file, model, delta, A) {
+  const m = file && file.models && file.models[model];
+  if (!m || !m.headline) return `${term('uncertainty', 'Uncertainty')}: not yet measured.`;
+  const parts = [];
+  for (const [k, label] of Object.entries(HEADLINE)) {
+    const r = nearest(m.headline[k], delta, A);
+    if (!r) continue;
+    const at = `δ ${fmt(r.detachment, 3)}${r.amplitude_deg != null ? `, ${r.amplitude_deg}°` : ''}`;
+    if (r.relative != null && Number.isFinite(r.relative)) parts.push(`${label} ${r.relative >= 0 ? '+' : '−'}${fmt(Math.abs(r.relative) * 100, 2)} % (${at})`);
+    else if (r.value_text || r.reference_text || r.value != null) parts.push(`${label} ${esc(r.value_text || fmt(r.value, 4))} vs ${esc(r.reference_text || fmt(r.reference, 4))} (${at})`);
+  }
+  const against = file.reference ? ` against ${esc(file.reference)}` : ' against the converged model';
+  return parts.length ? `${term('uncertainty', 'Uncertainty')}${against}${m.basis ? ', ' + esc(m.basis) : ''}: ${parts.join('; ')}.` : `${term('uncertainty', 'Uncertainty')}: not yet measured.`;
+}
+
+/**
+ * @param {HTMLElement} el
+ * @param {{cat: Catalog, answers: Answer[], inputs: import('../pkg/vitreous.js').Inputs, geometry: import('../pkg/vitreous.js').GeometryReport, extentMm: number, uncertainty: UncertaintyFile | null, fitWarning: string}} o
+ */
+export function renderResultCard(el, o) {
+  const { cat, answers, inputs } = o;
+  const ok = answers.filter(a => a.status === 'ok');
+  const ref = ok.length ? Math.max(ok[0].energy.critical_j_m2, ...ok.map(a => Math.abs(a.energy.g_max_j_m2) * 1e-3)) : 1;
+  const pf = siPrefix(ref), unit = `${pf.prefix}J/m²`;
+  const E = x => `${fmt(x * pf.factor, 3)} ${unit}`;
+  const grows = a => a.energy.propagates;
+  const label = m => esc(cat.modelLabel(m));
+  const A = inputs.amplitude_deg, mm = o.geometry.detachment_length_mm;
+
+  // the headline
+  const convNames = cat.converged().map(m => m.name);
+  const conv = answers.filter(a => convNames.includes(a.model));
+  const convOk = conv.filter(a => a.status === 'ok');
+  let lead, leadClass, sub = '';
+  if (convOk.length) {
+    const a = convOk[0];
+    lead = grows(a) ? 'Grows' : 'Does not grow';
+    leadClass = grows(a) ? 'grows' : 'safe';
+    sub = `the answer of the converged ${term('converged', 'model')} (${label(a.model)}); the seed’s models are below with their assumptions.`;
+  } else if (conv.length) {
+    lead = 'Computing the converged model…';
+    leadClass = 'pending';
+    sub = conv.map(a => `${label(a.model)}: ${esc(a.stage || a.error || 'waiting')}`).join('; ');
+  } else if (ok.length && ok.every(a => grows(a) === grows(ok[0]))) {
+    lead = grows(ok[0]) ? 'Grows' : 'Does not grow';
+    leadClass = grows(ok[0]) ? 'grows' : 'safe';
+    sub = `all ${ok.length} models agree. None of them is ${term('converged')} yet, so treat the size of the margin with care.`;
+  } else if (ok.length) {
+    const yes = ok.filter(grows).map(a => label(a.model)), no = ok.filter(a => !grows(a)).map(a => label(a.model));
+    lead = 'Uncertain: the models disagree';
+    leadClass = 'uncertain';
+    sub = `${yes.join(' and ')} ${yes.length > 1 ? 'say' : 'says'} it grows; ${no.join(' and ')} ${no.length > 1 ? 'say' : 'says'} it does not. No ${term('converged')} model is in this build yet to settle it: see <button type="button" class="linklike" data-open="believe">Which model should I believe?</button>`;
+  } else {
+    lead = answers.some(a => a.status === 'pending') ? 'Computing…' : 'No answer';
+    leadClass = 'pending';
+  }
+  const runaway = (convOk[0] || ok[0]) && (convOk[0] || ok[0]).runaway;
+  const gammaFree = runaway === true
+    ? `<p class="gamma-free">${term('gammafree', 'Whatever γ is')}: G max rises with δ at every amplitude from 10° to 50° beyond this size, so <strong>any growth runs away</strong> (to the ${term('base', 'vitreous base')} or a point of stronger adhesion).</p>`
+    : runaway === false ? `<p class="gamma-free">${term('gammafree', 'γ-free check')}: G max does not rise with δ at every amplitude beyond this size, so growth may stop by itself (see the threshold path).</p>` : '';
+
+  const caption = `<p class="caption">The question: does one saccade of <strong>${fmt(A, 3)}°</strong> peel a ${term('delta', 'detachment')} of <strong>${mm.toFixed(2)} mm</strong> (δ = ${fmt(inputs.detachment, 3)}; detached over ${o.extentMm.toFixed(1)} mm of retina, ${term('extent', 'edge to edge')}) further off the retina? Each model computes the most energy the moving gel makes available at the detachment’s ${term('ab', 'edges a and b')} (${term('gmax')}) and compares it with the energy that breaks the bond there (${term('crit', '4γ')}).</p>`;
+
+  const rows = answers.map(a => {
+    const m = cat.model(a.model);
+    const converged = m && m.converged;
+    const head = `<h3>${label(a.model)}${converged ? ' <span class="tag conv">converged</span>' : ' <span class="tag">seed</span>'}</h3>`;
+    if (a.status === 'pending') return `<section class="answer pending">${head}<p class="verdict">computing… ${esc(a.stage || '')}</p></section>`;
+    if (a.status === 'error') return `<section class="answer">${head}<p class="verdict">no answer: ${esc(a.error)}</p></section>`;
+    const e = a.energy, md = a.modes.modes[0];
+    const neg = e.g_max_j_m2 < 0 ? ` (${term('gneg', 'negative')})` : '';
+    return `<section class="answer ${grows(a) ? 'grows' : 'safe'}">${head}
+      <p class="verdict">${grows(a) ? 'Grows' : 'Does not grow'}: ${term('gmax')} ${E(e.g_max_j_m2)}${neg} ${grows(a) ? '≥' : '<'} ${term('crit', '4γ')} = ${E(e.critical_j_m2)}</p>
+      <dl>
+        <dt>${term('acr', 'A_cr')} here</dt><dd>${esc(a.acr)}</dd>
+        <dt>gel</dt><dd>${term('f1', 'f₁')} = ${fmt(md.frequency_hz, 3)} Hz, ${term('zeta', 'ζ₁')} = ${fmt(md.zeta, 3)}${md.zeta > 1 ? ' (' + term('overdamped') + ')' : ''}; G max at ${(e.time_of_max_s * 1000).toFixed(1)} ms</dd>
+        <dt>assumes</dt><dd>${esc(cat.assumptions(a.model))}</dd>
+        <dt>why it differs</dt><dd>${esc(cat.whyItDiffers(a.model)) || 'not yet stated by the solver’s catalog.'}</dd>
+      </dl>
+      <p class="unc">${uncertaintyText(o.uncertainty, a.model, inputs.detachment, A)}</p>
+    </section>`;
+  });
+  el.innerHTML = `<p class="headline ${leadClass}" id="headline"><span class="lead">${lead}</span> <span class="sub">— ${sub}</span></p>
+    ${o.fitWarning ? `<p class="warn">${o.fitWarning}</p>` : ''}${gammaFree}${caption}<div class="answers">${rows.join('')}</div>`;
+}

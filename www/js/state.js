@@ -1,0 +1,230 @@
+// @ts-check
+// The page's state — the solver inputs and the view — and its share-link form (the URL query).
+// The input keys come from the catalog (InputSpec.url); the view keys are listed in VIEW_KEYS and
+// in www/README.md. A link restores everything a user set; a value the page cannot use is named
+// in a problem and replaced by its default, never left to blank the page.
+import { getPath, setPath, clone } from './catalog.js';
+
+/** @typedef {import('./catalog.js').Catalog} Catalog */
+/** @typedef {import('../pkg/vitreous.js').Inputs} Inputs */
+
+/**
+ * @typedef {object} View
+ * @property {number | null} t          time in s; null = the time of G max
+ * @property {string} quantity
+ * @property {string[]} show            per shown model: "response", "modeK" (K-th mode, 1-based) or "nNjJ" (dominant orders)
+ * @property {boolean} arrows
+ * @property {boolean} hold             hold the colour scale
+ * @property {number[] | null} held     the held colour-scale limits [lo, hi], restored from a link
+ * @property {boolean} robust
+ * @property {boolean} big
+ * @property {boolean} explain
+ * @property {number} sweepN
+ * @property {string | null} modalModel
+ * @property {number} speed
+ * @property {Record<string, [number, number]>} zoom   chart name → x range
+ * @property {boolean} present
+ * @property {string | null} fig        the card shown in present mode / scrolled to
+ * @property {boolean} family           curves for every amplitude 10°–50° in the saccade and G(t) charts
+ * @property {number} freqCount         frequencies drawn against δ
+ * @property {'all' | 'sym' | 'anti'} freqSym
+ * @property {'auto' | 'worker'} compute  'worker': build every basis in a worker (tests, slow machines)
+ * @property {string | null} gallery    the gallery figure this view reproduces
+ */
+
+/** @typedef {{inputs: Inputs, models: string[], view: View}} State */
+/** @typedef {{key: string, raw: string, message: string}} UrlProblem */
+
+/** @returns {View} */
+export function defaultView() {
+  return {
+    t: null, quantity: 'v', show: ['response'], arrows: false, hold: false, held: null, robust: false, big: false,
+    explain: true, sweepN: 30, modalModel: null, speed: 0.1, zoom: {}, present: false, fig: null, family: false,
+    freqCount: 8, freqSym: 'all', compute: 'auto', gallery: null,
+  };
+}
+
+export const SPEEDS = [0.02, 0.05, 0.1, 0.25, 1];
+export const CARDS = ['summary', 'eye', 'saccade', 'energy', 'modal', 'threshold', 'gmax', 'freq'];
+const SHOW_RE = /^(response|mode\d+|n\d+j\d+)$/;
+const ZOOM_RE = /^([a-z]+):(-?[\d.e+-]+):(-?[\d.e+-]+)$/;
+
+/** URL keys of the view, for the docs and the tests: key → what it holds. */
+export const VIEW_KEYS = {
+  model: 'shown model(s): a catalog name, two joined by a comma, or "both" (constrained,full)',
+  A: 'saccade amplitude (°)', delta: 'detachment size δ', dmm: 'detachment size in mm (δ·R̄; delta wins when both are given)',
+  t: 'time (ms); absent = the time of G max', q: 'field quantity', show: 'response | modeK | nNjJ, comma-separated per shown model',
+  arrows: '1: displacement arrows', hold: '1: hold the colour scale', held: 'lo,hi of the held scale', robust: '1: clip the colours at the 99th percentile',
+  big: '1: large text', explain: '0: hide the explanations', n: 'δ values of the sweep (3–200)', modal: 'model of the η(t) chart when two are shown',
+  speed: 'play speed (fraction of real time)', zoom: 'chart:min:max;… x ranges of zoomed charts', present: '1: present mode', fig: 'card shown in present mode',
+  family: '1: curves for A = 10°…50°', fk: 'frequencies drawn against δ', fsym: 'all | sym | anti', compute: 'worker: build every basis in a worker', gallery: 'gallery figure id',
+};
+
+const clip = s => (s.length > 24 ? s.slice(0, 24) + '…' : s);
+
+/**
+ * The state a query string describes, and what in it could not be used.
+ * @param {Catalog} cat
+ * @param {string} search  location.search
+ * @param {(inputs: Inputs) => {field: string, message: string}[]} check  the solver's checkInputs
+ * @param {(inputs: Inputs) => {min: number, max: number}} range  the solver's detachmentRange
+ * @returns {{state: State, problems: UrlProblem[]}}
+ */
+export function readQuery(cat, search, check, range) {
+  const p = new URLSearchParams(search);
+  /** @type {UrlProblem[]} */
+  const problems = [];
+  const bad = (key, raw, message) => problems.push({ key, raw: clip(raw), message });
+  const inputs = clone(cat.defaults);
+  const view = defaultView();
+  /** which input keys the link set, for the range checks below */
+  const fromLink = new Map();
+
+  // models
+  const names = cat.models.map(m => m.name);
+  let models = [inputs.model];
+  if (p.has('model')) {
+    const raw = p.get('model');
+    const list = raw === 'both' ? ['constrained', 'full'] : raw.split(',');
+    if (list.length >= 1 && list.length <= 2 && list.every(m => names.includes(m)) && new Set(list).size === list.length) models = list;
+    else bad('model', raw, `“${clip(raw)}” is not a model; use ${names.join(', ')} (or two joined by a comma).`);
+  }
+  inputs.model = /** @type {any} */ (models[0]);
+
+  // inputs, from the catalog
+  for (const spec of cat.inputs) {
+    if (spec.key === 'model') continue;
+    let urlKey = spec.url;
+    let raw = p.get(urlKey);
+    let scale = 1;
+    if (spec.key === 'detachment' && raw === null && p.has('dmm')) { urlKey = 'dmm'; raw = p.get('dmm'); scale = 0; }
+    if (raw === null) continue;
+    let val;
+    if (spec.kind === 'choice') {
+      if (!spec.options.some(o => o.name === raw)) { bad(urlKey, raw, `${spec.label}: “${clip(raw)}” is not one of ${spec.options.map(o => o.name).join(', ')}.`); continue; }
+      val = raw;
+    } else if (spec.kind === 'optional_number' && (raw === 'auto' || raw === '')) {
+      val = null;
+    } else {
+      const x = raw.trim() === '' ? NaN : Number(raw);
+      if (!Number.isFinite(x)) { bad(urlKey, raw, `${spec.label}: “${clip(raw)}” is not a number.`); continue; }
+      if (spec.kind === 'count' && !Number.isInteger(x)) { bad(urlKey, raw, `${spec.label}: “${clip(raw)}” is not a whole number.`); continue; }
+      if ('min' in spec && spec.min != null && x < spec.min) { bad(urlKey, raw, `${spec.label}: ${clip(raw)} is below ${spec.min}${spec.unit ? ' ' + spec.unit : ''}.`); continue; }
+      if ('max' in spec && spec.max != null && x > spec.max) { bad(urlKey, raw, `${spec.label}: ${clip(raw)} is above ${spec.max}${spec.unit ? ' ' + spec.unit : ''}.`); continue; }
+      val = x;
+    }
+    if (scale === 0) fromLink.set(spec.key, { urlKey, raw, mm: val });
+    else { setPath(inputs, spec.key, val); fromLink.set(spec.key, { urlKey, raw }); }
+  }
+  const mm = fromLink.get('detachment');
+  if (mm && 'mm' in mm) inputs.detachment = mm.mm / inputs.eye_radius_mm;
+
+  // the solver's own rules (ranges that depend on other inputs, ν, profiles…): revert what breaks them
+  for (let round = 0; round < 4; round++) {
+    let errs;
+    try { errs = check(inputs); } catch (e) { errs = [{ field: e.field || 'inputs', message: e.message }]; }
+    if (!errs.length) break;
+    let fixed = false;
+    for (const e of errs) {
+      const key = fromLink.has(e.field) ? e.field : [...fromLink.keys()].find(k => k.endsWith('.' + e.field) || e.message.includes(k));
+      if (!key) continue;
+      const { urlKey, raw } = fromLink.get(key);
+      const spec = cat.byKey.get(key);
+      let message = `${spec ? spec.label : key}: ${clip(raw)} cannot be used (${e.message.replace(/^[a-z_.]+:\s*/, '')}).`;
+      if (key === 'detachment') {
+        try { const r = range(inputs); message = `${spec.label}: ${clip(raw)} is outside ${r.min}–${r.max.toFixed(3)} (${(r.min * inputs.eye_radius_mm).toFixed(2)}–${(r.max * inputs.eye_radius_mm).toFixed(2)} mm for this eye).`; } catch { /* keep the solver's words */ }
+      }
+      bad(urlKey, raw, message);
+      setPath(inputs, key, clone(getPath(cat.defaults, key)));
+      fromLink.delete(key);
+      fixed = true;
+    }
+    if (!fixed) {  // a rule no single link value explains: the defaults
+      for (const [key, { urlKey, raw }] of fromLink) { bad(urlKey, raw, `${key}: reset to its default (the inputs together break a rule: ${errs[0].message}).`); setPath(inputs, key, clone(getPath(cat.defaults, key))); }
+      fromLink.clear();
+    }
+  }
+
+  // view
+  const num = (key, ok, set) => {
+    if (!p.has(key)) return;
+    const raw = p.get(key), x = Number(raw);
+    if (raw.trim() !== '' && Number.isFinite(x) && ok(x)) set(x); else bad(key, raw, `${key}: “${clip(raw)}” is not a usable value.`);
+  };
+  const flag = (key, set) => { if (p.has(key)) { const raw = p.get(key); if (raw === '1' || raw === '0') set(raw === '1'); else bad(key, raw, `${key}: use 1 or 0.`); } };
+  num('t', x => x >= 0, x => { view.t = x / 1000; });
+  if (p.has('q')) { const q = p.get('q'); if (cat.quantity(q)) view.quantity = q; else bad('q', q, `Field “${clip(q)}” is not one of ${cat.quantities.map(x => x.name).join(', ')}.`); }
+  if (p.has('show')) {
+    const list = p.get('show').split(',');
+    if (list.every(s => SHOW_RE.test(s)) && list.length <= 2) view.show = list; else bad('show', p.get('show'), 'show: use response, modeK or nNjJ.');
+  }
+  flag('arrows', b => { view.arrows = b; });
+  flag('hold', b => { view.hold = b; });
+  flag('robust', b => { view.robust = b; });
+  flag('big', b => { view.big = b; });
+  flag('explain', b => { view.explain = b; });
+  flag('present', b => { view.present = b; });
+  flag('family', b => { view.family = b; });
+  if (p.has('held')) {
+    const xs = p.get('held').split(',').map(Number);
+    if (xs.length === 2 && xs.every(Number.isFinite) && xs[1] > xs[0]) { view.held = xs; view.hold = true; } else bad('held', p.get('held'), 'held: use lo,hi.');
+  }
+  num('n', x => Number.isInteger(x) && x >= 3 && x <= 200, x => { view.sweepN = x; });
+  num('speed', x => x > 0 && x <= 4, x => { view.speed = x; });
+  num('fk', x => Number.isInteger(x) && x >= 1 && x <= 64, x => { view.freqCount = x; });
+  if (p.has('fsym')) { const s = p.get('fsym'); if (s === 'all' || s === 'sym' || s === 'anti') view.freqSym = s; else bad('fsym', s, 'fsym: use all, sym or anti.'); }
+  if (p.has('modal')) { const m = p.get('modal'); if (names.includes(m)) view.modalModel = m; else bad('modal', m, `modal: “${clip(m)}” is not a model.`); }
+  if (p.has('fig')) { const f = p.get('fig'); if (CARDS.includes(f)) view.fig = f; else bad('fig', f, `fig: “${clip(f)}” is not a card (${CARDS.join(', ')}).`); }
+  if (p.has('compute')) { const c = p.get('compute'); if (c === 'worker' || c === 'auto') view.compute = c; else bad('compute', c, 'compute: use auto or worker.'); }
+  if (p.has('gallery')) view.gallery = clip(p.get('gallery'));
+  if (p.has('zoom')) {
+    for (const part of p.get('zoom').split(';').filter(Boolean)) {
+      const m = part.match(ZOOM_RE);
+      if (m && Number(m[3]) > Number(m[2])) view.zoom[m[1]] = [Number(m[2]), Number(m[3])]; else bad('zoom', part, 'zoom: use chart:min:max.');
+    }
+  }
+  return { state: { inputs, models, view }, problems };
+}
+
+/** @param {number} x */
+const short = x => String(Number(x.toPrecision(8)));
+
+/**
+ * The share link's query string for a state (inputs only where they differ from the defaults).
+ * @param {Catalog} cat @param {State} s
+ */
+export function toQuery(cat, s) {
+  const p = new URLSearchParams();
+  const v = s.view, d = defaultView();
+  p.set('model', s.models.join(','));
+  p.set('A', short(s.inputs.amplitude_deg));
+  p.set('delta', short(s.inputs.detachment));
+  for (const spec of cat.inputs) {
+    if (['model', 'detachment', 'amplitude_deg'].includes(spec.key)) continue;
+    const x = getPath(s.inputs, spec.key), def = getPath(cat.defaults, spec.key);
+    if (x === def || (typeof x === 'number' && typeof def === 'number' && Math.abs(x - def) < 1e-12 * Math.abs(def))) continue;
+    if (x === undefined) continue;
+    p.set(spec.url, x === null ? 'auto' : typeof x === 'number' ? short(x) : String(x));
+  }
+  if (v.t !== null) p.set('t', String(Math.round(v.t * 1e6) / 1e3));
+  p.set('q', v.quantity);
+  if (v.show.some(x => x !== 'response')) p.set('show', v.show.join(','));
+  if (v.arrows) p.set('arrows', '1');
+  if (v.hold) { p.set('hold', '1'); if (v.held) p.set('held', v.held.map(x => x.toPrecision(6)).join(',')); }
+  if (v.robust) p.set('robust', '1');
+  if (v.big) p.set('big', '1');
+  if (!v.explain) p.set('explain', '0');
+  if (v.sweepN !== d.sweepN) p.set('n', String(v.sweepN));
+  if (v.modalModel && s.models.length > 1) p.set('modal', v.modalModel);
+  if (v.speed !== d.speed) p.set('speed', String(v.speed));
+  const z = Object.entries(v.zoom).map(([k, [a, b]]) => `${k}:${a.toPrecision(6)}:${b.toPrecision(6)}`);
+  if (z.length) p.set('zoom', z.join(';'));
+  if (v.present) p.set('present', '1');
+  if (v.fig) p.set('fig', v.fig);
+  if (v.family) p.set('family', '1');
+  if (v.freqCount !== d.freqCount) p.set('fk', String(v.freqCount));
+  if (v.freqSym !== d.freqSym) p.set('fsym', v.freqSym);
+  if (v.compute !== d.compute) p.set('compute', v.compute);
+  if (v.gallery) p.set('gallery', v.gallery);
+  return p.toString();
+}

@@ -1,0 +1,70 @@
+// @ts-check
+// The page's test hook, window.vitreousTest: a small, documented surface for the end-to-end tests
+// (tests/e2e/) and the benchmark (tests/bench/wasm-bench.mjs), so they need not reach into the
+// page's internals. Read-only except `setTime` and `apply`. Documented in www/README.md.
+
+/**
+ * @typedef {object} TestHook
+ * @property {number} version          1
+ * @property {boolean} ready           true once the first result is drawn (also body[data-ready="1"])
+ * @property {number} count            results drawn so far (each update() that drew)
+ * @property {{level: number, ms: number, msWithDraw?: number, marks: Record<string, number>} | null} last  the last update: level 1 time, 2 amplitude, 3 basis; ms synchronous, msWithDraw incl. the charts' drawing
+ * @property {object[]} updates        the last 200 of those
+ * @property {{wasmInitMs: number, loadMs: number, firstUpdateMs: number, lastSolverMs: number, sweepMs: number}} perf
+ * @property {{solversCreated: number, workerBuilds: number, fieldCalls: number, sweepsStarted: number}} stats
+ * @property {string[]} errors         uncaught errors and rejections
+ * @property {() => any} state         a copy of {inputs, models, view}
+ * @property {() => any} inputs        a copy of the inputs on screen
+ * @property {(name: string) => any} chart   {data, labels, draws, zoom, layer, valToPx(x, y, scale), pngCanvas(scale), svg(), columns()}
+ * @property {(i?: number) => any} eye        {values, min, max, limits, labels, valueAt(x, y), describe(x, y), canvas(scale), placedLabels}
+ * @property {() => any[]} answers     the result card's answers: {model, status, grows, g_max_j_m2, critical_j_m2}
+ * @property {() => string} headline   the result card's headline text
+ * @property {(t_s: number) => void} setTime
+ * @property {(query: string) => void} apply  set the state from a share-link query (as a gallery link does)
+ */
+
+/** @param {import('./app.js').App} app */
+export function installTestHook(app) {
+  /** @type {TestHook} */
+  const hook = {
+    version: 1,
+    get ready() { return app.ready; },
+    get count() { return app.perf.count; },
+    get last() { return app.perf.last; },
+    get updates() { return app.perf.updates; },
+    get perf() { return { wasmInitMs: app.perf.wasmInitMs, loadMs: app.perf.loadMs, firstUpdateMs: app.perf.firstUpdateMs, lastSolverMs: app.compute.stats.lastSolverMs, sweepMs: app.perf.sweepMs }; },
+    get stats() { return { solversCreated: app.compute.stats.solversCreated, workerBuilds: app.compute.stats.workerBuilds, fieldCalls: app.stats.fieldCalls, sweepsStarted: app.stats.sweepsStarted }; },
+    errors: app.errors,
+    state: () => JSON.parse(JSON.stringify(app.state)),
+    inputs: () => JSON.parse(JSON.stringify(app.cur.inputs)),
+    chart(name) {
+      const c = app.charts[name];
+      if (!c || !c.u) return null;
+      const u = c.u;
+      return {
+        data: u.data.map(col => Array.from(col)), labels: u.series.slice(1).map(s => s.label), draws: c.draws, zoom: c.zoom,
+        xRange: [u.scales.x.min, u.scales.x.max], layer: c.layer.canvas,
+        valToPx: (x, y, scale = 'y') => [u.valToPos(x, 'x', true), u.valToPos(y, scale, true)],
+        posToVal: (cssX) => u.posToVal(cssX, 'x'), bbox: { ...u.bbox }, over: u.over,
+        pngCanvas: (scale) => c.pngCanvas(scale), columns: () => c.columns(),
+      };
+    },
+    eye(i = 0) {
+      const v = app.eyeViews[i];
+      if (!v || !v.c || v.c.error) return v && v.c ? { error: v.c.error } : null;
+      return {
+        values: Array.from(v.c.field.values), min: v.c.field.min, max: v.c.field.max, limits: [v.scale.lo, v.scale.hi], title: v.c.title,
+        outline: v.c.geometry.outline.x_mm.length, placedLabels: v.placedLabels || [],
+        valueAt: (x, y) => v.valueAt(x, y), describe: (x, y) => v.describe(x, y),
+        plotCss: { width: v.u.bbox.width / devicePixelRatio, height: v.u.bbox.height / devicePixelRatio },
+        posToMm: (cx, cy) => [v.u.posToVal(cx, 'x'), v.u.posToVal(cy, 'y')],
+      };
+    },
+    answers: () => [...app.answers.values()].map(a => ({ model: a.model, status: a.status, grows: a.energy ? a.energy.propagates : null, g_max_j_m2: a.energy ? a.energy.g_max_j_m2 : null, critical_j_m2: a.energy ? a.energy.critical_j_m2 : null })),
+    headline: () => (document.getElementById('headline') || { textContent: '' }).textContent,
+    setTime: t => app.setTime(t),
+    apply: q => app.applyQuery(q),
+  };
+  // @ts-ignore: the documented global
+  window.vitreousTest = hook;
+}

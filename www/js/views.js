@@ -1,0 +1,333 @@
+// @ts-check
+// The charts of the page, drawn from the current results: saccade, G(t), η(t), and the sweeps
+// against δ (frequencies, G max, threshold path with each model's growth region). Pure views:
+// they read `App` (app.js) and never change its state.
+import { LineChart, PALETTE, DASHES, theme, fmt, siPrefix, vline, marker, arrow } from './charts.js';
+import { rowClass, acrMarker } from './sweeps.js';
+import { SWEEP_AMPLITUDES } from './catalog.js';
+
+export const AMP_COLORS = ['#440154', '#472d7b', '#3b528b', '#2c728e', '#21918c', '#28ae80', '#5ec962', '#addc30', '#d8c800'];
+const FAMILY = [10, 20, 30, 40, 50];
+/** Model colours in display order (first shown model blue, second vermilion, …). */
+export const MODEL_COLORS = [PALETTE[0], PALETTE[3], PALETTE[2], PALETTE[4], PALETTE[1]];
+const SHADE = ['rgba(0, 114, 178, 0.10)', 'rgba(213, 94, 0, 0.10)', 'rgba(0, 158, 115, 0.10)'];
+const ms = s => s * 1000;
+
+/** @typedef {import('./app.js').App} App */
+
+/** The energy unit that shows the current numbers in [1, 1000). @param {App} app */
+export function energyPrefix(app) {
+  const r = app.cur.shown[0] && app.cur.shown[0].res;
+  const ref = r ? Math.max(r.energy.critical_j_m2, Math.abs(r.energy.g_max_j_m2) * 1e-3) : 1;
+  const p = siPrefix(ref);
+  return { factor: p.factor, unit: `${p.prefix}J/m²` };
+}
+
+/** @param {App} app */
+export function makeCharts(app) {
+  const $ = id => document.getElementById(id);
+  const subtitle = () => app.subtitle();
+  const timeWindow = () => [0, ms(app.playEnd())];
+  const pick = x => app.setTime(x / 1000);
+  const zoom = name => r => app.setZoom(name, r);
+  const summary = (what, f) => s => { try { return `${what}. ${f(s)} The data table below the chart has every value.`; } catch { return what; } };
+  const charts = {};
+  charts.saccade = new LineChart($('plot-saccade'), {
+    name: 'saccade', title: 'Saccade: angle and angular velocity', filename: 'saccade', subtitle,
+    xLabel: 't (ms)', yLabel: 'angle (°)', y2Label: 'velocity (°/s)', height: 250, xWindow: timeWindow, onPick: pick, onZoom: zoom('saccade'),
+    describe: summary('Line chart of the eye’s angle and angular velocity against time', () => { const s = app.cur.shown[0].res.sac; return `The saccade lasts ${fmt(ms(s.duration_s), 3)} ms; its velocity peaks at ${fmt(s.peak_velocity_deg_s, 3)} °/s at ${fmt(ms(s.peak_time_s), 3)} ms.`; }),
+    overlay: (F, ctx) => {
+      const r = app.cur.shown[0]; if (!r) return;
+      vline(ctx, F, ms(r.res.sac.duration_s), { color: '#666', dash: [2, 3], label: 'saccade ends' });
+      vline(ctx, F, ms(app.currentTime()), { color: '#000', label: 't' });
+    },
+  });
+  charts.modal = new LineChart($('plot-modal'), {
+    name: 'modal', title: 'Modal contributions η(t)', filename: 'modal-contributions', subtitle,
+    xLabel: 't (ms)', yLabel: 'η (nondimensional)', height: 270, xWindow: timeWindow, onPick: pick, onZoom: zoom('modal'),
+    describe: summary('Line chart of how strongly each vibration mode is excited against time', s => `${s.series.length} modes shown; the largest is ${largest(s)}.`),
+    overlay: (F, ctx) => { if (app.cur.shown[0]) vline(ctx, F, ms(app.currentTime()), { color: '#000', label: 't' }); },
+  });
+  charts.energy = new LineChart($('plot-energy'), {
+    name: 'energy', title: 'Energy release rate G(t)', filename: 'energy-release', subtitle,
+    xLabel: 't (ms)', yLabel: 'G', height: 270, xWindow: timeWindow, onPick: pick, onZoom: zoom('energy'),
+    describe: summary('Line chart of the energy release rate G against time, with the critical level 4γ', () => app.cur.shown.map(s => `${app.cat.modelLabel(s.model)}: G max ${fmt(s.res.energy.g_max_j_m2 * 1e3, 3)} mJ/m² at ${fmt(ms(s.res.energy.time_of_max_s), 3)} ms, ${s.res.energy.propagates ? 'above' : 'below'} 4γ = ${fmt(s.res.energy.critical_j_m2 * 1e3, 3)} mJ/m².`).join(' ')),
+    overlay: (F, ctx) => {
+      if (!app.cur.shown[0]) return;
+      vline(ctx, F, ms(app.currentTime()), { color: '#000', label: 't' });
+      const pf = energyPrefix(app);
+      app.cur.shown.forEach((s, i) => marker(ctx, F, ms(s.res.energy.time_of_max_s), s.res.energy.g_max_j_m2 * pf.factor, { color: MODEL_COLORS[i], size: 5, label: i === 0 ? 'G max' : '' }));
+    },
+  });
+  charts.freq = new LineChart($('plot-freq'), {
+    name: 'freq', title: 'Natural frequencies against δ', filename: 'frequencies-vs-delta', subtitle,
+    xLabel: 'δ', yLabel: 'f (Hz)', height: 280, onZoom: zoom('freq'),
+    describe: summary('Line chart of the natural frequencies against the detachment size δ', s => `${s.series.length} frequency curves over δ = ${fmt(s.x[0], 3)} to ${fmt(s.x[s.x.length - 1], 3)}.`),
+    overlay: (F, ctx) => {
+      const d = app.cur.inputs.detachment;
+      vline(ctx, F, d, { color: '#000', label: 'now' });
+      app.cur.shown.forEach((s, i) => { for (const f of freqsOf(app, s.backend.modes.modes.map(m => m.frequency_hz), s.backend.modes.modes.map(m => m.symmetric))) marker(ctx, F, d, f, { color: MODEL_COLORS[i], size: 4 }); });
+    },
+  });
+  charts.gmax = new LineChart($('plot-gmax'), {
+    name: 'gmax', title: 'Peak energy release rate against δ', filename: 'gmax-vs-delta', subtitle,
+    xLabel: 'δ', yLabel: 'G max', height: 280, onZoom: zoom('gmax'),
+    describe: summary('Line chart of the peak energy release rate against δ for saccades of 10° to 50°, with the critical level 4γ', s => `${s.x.length} detachment sizes.`),
+    overlay: (F, ctx) => {
+      vline(ctx, F, app.cur.inputs.detachment, { color: '#000', label: 'now' });
+      const pf = energyPrefix(app);
+      app.cur.shown.forEach((s, i) => marker(ctx, F, app.cur.inputs.detachment, s.res.energy.g_max_j_m2 * pf.factor,
+        { color: MODEL_COLORS[i], size: 6, fill: s.res.energy.propagates, label: i === 0 ? `${fmt(app.cur.inputs.amplitude_deg, 3)}°` : '' }));
+    },
+  });
+  charts.threshold = new LineChart($('plot-threshold'), {
+    name: 'threshold', title: 'Threshold path: critical saccade amplitude against detachment size', filename: 'threshold-path', subtitle,
+    xLabel: 'δ (detachment size)', yLabel: 'A_cr (°)', height: 330, onZoom: zoom('threshold'),
+    describe: summary('Chart of the critical saccade amplitude A_cr against δ; above a model’s curve the detachment grows', () => thresholdSummary(app)),
+    yRange: (u, lo, hi) => [0, Math.max(55, (app.cur.inputs.amplitude_deg || 0) + 5, Number.isFinite(hi) ? hi + 3 : 0)],
+    overlay: (F, ctx) => drawThresholdOverlay(app, F, ctx),
+    underlay: (F, ctx) => drawGrowthRegions(app, F, ctx),
+  });
+  return charts;
+}
+
+const largest = s => { let best = '', b = -1; for (const x of s.series) { let p = 0; for (let i = 0; i < x.values.length; i++) p = Math.max(p, Math.abs(x.values[i])); if (p > b) { b = p; best = x.label; } } return best; };
+
+/** The frequencies the view asks for: the first `freqCount`, of all / symmetric / anti-symmetric modes. @param {App} app */
+function freqsOf(app, freqs, symmetric) {
+  const v = app.state.view;
+  const out = [];
+  for (let k = 0; k < freqs.length && out.length < v.freqCount; k++) {
+    if (v.freqSym !== 'all' && symmetric && (symmetric[k] ? 'sym' : 'anti') !== v.freqSym) continue;
+    out.push(freqs[k]);
+  }
+  return out;
+}
+
+/** @param {App} app */
+function thresholdSummary(app) {
+  const sw = app.sweeps, crit = app.cur.shown[0].res.energy.critical_j_m2;
+  return sw.models.map(m => {
+    const rows = sw.rows[m] || [];
+    const acr = rows.filter(r => r && Number.isFinite(r.critical_amplitude_deg));
+    const cls = rows.map(r => rowClass(r, crit));
+    return `${app.cat.modelLabel(m)}: A_cr found at ${acr.length} of ${rows.length} sizes${acr.length ? ` (${fmt(Math.min(...acr.map(r => r.critical_amplitude_deg)), 3)}° to ${fmt(Math.max(...acr.map(r => r.critical_amplitude_deg)), 3)}°)` : ''}; ${cls.filter(c => c === 'above').length} above 50°, ${cls.filter(c => c === 'below').length} below 10°.`;
+  }).join(' ');
+}
+
+/** @param {App} app */
+export function drawSaccade(app) {
+  const s = app.cur.shown[0].res.sac;
+  const series = [
+    { label: `angle ${fmt(s.amplitude_deg, 3)}° (°)`, color: PALETTE[0], values: s.angle_deg, width: 2.5 },
+    { label: `velocity ${fmt(s.amplitude_deg, 3)}° (°/s)`, color: PALETTE[3], values: s.velocity_deg_s, scale: 'y2', dash: [8, 4], width: 2 },
+  ];
+  const x = s.time_s;
+  if (app.state.view.family && app.cur.family) {
+    // other amplitudes on their own time grids, resampled onto this one (zero after their end)
+    for (const [A, fs] of app.cur.family) {
+      const f = fs[0].sac;
+      series.push({ label: `velocity ${A}° (°/s)`, color: AMP_COLORS[FAMILY.indexOf(A) * 2], scale: 'y2', width: 1.5, dash: [2, 2], values: resample(f.time_s, f.velocity_deg_s, x, 0) });
+    }
+  }
+  app.charts.saccade.update({ x: Array.from(x, ms), series, meta: { duration_s: s.duration_s, peak_time_s: s.peak_time_s, peak_velocity_deg_s: s.peak_velocity_deg_s } });
+  const frac = s.peak_time_s / s.duration_s;
+  document.getElementById('saccade-caption').textContent = `The eye's rotation angle (solid) and angular velocity (dashed) against time. The eye speeds up, reaches its peak velocity ${fmt(s.peak_velocity_deg_s, 3)} °/s at ${Math.round(frac * 100)} % of the saccade's duration (${fmt(ms(s.peak_time_s), 3)} of ${fmt(ms(s.duration_s), 3)} ms) and stops; the gel lags behind and keeps moving after the eye has stopped. Click the chart to set the time.`;
+}
+
+/** y(x) on another grid, linear; `fill` beyond its end. */
+function resample(xs, ys, at, fill) {
+  const out = new Float64Array(at.length);
+  let j = 0;
+  for (let i = 0; i < at.length; i++) {
+    const t = at[i];
+    if (t > xs[xs.length - 1]) { out[i] = fill; continue; }
+    while (j + 1 < xs.length && xs[j + 1] < t) j++;
+    const w = (t - xs[j]) / ((xs[j + 1] - xs[j]) || 1);
+    out[i] = ys[j] + (ys[Math.min(j + 1, ys.length - 1)] - ys[j]) * Math.max(0, Math.min(1, w));
+  }
+  return out;
+}
+
+/** @param {App} app */
+export function drawModal(app) {
+  const cur = app.cur;
+  if (!cur.shown.length) return;
+  const row = document.getElementById('modal-model-row');
+  row.hidden = cur.shown.length < 2;
+  const sel = /** @type {HTMLSelectElement} */ (document.getElementById('modal-model'));
+  if (cur.shown.length > 1) {
+    sel.innerHTML = cur.shown.map(s => `<option value="${s.model}">${app.cat.modelLabel(s.model)}</option>`).join('');
+    if (!cur.shown.some(s => s.model === app.state.view.modalModel)) app.state.view.modalModel = cur.shown[0].model;
+    sel.value = app.state.view.modalModel;
+  }
+  const mi = cur.shown.length > 1 ? Math.max(0, cur.shown.findIndex(s => s.model === app.state.view.modalModel)) : 0;
+  const r = cur.shown[mi].res.resp, m = cur.shown[mi].backend.modes;
+  const nt = r.time_s.length;
+  const peaks = [];
+  for (let k = 0; k < r.n_modes; k++) {
+    let p = 0; for (let i = 0; i < nt; i++) p = Math.max(p, Math.abs(r.eta[k * nt + i]));
+    peaks.push([p, k]);
+  }
+  const LIMIT = 12;
+  const chosen = (r.n_modes > 16 ? peaks.sort((a, b) => b[0] - a[0]).slice(0, LIMIT) : peaks).map(p => p[1]).sort((a, b) => a - b);
+  app.charts.modal.update({
+    x: Array.from(r.time_s, ms),
+    series: chosen.map((k, i) => {
+      const md = m.modes[k];
+      return {
+        label: `η${k + 1}${md ? ` (${md.n},${md.j}) ${md.frequency_hz.toFixed(2)} Hz` : ''}`,
+        color: PALETTE[i % PALETTE.length], dash: DASHES[Math.floor(i / PALETTE.length) % DASHES.length],
+        values: r.eta.subarray(k * nt, (k + 1) * nt),
+      };
+    }),
+    meta: { model: cur.shown[mi].model, n_modes: r.n_modes, shown: chosen.map(k => k + 1) },
+  });
+}
+
+/** @param {App} app */
+export function drawEnergy(app) {
+  const pf = energyPrefix(app), cur = app.cur;
+  const r0 = cur.shown[0].res;
+  const many = cur.shown.length > 1;
+  const series = cur.shown.map((s, i) => ({
+    label: `G ${many ? app.cat.modelLabel(s.model) + ' ' : ''}${fmt(cur.inputs.amplitude_deg, 3)}° (${pf.unit})`,
+    color: MODEL_COLORS[i], width: 2.5, dash: DASHES[i],
+    values: Array.from(s.res.energy.g_j_m2, x => x * pf.factor),
+  }));
+  const x = r0.energy.time_s;
+  if (app.state.view.family && cur.family) {
+    for (const [A, fs] of cur.family) fs.forEach((f, i) => series.push({
+      label: `G ${many ? app.cat.modelLabel(cur.shown[i].model) + ' ' : ''}${A}° (${pf.unit})`, color: AMP_COLORS[FAMILY.indexOf(A) * 2], width: 1.5, dash: DASHES[i],
+      values: Array.from(resample(f.energy.time_s, f.energy.g_j_m2, x, 0), y => y * pf.factor),
+    }));
+  }
+  series.push({ label: `critical 4γ (${pf.unit})`, color: '#000', dash: [6, 4], width: 1.5, values: Array.from(x, () => r0.energy.critical_j_m2 * pf.factor) });
+  app.charts.energy.update({
+    x: Array.from(x, ms), yLabel: `G (${pf.unit})`, series,
+    meta: cur.shown.map(s => ({ model: s.model, g_max_j_m2: s.res.energy.g_max_j_m2, time_of_max_s: s.res.energy.time_of_max_s, critical_j_m2: s.res.energy.critical_j_m2, propagates: s.res.energy.propagates })),
+  });
+  const neg = cur.shown.some(s => Math.min(...s.res.energy.g_j_m2) < 0);
+  document.getElementById('energy-caption').innerHTML = `The energy per unit area that the moving gel makes available to peel the detachment further (G). If G rises above the dashed critical level 4γ — the bond energy at both edges a and b — the detachment grows.${neg ? ' <strong>G dips below zero</strong> here: the gel’s damping (viscous) stress and its kinetic energy take energy from the edges at those moments; a negative G never grows a detachment.' : ''} Click the chart to set the time.`;
+}
+
+/** @param {App} app */
+export function drawSweepCharts(app) {
+  const cur = app.cur, sw = app.sweeps;
+  if (!cur.ok) return;
+  const pf = energyPrefix(app);
+  sw.drawnVersion = sw.version;
+  sw.drawnPrefix = pf.unit;
+  const models = sw.models.length ? sw.models : cur.shown.map(s => s.model);
+  const idx = sw.detachments.map((_, i) => i).filter(i => models.some(m => sw.rows[m] && sw.rows[m][i]));
+  const X = idx.map(i => sw.detachments[i]);
+  const many = models.length > 1;
+  const name = m => (many ? app.cat.modelLabel(m) + ' ' : '');
+  const crit = cur.shown[0].res.energy.critical_j_m2;
+  // frequencies against δ
+  {
+    const series = [];
+    models.forEach((m, mi) => {
+      const lists = idx.map(i => { const r = sw.rows[m][i]; return r ? freqsOf(app, r.frequency_hz, r.symmetric) : []; });
+      const K = Math.max(0, ...lists.map(l => l.length));
+      for (let k = 0; k < K; k++) series.push({ label: `f${k + 1} ${name(m)}(Hz)`, color: PALETTE[k % PALETTE.length], dash: DASHES[mi], width: 2, values: lists.map(l => l[k] ?? NaN) });
+    });
+    const symNote = app.state.view.freqSym === 'all' ? '' : ` (${app.state.view.freqSym === 'sym' ? 'symmetric' : 'anti-symmetric'} modes)`;
+    if (!idx.length) app.charts.freq.update({ x: [cur.inputs.detachment], series: [{ label: 'f (sweep pending)', color: '#777', values: [NaN] }] });
+    else app.charts.freq.update({ x: X, series, yLabel: 'f (Hz)' + symNote });
+  }
+  // G max against δ
+  {
+    const series = [];
+    models.forEach((m, mi) => SWEEP_AMPLITUDES.forEach((A, a) => series.push({
+      label: `${A}° ${name(m)}(${pf.unit})`, color: AMP_COLORS[a], dash: DASHES[mi], width: 2,
+      values: idx.map(i => (sw.rows[m][i] ? sw.rows[m][i].g_max_j_m2[a] * pf.factor : NaN)),
+    })));
+    const xs = idx.length ? X : [cur.inputs.detachment];
+    series.push({ label: `critical 4γ (${pf.unit})`, color: '#000', dash: [6, 4], width: 1.5, values: xs.map(() => crit * pf.factor) });
+    app.charts.gmax.update({ x: xs, yLabel: `G max (${pf.unit})`, series });
+  }
+  // threshold path: per model, stable / unstable parts and the out-of-window markers
+  {
+    const series = [], csvExtra = [];
+    models.forEach((m, mi) => {
+      const rows = idx.map(i => sw.rows[m][i]);
+      const acr = rows.map(r => (r ? r.critical_amplitude_deg : NaN));
+      const csv = rows.map(r => acrMarker(r, crit));
+      const stab = sw.stability[m] ? idx.map(i => sw.stability[m][i]) : null;
+      csvExtra.push({ name: `${name(m)}A_cr (° or marker)`, values: csv }, { name: `${name(m)}stability`, values: sw.stability[m] ? idx.map(i => sw.stability[m][i]) : [] });
+      if (!stab) { series.push({ label: `${name(m)}A_cr (°, sweep running)`, color: '#777', width: 2, values: acr, points: true, pointSize: 5 }); return; }
+      const seg = j => { let s = stab[j]; if (s === 'none' && j + 1 < stab.length) s = stab[j + 1]; return s; };
+      const part = cls => acr.map((a, j) => ((j > 0 && seg(j - 1) === cls && !Number.isNaN(acr[j - 1])) || (j + 1 < acr.length && seg(j) === cls && !Number.isNaN(acr[j + 1])) || stab[j] === cls ? a : NaN));
+      const st = part('stable'), un = part('unstable');
+      series.push({ label: `${name(m)}stable (A_cr rises with δ)`, color: mi ? '#56B4E9' : '#0072B2', width: 3.5, values: st, points: true, pointSize: 5 });
+      series.push({ label: `${name(m)}unstable (A_cr falls with δ)`, color: mi ? '#CC79A7' : '#D55E00', width: 3.5, dash: [9, 5], values: un, points: true, pointSize: 5 });
+      const other = acr.map((a, j) => (Number.isFinite(a) && !Number.isFinite(st[j]) && !Number.isFinite(un[j]) ? a : NaN));
+      if (other.some(Number.isFinite)) series.push({ label: `${name(m)}A_cr (stability not determined)`, color: mi ? '#999' : '#555', width: 2, values: other, points: true, pointSize: 7 });
+      const cls = rows.map(r => rowClass(r, crit));
+      if (cls.includes('below')) series.push({ label: `${name(m)}A_cr < 10° (grows at every amplitude)`, color: mi ? '#CC79A7' : '#D55E00', pointsOnly: true, pointSize: 6, values: cls.map(c => (c === 'below' ? 10 : NaN)) });
+      if (cls.includes('above')) series.push({ label: `${name(m)}A_cr > 50° (no growth up to 50°)`, color: mi ? '#56B4E9' : '#0072B2', pointsOnly: true, pointSize: 6, values: cls.map(c => (c === 'above' ? 50 : NaN)) });
+    });
+    app.charts.threshold.update({
+      x: idx.length ? X : [cur.inputs.detachment], series: idx.length ? series : [{ label: 'A_cr (sweep pending)', color: '#777', values: [NaN] }],
+      meta: { amplitudes_deg: SWEEP_AMPLITUDES, stability: sw.stability, detachments: X, models }, csvExtra,
+      csvComment: 'A_cr columns: a number (°) where the critical amplitude lies in 10°–50°; "below 10°" where even 10° grows the detachment; "above 50°" where no saccade up to 50° does.',
+    });
+  }
+  for (const id of ['plot-freq', 'plot-gmax', 'plot-threshold']) document.getElementById(id).dataset.rows = String(idx.length);
+}
+
+/** Each model's growth region (above its A_cr curve), in its own colour. @param {App} app */
+function drawGrowthRegions(app, F, ctx) {
+  const sw = app.sweeps;
+  const models = sw.models;
+  if (!models.length || !F.data || F.data[0].length < 2) return;
+  const xs = F.data[0];
+  const { top } = F.bbox;
+  ctx.save();
+  models.forEach((m, mi) => {
+    const rows = xs.map(x => { const i = sw.detachments.indexOf(x); return i >= 0 && sw.rows[m] ? sw.rows[m][i] : null; });
+    const ys = rows.map(r => (r && Number.isFinite(r.critical_amplitude_deg) ? r.critical_amplitude_deg : null));
+    ctx.fillStyle = SHADE[mi % SHADE.length];
+    let run = [];
+    const flush = () => {
+      if (run.length > 1) {
+        ctx.beginPath();
+        ctx.moveTo(F.valToPos(run[0][0], 'x'), top);
+        for (const [x, y] of run) ctx.lineTo(F.valToPos(x, 'x'), F.valToPos(y, 'y'));
+        ctx.lineTo(F.valToPos(run[run.length - 1][0], 'x'), top);
+        ctx.closePath(); ctx.fill();
+      }
+      run = [];
+    };
+    xs.forEach((x, i) => (ys[i] == null ? flush() : run.push([x, ys[i]])));
+    flush();
+    const valid = xs.map((x, i) => [x, ys[i]]).filter(p => p[1] != null);
+    if (valid.length) {
+      const [x] = valid[Math.floor(valid.length / 2)];
+      ctx.fillStyle = mi ? '#8a3300' : '#00477a';
+      ctx.font = `italic ${(theme.big || theme.presentHeight ? 18 : 13) * F.px}px system-ui, sans-serif`;
+      ctx.textAlign = 'center';
+      ctx.fillText(`↑ grows${models.length > 1 ? ' (' + app.cat.modelLabel(m) + ')' : ''}`, F.valToPos(x, 'x'), top + (18 + 18 * mi) * F.px);
+    }
+  });
+  ctx.restore();
+}
+
+/** @param {App} app */
+function drawThresholdOverlay(app, F, ctx) {
+  const d = app.cur.inputs.detachment, A = app.cur.inputs.amplitude_deg;
+  const p = app.sweeps.prog;
+  app.cur.shown.forEach((s, i) => {
+    const q = p.results[s.model];
+    if (!q || q.key !== p.key || q.error || !q.result) return;
+    const r = q.result, yy = A + i * 1.2, col = i ? '#666' : '#222';
+    if (r.reason !== 'no growth' && r.stopped_at !== d) {
+      arrow(ctx, F, d, yy, r.stopped_at, yy, { color: col, width: 3, dash: i ? [6, 4] : [] });
+      for (const x of r.detachment) marker(ctx, F, x, yy, { color: col, size: 2.5 });
+      marker(ctx, F, r.stopped_at, yy, { color: col, size: 3, label: (app.cur.shown.length > 1 ? app.cat.modelLabel(s.model) + ': ' : '') + r.reason });
+    }
+  });
+  const grows = app.cur.shown.some(s => s.res.energy.propagates);
+  marker(ctx, F, d, A, { color: '#000', fill: grows, size: 8, label: `now (δ ${fmt(d, 3)}, ${fmt(A, 3)}°)` });
+}
