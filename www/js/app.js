@@ -37,6 +37,7 @@ export class App {
     this.v = v;
     this.cat = new Catalog(v.catalog());
     this.perf = { updates: [], count: 0, last: null, wasmInitMs: 0, loadMs: 0, firstUpdateMs: 0, sweepMs: 0 };
+    /** @type {{fieldCalls: number, sweepsStarted: number}} */
     this.stats = { fieldCalls: 0, sweepsStarted: 0 };
     this.errors = [];
     this.ready = false;
@@ -394,7 +395,8 @@ export class App {
       return { ...base, acr: this.acrText(m), runaway: this.sweeps.models.includes(m) ? this.sweeps.risesEverywhere(m, this.cur.inputs.detachment) : null };
     });
     // shown models first, in their order
-    list.sort((a, b) => (this.cur.models.indexOf(b.model) >= 0) - (this.cur.models.indexOf(a.model) >= 0) || this.cur.models.indexOf(a.model) - this.cur.models.indexOf(b.model));
+    const rank = m => { const i = this.cur.models.indexOf(m); return i < 0 ? 99 : i; };
+    list.sort((a, b) => rank(a.model) - rank(b.model));
     renderResultCard($('summary'), { cat: this.cat, answers: list, inputs: this.cur.inputs, geometry: this.cur.shown[0].backend.geometry, extentMm: this.extentMm(), uncertainty: this.uncertainty, fitWarning: this.fitWarning(this.cur.inputs.amplitude_deg) });
   }
 
@@ -557,7 +559,7 @@ export class App {
   // ---------------------------------------------------------------- controls
   buildControls() {
     const cat = this.cat;
-    $('model-radios').innerHTML = cat.models.map(m => `<label class="radio"><input type="radio" name="model" value="${m.name}"> <span>${term(m.name in { constrained: 1, full: 1, vonly: 1 } ? m.name : 'fe', esc(m.label))}${m.converged ? ' <span class="tag conv">converged</span>' : ''}</span></label>`).join('');
+    $('model-radios').innerHTML = cat.models.map(m => `<label class="radio" title="${esc(m.help)}"><input type="radio" name="model" value="${m.name}"> <span>${esc(m.label)}${m.converged ? ' <span class="tag conv">converged</span>' : ''}</span></label>`).join('');
     $('quantity').innerHTML = cat.quantities.map(q => `<option value="${q.name}">${esc(q.symbol)} — ${esc(q.label)}</option>`).join('');
     const R = this.state.inputs.eye_radius_mm;
     $('delta-presets').innerHTML = SEED_DELTAS.map(([name, d]) => `<button type="button" data-delta="${d}">${name} ${(Number(d) * R).toFixed(2)} mm</button>`).join('');

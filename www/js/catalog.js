@@ -5,7 +5,11 @@
 // input the solver adds appears without a page edit.
 
 /** @typedef {import('../pkg/vitreous.js').Catalog} RawCatalog */
-/** @typedef {import('../pkg/vitreous.js').InputSpec} InputSpec */
+/**
+ * An input of the catalog. (The generated declaration makes InputSpec extend the union InputKind,
+ * which TypeScript cannot express as an interface: its kind fields are spelled out here.)
+ * @typedef {import('../pkg/vitreous.js').InputSpec & {kind: 'number' | 'optional_number' | 'count' | 'choice', min?: number | null, max?: number | null, absent?: string, options?: import('../pkg/vitreous.js').ChoiceInfo[]}} InputSpec
+ */
 /** @typedef {import('../pkg/vitreous.js').Inputs} Inputs */
 
 /**
@@ -49,16 +53,16 @@ export class Catalog {
   constructor(raw) {
     this.raw = raw;
     /** @type {InputSpec[]} */
-    this.inputs = raw.inputs;
+    this.inputs = /** @type {InputSpec[]} */ (raw.inputs);
     /** @type {Inputs} */
     this.defaults = raw.defaults;
     /** @type {ModelInfo[]} */
     this.models = raw.models;
     this.quantities = raw.quantities;
     /** @type {Map<string, InputSpec>} */
-    this.byKey = new Map(raw.inputs.map(i => [i.key, i]));
+    this.byKey = new Map(this.inputs.map(i => [i.key, i]));
     /** @type {Map<string, InputSpec>} */
-    this.byUrl = new Map(raw.inputs.map(i => [i.url, i]));
+    this.byUrl = new Map(this.inputs.map(i => [i.url, i]));
   }
 
   /** @param {string} name @returns {ModelInfo | undefined} */

@@ -197,13 +197,13 @@ export class LineChart {
     const data = [plotColumn(spec.x), ...spec.series.map(s => plotColumn(s.values))];
     const r = this.xRange();
     if (this.u && sig === this.sig) {
-      this.u.setData(data);
+      this.u.setData(/** @type {any} */ (data));
       if (r) this.u.setScale('x', { min: r[0], max: r[1] });
     } else {
       this.sig = sig;
       if (this.u) this.u.destroy();
       this.el.textContent = '';
-      this.u = new uPlot(this.options(spec), data, this.el);
+      this.u = new uPlot(this.options(spec), /** @type {any} */ (data), this.el);
       if (r) this.u.setScale('x', { min: r[0], max: r[1] });
       this.wireMouse();
     }
@@ -241,6 +241,7 @@ export class LineChart {
     if (this.cfg.overlay) this.cfg.overlay(liveFrame(this.layer.u), ctx);
   }
 
+  /** @returns {any} uPlot options */
   options(spec) {
     const f = fontPx(), ls = lineScale();
     const font = `${f}px system-ui, sans-serif`;

@@ -151,7 +151,7 @@ export class EyeView {
       },
     };
     this.plotEl.textContent = '';
-    this.u = new uPlot(opts, [[x0, x1], [null, null]], this.plotEl);
+    this.u = new uPlot(/** @type {any} */ (opts), [[x0, x1], [null, null]], this.plotEl);
     this.buildBar(s);
   }
 
@@ -504,7 +504,7 @@ export class EyeView {
       hooks: { draw: [u => this.drawBar(u)] },
     };
     this.barEl.textContent = '';
-    this.bar = new uPlot(opts, [[0, 1]], this.barEl);
+    this.bar = new uPlot(/** @type {any} */ (opts), [[0, 1]], this.barEl);
   }
 
   barLabel() { return `${this.c.label} (${this.c.unit === '1' ? 'normalised' : this.c.unit})`; }

@@ -17,6 +17,9 @@ const STANDALONE = globalThis.__VITREOUS_STANDALONE__;
 
 export const standalone = !!STANDALONE;
 
+/** @type {Promise<{files: string[]}> | null} */
+let manifest = null;
+
 /** Base URL of the page's files (this module sits in js/). */
 const BASE = standalone ? null : new URL('../', import.meta.url);
 
@@ -58,6 +61,10 @@ export function makeWorker(name) {
  */
 export async function loadData(name) {
   if (STANDALONE) return STANDALONE.data[name] ?? null;
+  // only the files data/manifest.json lists are fetched: a missing table is normal, not an error
+  if (!manifest) manifest = fetch(new URL('data/manifest.json', BASE)).then(r => (r.ok ? r.json() : { files: [] })).catch(() => ({ files: [] }));
+  const m = await manifest;
+  if (!Array.isArray(m.files) || !m.files.includes(name)) return null;
   try {
     const r = await fetch(new URL(`data/${name}`, BASE));
     if (!r.ok) return null;

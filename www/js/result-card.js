@@ -19,6 +19,7 @@ import { fmt, siPrefix } from './charts.js';
  * @property {import('../pkg/vitreous.js').ModeTable} [modes]
  * @property {string} acr                A_cr at this δ, in words
  * @property {boolean | null} runaway    G max rises with δ at every amplitude from here on (null: not known yet)
+ * @property {string} [key]              the inputs it was computed for
  */
 
 /**

@@ -82,6 +82,7 @@ export function readQuery(cat, search, check, range) {
 
   // models
   const names = cat.models.map(m => m.name);
+  /** @type {string[]} */
   let models = [inputs.model];
   if (p.has('model')) {
     const raw = p.get('model');

@@ -48,6 +48,9 @@ export class Sweeps {
   constructor(o) {
     this.o = o;
     this.version = 0;
+    /** what the charts last drew (views.js): the rows' version and the energy unit */
+    this.drawnVersion = -1;
+    this.drawnPrefix = '';
     this.key = null;
     this.pendingKey = null;
     /** @type {Worker | null} */
@@ -118,7 +121,7 @@ export class Sweeps {
     // a model with a matching precomputed table: its rows now (interpolated onto this δ grid's nearest rows)
     const live = models.filter(m => {
       const t = this.tables[m];
-      if (!t || JSON.stringify(sweepBase({ ...t.inputs, model: m })) !== JSON.stringify(sweepBase(inputs))) return true;
+      if (!t || JSON.stringify(sweepBase(t.inputs)) !== JSON.stringify(sweepBase(inputs))) return true;
       this.rows[m] = ds.map(d => { let best = t.rows[0]; for (const r of t.rows) if (Math.abs(r.detachment - d) < Math.abs(best.detachment - d)) best = r; return best; });
       this.stability[m] = ds.map(d => { let bi = 0; t.rows.forEach((r, i) => { if (Math.abs(r.detachment - d) < Math.abs(t.rows[bi].detachment - d)) bi = i; }); return t.stability[bi] || 'none'; });
       return false;

@@ -27,7 +27,7 @@ export function energyPrefix(app) {
 export function makeCharts(app) {
   const $ = id => document.getElementById(id);
   const subtitle = () => app.subtitle();
-  const timeWindow = () => [0, ms(app.playEnd())];
+  const timeWindow = () => /** @type {[number, number]} */ ([0, ms(app.playEnd())]);
   const pick = x => app.setTime(x / 1000);
   const zoom = name => r => app.setZoom(name, r);
   const summary = (what, f) => s => { try { return `${what}. ${f(s)} The data table below the chart has every value.`; } catch { return what; } };
