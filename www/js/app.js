@@ -820,8 +820,11 @@ export class App {
     const fig = this.state.view.fig || 'eye';
     for (const c of CARDS) $('card-' + c).classList.toggle('current', on && c === fig);
     if (on) {
-      const bar = 64, head = 70;
-      theme.presentHeight = Math.max(240, window.innerHeight - bar - head - 60);
+      // the figure fills what the bar, the card's heading and caption and the read-out leave
+      const card = $('card-' + fig), plot = card.querySelector('.plot, #eye-views');
+      const top = plot ? plot.getBoundingClientRect().top - card.getBoundingClientRect().top : 120;
+      const bar = $('present-bar').offsetHeight || 56;
+      theme.presentHeight = Math.max(220, window.innerHeight - bar - top - (fig === 'eye' ? 110 : 90));
       const h = $('card-' + fig).querySelector('h2');
       $('pb-title').textContent = `${CARDS.indexOf(fig) + 1} / ${CARDS.length}: ${h ? h.textContent : fig}${this.state.view.gallery ? ` (Figure ${this.state.view.gallery})` : ''}`;
     } else theme.presentHeight = null;

@@ -135,7 +135,7 @@ export class EyeView {
       padding: [s.pad, s.pad, 0, 0],
       scales: { x: { time: false, auto: false, range: () => this.xr }, y: { auto: false, range: () => this.yr } },
       axes: [
-        { label: 'x (mm), eye axis → posterior pole', font, labelFont, size: s.xAxis, labelSize: f + 8, grid: { stroke: '#ececec' }, stroke: '#222' },
+        { label: 'x (mm) → posterior pole', font, labelFont, size: s.xAxis, labelSize: f + 8, grid: { stroke: '#ececec' }, stroke: '#222' },
         { label: 'y (mm), lateral', font, labelFont, size: s.yAxis, labelSize: f + 8, grid: { stroke: '#ececec' }, stroke: '#222' },
       ],
       series: [{}, { label: 'field', show: false }],
@@ -370,12 +370,12 @@ export class EyeView {
     const ya = g.point_a.y_mm >= 0 ? -1 : 1;
     /** @type {{text: string, x: number, y: number, align?: CanvasTextAlign, color?: string, bold?: boolean, rotate?: boolean}[]} */
     const labels = [
-      { text: 'a', x: X(g.point_a.x_mm) + s, y: Y(g.point_a.y_mm) + ya * 1.2 * s },
-      { text: 'b', x: X(g.point_b.x_mm) + s, y: Y(g.point_b.y_mm) - ya * 1.2 * s },
+      { text: 'a', x: X(g.point_a.x_mm) + 1.1 * s, y: Y(g.point_a.y_mm) + ya * 0.9 * s },
+      { text: 'b', x: X(g.point_b.x_mm) + 1.1 * s, y: Y(g.point_b.y_mm) - ya * 0.9 * s },
       { text: 'attached gel S1', x: X(rd * 0.45), y: Y(0) - 1.4 * s, align: 'center', bold: false },
       { text: 'detached layer S2', x: X((rd + r0) / 2), y: Y(0) + 1.6 * s, align: 'center', bold: false },
       { text: 'S2', x: X((rd + r0) / 2), y: Y(0) + 1.6 * s, align: 'center', bold: false },
-      { text: 'lens', x: X(0) - 1.2 * s, y: Y(0), align: 'center', color: '#5e3c99', rotate: true },
+      { text: 'lens', x: X(0) + 1.1 * s, y: Y(0) - 4 * s, align: 'center', color: '#5e3c99', rotate: true },
       { text: 'retina', x: X(g.outline.x_mm[q]), y: Y(g.outline.y_mm[q]) - 1.2 * s, align: 'center', color: '#333' },
       { text: 'vitreous base', x: X(g.outline.x_mm[0]) + 0.6 * s, y: Y(g.outline.y_mm[0]) + (g.outline.y_mm[0] >= 0 ? 1.4 : -1.4) * s },
       { text: 'C4', x: X(g.interface.x_mm[mid]) - 0.8 * s, y: Y(g.interface.y_mm[mid]) - 1.4 * s, align: 'right' },
