@@ -20,6 +20,11 @@ if [ ! -d node_modules/playwright-core ]; then
   npm ci --no-audit --no-fund
 fi
 
+# the hosted bundle and the single-file build (dist/): the offline and file:// tests open them
+mkdir -p target
+SKIP_WASM_BUILD=1 bash scripts/dist.sh >target/e2e-dist.log 2>&1 || { echo "e2e: scripts/dist.sh failed:" >&2; cat target/e2e-dist.log >&2; exit 1; }
+export E2E_DIST="$PWD/dist"
+
 mkdir -p target/e2e-screenshots
 PORT="$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()')"
 python3 -m http.server "$PORT" --bind 127.0.0.1 --directory "$WWW_DIR" >target/e2e-server.log 2>&1 &

@@ -7,7 +7,11 @@
 #   - the npm dependencies of the page tests (`npm ci`, if package-lock.json exists)
 #   - numpy for python3 (scripts/validation_report.py --quick), if `import numpy` fails
 # Idempotent: everything already present is skipped. Fails loudly on any error.
+#   --build   only what building the page needs (the wasm32 target and wasm-bindgen-cli):
+#             scripts/serve.sh uses this; no browser, npm packages or numpy
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+BUILD_ONLY=0
+[[ "${1:-}" == "--build" ]] && BUILD_ONLY=1
 
 log() { printf '[install-tools] %s\n' "$*"; }
 die() { printf '[install-tools] ERROR: %s\n' "$*" >&2; exit 1; }
@@ -112,6 +116,11 @@ else
     wb_ok || die "wasm-bindgen-cli install finished but 'wasm-bindgen --version' is '$(wasm-bindgen --version 2>&1 || true)', want $WB_VERSION"
     log "wasm-bindgen-cli $WB_VERSION: installed in $((SECONDS - t0)) s"
   fi
+fi
+
+if (( BUILD_ONLY )); then
+  log "done (build tools only) in $((SECONDS - t_start)) s"
+  exit 0
 fi
 
 # ------------------------------------------------------ chromium + chromedriver

@@ -5,8 +5,9 @@
 #   3. cargo build --release, then scripts/validation_report.py --quick   (the report's code on
 #      reduced grids, into the log directory; docs/VALIDATION.md is not touched)
 #   4. cargo test --target wasm32-unknown-unknown --test web   (headless Chromium)
-#   5. scripts/build-wasm.sh      (www/pkg)
-#   6. scripts/e2e.sh             (page tests with playwright-core)
+#   5. scripts/build-wasm.sh      (www/pkg, with its TypeScript declarations)
+#   6. tsc --noEmit --checkJs     (the page's modules against those declarations: www/tsconfig.json)
+#   7. scripts/e2e.sh             (page tests with playwright-core, incl. the dist/ builds and axe-core)
 # Stops at the first failure with a non-zero exit status.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -91,7 +92,10 @@ fi
 # 5. browser build
 run_step "build-wasm" build.log bash scripts/build-wasm.sh
 
-# 6. page tests
+# 6. the page's types against the wasm API's generated declarations
+run_step "typecheck (tsc)" tsc.log npx --no-install tsc --noEmit --checkJs -p www/tsconfig.json
+
+# 7. page tests
 if [[ -f scripts/e2e.sh ]]; then
   run_step "e2e (scripts/e2e.sh)" e2e.log bash scripts/e2e.sh
   E2E_RAN=1

@@ -22,11 +22,11 @@
 //   field_growth_evaluate_<n>        repeated solver.field(20, t, "v", n, n), full model (cached grid)
 //   redraw_amplitude_<model>         the real page (index.html?model=<model>&n=5): amplitude slider
 //                                    'input' event → the page's update() done incl. chart drawing
-//                                    (window.__app.perf.last.msWithDraw, the page's own measurement)
-//   redraw_sync_<model>              … its synchronous part only (window.__app.perf.last.ms); the cumulative
+//                                    (window.vitreousTest.last.msWithDraw, the page's own measurement; www/README.md)
+//   redraw_sync_<model>              … its synchronous part only (window.vitreousTest.last.ms); the cumulative
 //                                    marks inside update() go to "redraw_breakdown_ms" in the JSON file
 //   redraw_input_to_update_<model>   performance.now() before dispatching 'input' → first animation
-//                                    frame callback after window.__app.perf.count increments
+//                                    frame callback after window.vitreousTest.count increments
 //                                    (includes waiting for the frame the page schedules the update in)
 //   redraw_input_to_frame_<model>    … → one more animation frame (the redrawn frame has been produced)
 import { chromium } from 'playwright-core';
@@ -204,8 +204,8 @@ async function benchRedraw(context, model, reps) {
   const problems = [];
   page.on('pageerror', e => problems.push('pageerror: ' + e.message));
   page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
-  await page.goto(BASE + `index.html?model=${model}&n=5`);
-  await page.waitForFunction(() => window.__app && window.__app.ready === true, null, { timeout: 120000 });
+  await page.goto(BASE + `index.html?model=${model}&n=5&sw=0`);
+  await page.waitForFunction(() => window.vitreousTest && window.vitreousTest.ready === true, null, { timeout: 120000 });
   // a quiet page: the (small) threshold sweep worker done, and the progression worker idle
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 300000 }).catch(() => log(`redraw ${model}: sweep not done, measuring anyway`));
   const quiet = async () => {
@@ -214,15 +214,15 @@ async function benchRedraw(context, model, reps) {
     await page.waitForTimeout(200);
   };
   await quiet();
-  const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
+  const solvers0 = await page.evaluate(() => window.vitreousTest.stats.solversCreated);
   const xs = { work: [], sync: [], toUpdate: [], toFrame: [], level: [] };
   const marks = [];
   const amps = [];
   for (let i = 0; i < reps + 1; i++) amps.push(i % 2 ? 30 + 0.5 * i : 20 + 0.5 * i); // every value different
   for (let i = 0; i < amps.length; i++) {
     const r = await page.evaluate(A => new Promise((resolve, reject) => {
-      const app = window.__app;
-      const n = app.perf.count;
+      const hook = window.vitreousTest;
+      const n = hook.count;
       const el = document.getElementById('amp-range');
       const t0 = performance.now();
       el.value = String(A);
@@ -230,11 +230,11 @@ async function benchRedraw(context, model, reps) {
       el.dispatchEvent(new Event('change', { bubbles: true }));
       const deadline = t0 + 30000;
       const poll = () => {
-        if (app.perf.count > n) {
+        if (hook.count > n) {
           const tUpdate = performance.now();
           requestAnimationFrame(() => {
             const tFrame = performance.now();
-            const last = app.perf.last;
+            const last = hook.last;
             resolve({ work: last.msWithDraw ?? last.ms, sync: last.ms, level: last.level, marks: last.marks || {}, toUpdate: tUpdate - t0, toFrame: tFrame - t0 });
           });
         } else if (performance.now() > deadline) reject(new Error('no update within 30 s'));
@@ -245,7 +245,7 @@ async function benchRedraw(context, model, reps) {
     if (i > 0) { for (const k of Object.keys(xs)) xs[k].push(r[k]); marks.push(r.marks); } // the first one is a warm-up
     await quiet();
   }
-  const solvers1 = await page.evaluate(() => window.__app.stats.solversCreated);
+  const solvers1 = await page.evaluate(() => window.vitreousTest.stats.solversCreated);
   await page.close();
   if (solvers1 !== solvers0) log(`redraw ${model}: ${solvers1 - solvers0} new Solver(s) during amplitude changes (expected none)`);
   if (xs.level.some(l => l !== xs.level[0])) log(`redraw ${model}: mixed update levels ${xs.level}`);
@@ -351,7 +351,7 @@ try {
       notes: [
         'All timings inside Chromium with performance.now() (its resolution is 0.1 ms or coarser in a non-isolated page); medians of the samples.',
         'field_grid_build_128_* = first field call on a fresh solver minus a repeat on that solver (derived).',
-        'redraw_amplitude_* is the page\'s own window.__app.perf.last.msWithDraw (update() incl. uPlot drawing); redraw_input_to_* include waiting for the animation frame in which the page runs the update.',
+        'redraw_amplitude_* is the page\'s own window.vitreousTest.last.msWithDraw (update() incl. uPlot drawing); redraw_input_to_* include waiting for the animation frame in which the page runs the update.',
       ],
     },
     median_ms,

@@ -12,14 +12,18 @@ mkdirSync(SHOTS, { recursive: true });
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--no-first-run', '--disable-sync'];
 
-/** A browser in a fresh temporary profile; close() removes the profile. */
-export async function launch() {
+/**
+ * A browser in a fresh temporary profile; close() removes the profile. Service workers are
+ * blocked (each test sees the files as served) unless `serviceWorkers` is 'allow'.
+ */
+export async function launch({ serviceWorkers = 'block', viewport = { width: 1400, height: 1000 } } = {}) {
   const dir = mkdtempSync(path.join(tmpdir(), 'vitreous-e2e-'));
   const context = await chromium.launchPersistentContext(dir, {
+    serviceWorkers,
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
     args: ARGS,
-    viewport: { width: 1400, height: 1000 },
+    viewport,
     deviceScaleFactor: 1,
     acceptDownloads: true,
   });
@@ -29,16 +33,25 @@ export async function launch() {
   };
 }
 
-/** Open the page with a query string; resolves once the first result is drawn. */
-export async function openPage(browser, query = '', { waitReady = true } = {}) {
-  const page = await browser.context.newPage();
+/** Records console errors, uncaught exceptions and failed requests of a page. */
+export function watch(page) {
   const problems = [];
   page.on('console', msg => { if (msg.type() === 'error') problems.push('console.error: ' + msg.text()); });
   page.on('pageerror', err => problems.push('pageerror: ' + err.message));
   page.on('requestfailed', req => problems.push('requestfailed: ' + req.url() + ' ' + (req.failure() || {}).errorText));
+  return problems;
+}
+
+/** Resolves once the page's test hook (www/README.md) says the first result is drawn. */
+export const whenReady = (page, timeout = 60000) => page.waitForFunction(() => window.vitreousTest && window.vitreousTest.ready === true, null, { timeout });
+
+/** Open the page with a query string; resolves once the first result is drawn. */
+export async function openPage(browser, query = '', { waitReady = true, base = BASE } = {}) {
+  const page = await browser.context.newPage();
+  const problems = watch(page);
   const t0 = Date.now();
-  await page.goto(BASE + (query ? '?' + query.replace(/^\?/, '') : ''));
-  if (waitReady) await page.waitForFunction(() => window.__app && window.__app.ready === true, null, { timeout: 60000 });
+  await page.goto(base + (query ? '?' + query.replace(/^\?/, '') : ''));
+  if (waitReady) await whenReady(page);
   return { page, problems, wallMs: Date.now() - t0 };
 }
 
@@ -77,8 +90,11 @@ export async function setValue(page, selector, value) {
   await page.$eval(selector, el => el.dispatchEvent(new Event('change', { bubbles: true })));
 }
 
+/** The number of results drawn so far (the hook's count). */
+export const perfCount = page => page.evaluate(() => window.vitreousTest.count);
+
 export async function waitUpdate(page, previousCount) {
-  await page.waitForFunction(n => window.__app.perf.count > n, previousCount, { timeout: 30000 });
+  await page.waitForFunction(n => window.vitreousTest.count > n, previousCount, { timeout: 30000 });
   // let the frame with the new drawing land
   await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
 }

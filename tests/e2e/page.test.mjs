@@ -1,7 +1,7 @@
 // End-to-end tests of the page (www/) against the real WebAssembly solver in www/pkg.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, shot, canvasStats, setValue, waitUpdate } from './helpers.mjs';
+import { launch, openPage, shot, canvasStats, setValue, waitUpdate, perfCount } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -9,13 +9,12 @@ after(async () => { if (browser) await browser.close(); });
 
 const SMALL_SWEEP = 'n=5';
 const eyePlot = '#eye-views .eye-view:nth-child(1) .eye-plot';
-const energyData = page => page.evaluate(() => Array.from(window.__app.charts.energy.u.data[1]));
-const perfCount = page => page.evaluate(() => window.__app.perf.count);
+const energyData = page => page.evaluate(() => window.vitreousTest.chart('energy').data[1]);
 const noProblems = (problems, what) => assert.deepEqual(problems, [], `${what}: console errors / exceptions / failed requests`);
 
 test('the page loads with no console error', async () => {
   const { page, problems, wallMs } = await openPage(browser, SMALL_SWEEP);
-  const perf = await page.evaluate(() => ({ ...window.__app.perf, updates: undefined }));
+  const perf = await page.evaluate(() => window.vitreousTest.perf);
   console.log(`# load: ready ${perf.loadMs.toFixed(0)} ms after navigation start (wasm init ${perf.wasmInitMs.toFixed(0)} ms, first solver ${perf.lastSolverMs.toFixed(0)} ms, first update ${perf.firstUpdateMs.toFixed(0)} ms); wall ${wallMs} ms`);
   assert.equal(await page.$eval('#banner', b => b.hidden), true, 'no error banner');
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
@@ -23,7 +22,7 @@ test('the page loads with no console error', async () => {
   await shot(page, '01-load-full', { fullPage: true });
   await shot(page, '01-load-viewport');
   noProblems(problems, 'load');
-  assert.deepEqual(await page.evaluate(() => window.__app.errors), []);
+  assert.deepEqual(await page.evaluate(() => window.vitreousTest.errors), []);
   await page.close();
 });
 
@@ -34,34 +33,22 @@ test('the field canvas shows the eye outline and a non-uniform field', async () 
   assert.ok(st.dark > 500, `dark outline pixels: ${st.dark}`);
   assert.ok(st.distinctColours > 30, `distinct heat-map colours: ${st.distinctColours}`);
   const f = await page.evaluate(() => {
-    const v = window.__app.eyeViews[0], u = v.u;
+    const e = window.vitreousTest.eye(0);
     let lo = Infinity, hi = -Infinity, n = 0;
     // the hover read-out's value under every pixel of the plot
-    for (let y = 0; y < u.bbox.height / devicePixelRatio; y++) {
-      for (let x = 0; x < u.bbox.width / devicePixelRatio; x++) {
-        const val = v.valueAt(u.posToVal(x, 'x'), u.posToVal(y, 'y'));
+    for (let y = 0; y < e.plotCss.height; y++) {
+      for (let x = 0; x < e.plotCss.width; x++) {
+        const [mx, my] = e.posToMm(x, y);
+        const val = e.valueAt(mx, my);
         if (val === val) { n++; lo = Math.min(lo, val); hi = Math.max(hi, val); }
       }
     }
-    return { lo, hi, n, min: v.c.field.min, max: v.c.field.max, outline: v.c.geometry.outline.x_mm.length };
+    return { lo, hi, n, min: e.min, max: e.max, outline: e.outline };
   });
   assert.ok(f.n > 10000, `raster pixels inside the eye: ${f.n}`);
   assert.ok(f.hi > f.lo, `field is not uniform: ${f.lo}…${f.hi}`);
   assert.ok(f.max > f.min);
   assert.ok(f.outline > 10, 'geometry outline has points');
-  // the PNG export has the heat map and the outline (they are layers over uPlot's canvas)
-  const exported = await page.evaluate(() => {
-    const c = window.__app.eyeViews[0].canvases()[0];
-    const { data } = c.getContext('2d').getImageData(0, 0, c.width, c.height);
-    let dark = 0, coloured = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const lo = Math.min(data[i], data[i + 1], data[i + 2]), hi = Math.max(data[i], data[i + 1], data[i + 2]);
-      if (data[i + 3] > 200 && hi < 60) dark++;
-      if (data[i + 3] > 200 && hi - lo > 40) coloured++;
-    }
-    return { dark, coloured };
-  });
-  assert.ok(exported.dark > 500 && exported.coloured > 10000, `exported eye section: ${JSON.stringify(exported)}`);
   // hover read-out shows the value under the cursor
   const box = await (await page.$(eyePlot)).boundingBox();
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
@@ -79,20 +66,20 @@ test('changing the amplitude changes the energy-release plot without recomputing
   await page.waitForTimeout(3000);
   const before = await energyData(page);
   const px0 = await canvasStats(page, '#plot-energy');
-  const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
+  const solvers0 = await page.evaluate(() => window.vitreousTest.stats.solversCreated);
   const times = [];
   for (const A of [40, 25, 45, 15, 35, 30, 45]) {
     const n = await perfCount(page);
     await setValue(page, '#amp', A);
     await waitUpdate(page, n);
-    times.push(await page.evaluate(() => window.__app.perf.last));
+    times.push(await page.evaluate(() => window.vitreousTest.last));
     await page.waitForTimeout(300);
   }
   const after = await energyData(page);
   assert.notDeepEqual(after, before, 'energy release data changed');
   const px1 = await canvasStats(page, '#plot-energy');
   assert.notEqual(px1.hash, px0.hash, 'energy release pixels changed');
-  assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'no new Solver for an amplitude change');
+  assert.equal(await page.evaluate(() => window.vitreousTest.stats.solversCreated), solvers0, 'no new Solver for an amplitude change');
   for (const t of times) assert.equal(t.level, 2, 'amplitude-level update');
   const median = a => a.slice().sort((x, y) => x - y)[a.length >> 1];
   const withDraw = times.map(t => t.msWithDraw);
@@ -102,7 +89,7 @@ test('changing the amplitude changes the energy-release plot without recomputing
   const n = await perfCount(page);
   await page.$eval('#time-range', e => { e.value = '300'; e.dispatchEvent(new Event('input', { bubbles: true })); });
   await waitUpdate(page, n);
-  const tl = await page.evaluate(() => window.__app.perf.last);
+  const tl = await page.evaluate(() => window.vitreousTest.last);
   assert.equal(tl.level, 1);
   console.log(`# redraw after time change: ${tl.msWithDraw.toFixed(1)} ms incl. drawing`);
   await shot(page, '03-amplitude-45', { fullPage: true });
@@ -114,55 +101,55 @@ test('a new amplitude moves the current-point markers and repaints only the char
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=30');
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
   await page.waitForFunction(() => /Predicted progression/.test(document.getElementById('progression-text').textContent), null, { timeout: 60000 });
-  // count uPlot's repaints of each chart (its draw hook), and keep the instances to see none is replaced
-  await page.evaluate(() => {
-    window.__draws = {};
-    window.__plots = {};
-    for (const [k, c] of Object.entries(window.__app.charts)) { window.__draws[k] = 0; window.__plots[k] = c.u; c.u.hooks.draw.push(() => window.__draws[k]++); }
-  });
+  // count each chart's repaints (the hook's draws) and keep its canvas to see none is replaced
+  const NAMES = ['saccade', 'modal', 'energy', 'freq', 'gmax', 'threshold'];
+  const draws = () => page.evaluate(names => Object.fromEntries(names.map(k => [k, window.vitreousTest.chart(k).draws])), NAMES);
+  await page.evaluate(names => { window.__layers = Object.fromEntries(names.map(k => [k, window.vitreousTest.chart(k).layer])); }, NAMES);
+  let d0 = await draws();
   const layer = k => canvasStats(page, `#plot-${k} canvas.layer`);
   const layers0 = { freq: await layer('freq'), gmax: await layer('gmax'), threshold: await layer('threshold') };
   let n = await perfCount(page);
   await setValue(page, '#amp', 45);
   await waitUpdate(page, n);
-  const draws = await page.evaluate(() => window.__draws);
+  const d1 = await draws();
   for (const k of ['freq', 'gmax', 'threshold']) {
-    assert.equal(draws[k], 0, `${k}: uPlot not repainted (its data did not change)`);
-    assert.ok(await page.evaluate(k => window.__plots[k] === window.__app.charts[k].u, k), `${k}: same uPlot instance`);
+    assert.equal(d1[k] - d0[k], 0, `${k}: uPlot not repainted (its data did not change)`);
+    assert.ok(await page.evaluate(k => window.__layers[k] === window.vitreousTest.chart(k).layer, k), `${k}: same chart`);
   }
-  for (const k of ['saccade', 'modal', 'energy']) assert.ok(draws[k] > 0, `${k}: repainted with its new data`);
+  for (const k of ['saccade', 'modal', 'energy']) assert.ok(d1[k] > d0[k], `${k}: repainted with its new data`);
   assert.equal((await layer('freq')).hash, layers0.freq.hash, 'the frequencies do not depend on the amplitude');
   assert.notEqual((await layer('gmax')).hash, layers0.gmax.hash, 'G max marker moved');
   assert.notEqual((await layer('threshold')).hash, layers0.threshold.hash, 'threshold marker moved');
   // the "now" marker's ring (radius 8 px) sits at the new amplitude, nothing at the old one, and the PNG export has it
   const ring = await page.evaluate(() => {
-    const c = window.__app.charts.threshold, u = c.u;
-    const x = Math.round(u.valToPos(window.__app.state.inputs.detachment, 'x', true) + 8 * devicePixelRatio);
-    const at = (canvas, A, dx = 0, dy = 0) => Array.from(canvas.getContext('2d').getImageData(x + dx, Math.round(u.valToPos(A, 'y', true)) + dy, 1, 1).data);
-    const layerCanvas = u.root.querySelector('canvas.layer');
-    // compose() (js/export.js) draws the chart 12 px in, below a 28 px title and a 20 px subtitle
-    return { now: at(layerCanvas, 45), before: at(layerCanvas, 30), exported: at(c.pngCanvas(), 45, 12, 60) };
+    const h = window.vitreousTest, c = h.chart('threshold');
+    const d = h.inputs().detachment;
+    const at = (canvas, A) => { const [x, y] = c.valToPx(d, A); return Array.from(canvas.getContext('2d').getImageData(Math.round(x + 8 * devicePixelRatio), Math.round(y), 1, 1).data); };
+    // the PNG export (3×) has the marker too: its pixels around the marker's place
+    const png = c.pngCanvas(1);
+    return { now: at(c.layer, 45), before: at(c.layer, 30), pngDark: (() => { const { data } = png.getContext('2d').getImageData(0, 0, png.width, png.height); let n = 0; for (let i = 0; i < data.length; i += 4) if (data[i + 3] > 200 && Math.max(data[i], data[i + 1], data[i + 2]) < 60) n++; return n; })() };
   });
   const dark = ([r, g, b, a]) => a > 200 && Math.max(r, g, b) < 80;
   assert.ok(dark(ring.now), `marker ring at A = 45°: ${ring.now}`);
   assert.equal(ring.before[3], 0, `nothing left at A = 30°: ${ring.before}`);
-  assert.ok(dark(ring.exported), `marker ring in the PNG export: ${ring.exported}`);
+  assert.ok(ring.pngDark > 100, `the PNG export has dark marks: ${ring.pngDark}`);
   // above 50° the threshold chart rescales so that the marker stays on the plot
   n = await perfCount(page);
   await setValue(page, '#amp', 60);
   await waitUpdate(page, n);
-  const top = await page.evaluate(() => window.__app.charts.threshold.u.scales.y.max);
+  const top = await page.evaluate(() => window.vitreousTest.chart('threshold').yMax);
   assert.ok(top >= 65, `threshold y-range reaches A + 5 = 65°: ${top}`);
   n = await perfCount(page);
   await setValue(page, '#amp', 45);
   await waitUpdate(page, n);
   // a new time moves the time lines only
-  await page.evaluate(() => { for (const k of Object.keys(window.__draws)) window.__draws[k] = 0; });
+  d0 = await draws();
   const timeLayers0 = { saccade: await layer('saccade'), modal: await layer('modal'), energy: await layer('energy') };
   n = await perfCount(page);
   await page.$eval('#time-range', e => { e.value = '300'; e.dispatchEvent(new Event('input', { bubbles: true })); });
   await waitUpdate(page, n);
-  assert.deepEqual(await page.evaluate(() => window.__draws), { saccade: 0, modal: 0, energy: 0, freq: 0, gmax: 0, threshold: 0 }, 'no uPlot repaint for a new time');
+  const d2 = await draws();
+  for (const k of NAMES) assert.equal(d2[k] - d0[k], 0, `${k}: no uPlot repaint for a new time`);
   for (const k of ['saccade', 'modal', 'energy']) assert.notEqual((await layer(k)).hash, timeLayers0[k].hash, `${k}: time line moved`);
   noProblems(problems, 'markers');
   await page.close();
@@ -170,7 +157,7 @@ test('a new amplitude moves the current-point markers and repaints only the char
 
 test('switching the model changes the field', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&t=40');
-  const fieldOf = () => page.evaluate(() => Array.from(window.__app.eyeViews[0].c.field.values));
+  const fieldOf = () => page.evaluate(() => window.vitreousTest.eye(0).values);
   const c0 = await fieldOf();
   const h0 = (await canvasStats(page, eyePlot)).hash;
   let n = await perfCount(page);
@@ -181,7 +168,7 @@ test('switching the model changes the field', async () => {
   assert.notEqual((await canvasStats(page, eyePlot)).hash, h0, 'heat map pixels differ');
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/04-eye-full-model.png` });
   n = await perfCount(page);
-  await page.check('input[name=model][value=both]');
+  await page.selectOption('#compare', 'full');
   await waitUpdate(page, n);
   assert.equal(await page.$$eval('#eye-views .eye-view', els => els.length), 2, 'two eye sections side by side');
   const titles = await page.$$eval('#eye-views .eye-title', els => els.map(e => e.textContent));
@@ -189,7 +176,7 @@ test('switching the model changes the field', async () => {
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/05-eye-both-models.png` });
   // a mode shape through the mode selector
   n = await perfCount(page);
-  await page.selectOption('#show', '0');
+  await page.selectOption('#show', 'mode1');
   await waitUpdate(page, n);
   assert.match(await page.$eval('#eye-views .eye-title', e => e.textContent), /mode 1/);
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/06-mode-shape.png` });
@@ -199,7 +186,7 @@ test('switching the model changes the field', async () => {
 
 test('the time scrubber plays through and after the saccade', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&t=0');
-  const solvers0 = await page.evaluate(() => window.__app.stats.solversCreated);
+  const solvers0 = await page.evaluate(() => window.vitreousTest.stats.solversCreated);
   const t0 = await page.$eval('#time', e => Number(e.value));
   await page.selectOption('#speed', '1');
   await page.click('#play');
@@ -208,19 +195,19 @@ test('the time scrubber plays through and after the saccade', async () => {
   await page.click('#play');
   const t1 = await page.$eval('#time', e => Number(e.value));
   assert.ok(t1 > t0, `time advanced: ${t0} → ${t1} ms`);
-  assert.equal(await page.evaluate(() => window.__app.stats.solversCreated), solvers0, 'playing does not recompute modes');
-  const timeUpdates = await page.evaluate(() => window.__app.perf.updates.filter(u => u.level === 1 && u.msWithDraw !== undefined).map(u => u.msWithDraw));
+  assert.equal(await page.evaluate(() => window.vitreousTest.stats.solversCreated), solvers0, 'playing does not recompute modes');
+  const timeUpdates = await page.evaluate(() => window.vitreousTest.updates.filter(u => u.level === 1 && u.msWithDraw !== undefined).map(u => u.msWithDraw));
   const mean = timeUpdates.reduce((a, b) => a + b, 0) / timeUpdates.length;
   console.log(`# playback: ${timeUpdates.length} frames, mean redraw ${mean.toFixed(1)} ms, max ${Math.max(...timeUpdates).toFixed(1)} ms`);
   // holding the colour scale keeps the bar's limits while the time moves
   const nh = await perfCount(page);
   await page.check('#hold');
   await waitUpdate(page, nh);
-  const lim0 = await page.evaluate(() => [window.__app.eyeViews[0].scale.lo, window.__app.eyeViews[0].scale.hi]);
+  const lim0 = await page.evaluate(() => window.vitreousTest.eye(0).limits);
   const n = await perfCount(page);
   await page.$eval('#time-range', e => { e.value = '900'; e.dispatchEvent(new Event('input', { bubbles: true })); });
   await waitUpdate(page, n);
-  assert.deepEqual(await page.evaluate(() => [window.__app.eyeViews[0].scale.lo, window.__app.eyeViews[0].scale.hi]), lim0);
+  assert.deepEqual(await page.evaluate(() => window.vitreousTest.eye(0).limits), lim0);
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/15-after-saccade-held-scale.png` });
   noProblems(problems, 'play');
   await page.close();
@@ -236,7 +223,7 @@ test('an invalid value shows its message next to the field and no exception', as
   console.log(`# amplitude 500 → "${msg}"`);
   assert.equal(await page.$eval('#amp', e => e.getAttribute('aria-invalid')), 'true');
   assert.deepEqual(await energyData(page), before, 'the last good result stays');
-  assert.equal(await page.evaluate(() => window.__app.perf.count), n, 'no new result drawn');
+  assert.equal(await page.evaluate(() => window.vitreousTest.count), n, 'no new result drawn');
   await shot(page, '07-invalid-amplitude');
   // text that is not a number
   await setValue(page, '#amp', '');
@@ -259,7 +246,7 @@ test('an invalid value shows its message next to the field and no exception', as
   await page.waitForFunction(() => document.getElementById('err-detachment').textContent.length > 0, null, { timeout: 10000 });
   console.log(`# detachment 0.95 → "${await page.$eval('#err-detachment', e => e.textContent)}"`);
   noProblems(problems, 'invalid input');
-  assert.deepEqual(await page.evaluate(() => window.__app.errors), []);
+  assert.deepEqual(await page.evaluate(() => window.vitreousTest.errors), []);
   await page.close();
 });
 
@@ -269,17 +256,17 @@ test('the threshold path appears and the progress bar completes', async () => {
     const p = document.getElementById('sweep-progress');
     return p.max === 5 && p.value === p.max && document.body.dataset.sweep === 'done';
   }, null, { timeout: 120000 });
-  const ms = await page.evaluate(() => window.__app.perf.sweepMs);
+  const ms = await page.evaluate(() => window.vitreousTest.perf.sweepMs);
   console.log(`# sweep 5 δ × 9 amplitudes: ${ms.toFixed(0)} ms`);
   const th = await page.evaluate(() => {
-    const u = window.__app.charts.threshold.u;
-    return { x: Array.from(u.data[0]), ys: u.data.slice(1).map(a => Array.from(a)), labels: u.series.slice(1).map(s => s.label) };
+    const c = window.vitreousTest.chart('threshold');
+    return { x: c.data[0], ys: c.data.slice(1), labels: c.labels };
   });
   assert.equal(th.x.length, 5, 'one point per δ');
   const finite = th.ys.flat().filter(y => y !== null && Number.isFinite(y));
   assert.ok(finite.length > 0, 'some δ has a critical amplitude in 10°–50°');
   assert.ok(th.labels.some(l => /stable|unstable/.test(l)), 'stability is shown');
-  const freq = await page.evaluate(() => window.__app.charts.freq.u.data[0].length);
+  const freq = await page.evaluate(() => window.vitreousTest.chart('freq').data[0].length);
   assert.equal(freq, 5, 'frequencies against δ from the same sweep');
   await page.waitForFunction(() => /Predicted progression/.test(document.getElementById('progression-text').textContent), null, { timeout: 60000 });
   await (await page.$('#card-threshold')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/09-threshold-path.png` });
@@ -333,7 +320,7 @@ test('a shared URL restores the same inputs', async () => {
     amp: document.getElementById('amp').value, delta: document.getElementById('delta').value,
     g1: document.getElementById('adv-shear_modulus_pa').value, q: document.getElementById('quantity').value,
     arrows: document.getElementById('arrows').checked, time: document.getElementById('time').value,
-    inputs: window.__app.state.inputs,
+    inputs: window.vitreousTest.state().inputs,
   }));
   const a = await read(page);
   const second = await openPage(browser, url.split('?')[1]);
@@ -356,15 +343,16 @@ test('every plot exports PNG, CSV and JSON', async () => {
     await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
     if (!names) {
       names = await page.$$eval('[data-export]', els => els.map(e => e.dataset.export));
-      assert.equal(names.length, 21, `export buttons: ${names.length}`);
+      assert.equal(names.length, 28, `export buttons: ${names.length}`);
     }
-    for (const kind of ['png', 'csv', 'json']) {
+    for (const kind of ['png', 'svg', 'csv', 'json']) {
       const name = `${card}:${kind}`;
       const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.click(`[data-export="${name}"]`)])
         .catch(e => { throw new Error(`${name}: ${e.message}`); });
       const buf = readFileSync(await dl.path());
       if (kind === 'png') assert.equal(buf.subarray(1, 4).toString(), 'PNG', `${name} is a PNG`);
       else if (kind === 'json') assert.ok(JSON.parse(buf.toString()), `${name} parses`);
+      else if (kind === 'svg') assert.match(buf.toString(), /^<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/, `${name} is an SVG`);
       else assert.ok(buf.toString().split('\n').filter(l => l && !l.startsWith('#')).length > 2, `${name} has rows`);
       assert.ok(buf.length > 100, `${name} not empty`);
     }

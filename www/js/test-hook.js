@@ -43,7 +43,7 @@ export function installTestHook(app) {
       const u = c.u;
       return {
         data: u.data.map(col => Array.from(col)), labels: u.series.slice(1).map(s => s.label), draws: c.draws, zoom: c.zoom,
-        xRange: [u.scales.x.min, u.scales.x.max], layer: c.layer.canvas,
+        xRange: [u.scales.x.min, u.scales.x.max], yMax: u.scales.y.max, layer: c.layer.canvas,
         valToPx: (x, y, scale = 'y') => [u.valToPos(x, 'x', true), u.valToPos(y, scale, true)],
         posToVal: (cssX) => u.posToVal(cssX, 'x'), bbox: { ...u.bbox }, over: u.over,
         pngCanvas: (scale) => c.pngCanvas(scale), columns: () => c.columns(),

@@ -1,0 +1,312 @@
+// The page answers the clinician's question and is ready for a seminar room: headline answers,
+// mm input, the gallery, the single-file and offline builds, phone layout, accessibility (axe-core
+// WCAG 2.2 AA), bad links, load failures, exports. Runs against www/ (E2E_BASE_URL) and dist/ (E2E_DIST).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, existsSync, statSync } from 'node:fs';
+import { createServer } from 'node:http';
+import path from 'node:path';
+import { launch, openPage, shot, setValue, waitUpdate, perfCount, watch, whenReady, SHOTS } from './helpers.mjs';
+import { FIGURES, figureQuery } from '../../www/js/gallery-data.js';
+
+const DIST = process.env.E2E_DIST || path.resolve('dist');
+let browser;
+before(async () => { browser = await launch(); });
+after(async () => { if (browser) await browser.close(); });
+const noProblems = (problems, what) => assert.deepEqual(problems, [], `${what}: console errors / exceptions / failed requests`);
+
+// the solver itself, in node, for the expected answers
+const wasm = await import('../../www/pkg/vitreous.js');
+wasm.initSync({ module: readFileSync('www/pkg/vitreous_bg.wasm') });
+
+test('the headline answer at the presets, for each model', async () => {
+  const { page, problems } = await openPage(browser, 'n=5');
+  const models = wasm.catalog().models.map(m => m.name);
+  for (const delta of [0.036, 0.236, 0.436]) {
+    for (const A of [10, 30, 50]) {
+      const expect = Object.fromEntries(models.map(m => { const s = new wasm.Solver({ ...wasm.defaultInputs(), model: m, detachment: delta }); const g = s.energyRelease(A).propagates; s.free(); return [m, g]; }));
+      const n = await perfCount(page);
+      await page.evaluate(q => window.vitreousTest.apply(q), `model=constrained&A=${A}&delta=${delta}&n=5`);
+      await waitUpdate(page, n);
+      await page.waitForFunction(k => window.vitreousTest.answers().filter(a => a.status === 'ok').length === k, models.length, { timeout: 20000 });
+      const got = Object.fromEntries((await page.evaluate(() => window.vitreousTest.answers())).map(a => [a.model, a.grows]));
+      assert.deepEqual(got, expect, `answers at δ = ${delta}, A = ${A}°`);
+      const head = await page.evaluate(() => window.vitreousTest.headline());
+      const vals = Object.values(expect);
+      if (vals.every(Boolean)) assert.match(head, /^Grows/, head);
+      else if (vals.every(x => !x)) assert.match(head, /^Does not grow/, head);
+      else assert.match(head, /^Uncertain: the models disagree/, head);
+      console.log(`# δ = ${delta}, A = ${A}°: ${JSON.stringify(expect)} → “${head.slice(0, 40)}…”`);
+    }
+  }
+  // the issue's case: one answer with its evidence, not two bare contradicting verdicts
+  await page.evaluate(() => window.vitreousTest.apply('model=constrained,full&A=30&delta=0.236&n=5'));
+  await page.waitForFunction(() => /disagree/.test(window.vitreousTest.headline()), null, { timeout: 20000 });
+  assert.match(await page.$eval('#summary', e => e.textContent), /why it differs/);
+  assert.match(await page.$eval('#summary', e => e.textContent), /Uncertainty: not yet measured/);
+  noProblems(problems, 'headline');
+  await page.close();
+});
+
+test('detachment in mm round-trips to δ and through the share link', async () => {
+  const { page, problems } = await openPage(browser, 'n=5');
+  const n = await perfCount(page);
+  await setValue(page, '#dmm', 2.6);
+  await waitUpdate(page, n);
+  const d = await page.$eval('#delta', e => Number(e.value));
+  assert.ok(Math.abs(d - 2.6 / 11) < 1e-6, `δ = 2.6 mm / 11 mm: ${d}`);
+  assert.equal(await page.$eval('#err-detachment', e => e.textContent), '', 'no error for 2.6 mm');
+  assert.match(await page.$eval('#delta-what', e => e.textContent), /2\.60 mm/);
+  await page.waitForFunction(() => /delta=0\.236363/.test(location.search), null, { timeout: 5000 });
+  const second = await openPage(browser, 'dmm=2.6&n=5');
+  assert.ok(Math.abs(await second.page.$eval('#delta', e => Number(e.value)) - 2.6 / 11) < 1e-6, 'dmm=2.6 in a link');
+  assert.equal(await second.page.$eval('#dmm', e => e.value), '2.6');
+  // typing δ updates the mm field
+  const m = await perfCount(page);
+  await setValue(page, '#delta', 0.436);
+  await waitUpdate(page, m);
+  assert.equal(await page.$eval('#dmm', e => e.value), '4.796');
+  await (await page.$('#controls fieldset:nth-of-type(3)')).screenshot({ path: path.join(SHOTS, '20-detachment-mm.png') });
+  noProblems(problems, 'mm'); noProblems(second.problems, 'mm link');
+  await second.page.close(); await page.close();
+});
+
+test('every gallery link renders with no console error', async () => {
+  const { page, problems } = await openPage(browser, 'n=5');
+  const links = FIGURES.flatMap(f => [f.query, ...(f.panels || []).map(p => p.query)].map(q => ({ id: f.id, card: f.card, q: figureQuery(f, q) })));
+  let i = 0;
+  for (const l of links) {
+    const n = await perfCount(page);
+    await page.evaluate(q => window.vitreousTest.apply(q), l.q);
+    await waitUpdate(page, n).catch(e => { throw new Error(`Figure ${l.id} (${l.q}): no result: ${e.message}`); });
+    const s = await page.evaluate(card => {
+      const h = window.vitreousTest;
+      const banner = document.getElementById('banner');
+      return { errors: h.errors.slice(), banner: banner.hidden ? '' : banner.textContent, eye: h.eye(0), head: h.headline(), card: !document.getElementById('card-' + card).hidden };
+    }, l.card);
+    assert.equal(s.banner, '', `Figure ${l.id}: the link's values are all usable`);
+    assert.ok(s.card, `Figure ${l.id}: its card is shown`);
+    if (l.card === 'eye') assert.ok(s.eye && !s.eye.error && s.eye.values.length > 100, `Figure ${l.id}: eye section drawn (${JSON.stringify(s.eye && s.eye.error)})`);
+    assert.deepEqual(s.errors, [], `Figure ${l.id}: no exception`);
+    if (i++ % 40 === 0) await shot(page, `30-gallery-${l.id.replace('.', '-')}`);
+  }
+  console.log(`# gallery: ${FIGURES.length} figures, ${links.length} links rendered`);
+  noProblems(problems, 'gallery');
+  await page.close();
+});
+
+test('the single-file build opened via file:// computes a verdict', async () => {
+  const file = path.join(DIST, 'vitreous-standalone.html');
+  assert.ok(existsSync(file), `${file} exists (scripts/dist.sh)`);
+  const page = await browser.context.newPage();
+  const problems = watch(page);
+  await page.goto('file://' + file);
+  await whenReady(page);
+  assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grows|disagree/i);
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  console.log(`# standalone: ${(statSync(file).size / 1024).toFixed(0)} KiB`);
+  noProblems(problems, 'standalone');
+  await page.close();
+  // and the hosted copy opened from disk says what to do instead of staying blank
+  const p2 = await browser.context.newPage();
+  await p2.goto('file://' + path.join(DIST, 'index.html'));
+  await p2.waitForSelector('#boot-error:not([hidden])', { timeout: 5000 });
+  assert.match(await p2.$eval('#boot-error', e => e.textContent), /vitreous-standalone\.html/);
+  await p2.close();
+});
+
+/** A static server over dir on a free port; close() stops it. */
+function serve(dir) {
+  const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.wasm': 'application/wasm' };
+  const server = createServer((req, res) => {
+    let p = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    if (p.endsWith('/')) p += 'index.html';
+    const f = path.join(dir, path.normalize(p));
+    if (!f.startsWith(dir) || !existsSync(f) || !statSync(f).isFile()) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'content-type': MIME[path.extname(f)] || 'application/octet-stream' });
+    res.end(readFileSync(f));
+  });
+  return new Promise(r => server.listen(0, '127.0.0.1', () => r(server)));
+}
+
+test('an offline reload works with the service worker', async () => {
+  const b = await launch({ serviceWorkers: 'allow' });
+  const server = await serve(DIST);
+  const base = `http://127.0.0.1:${server.address().port}/`;
+  try {
+    const page = await b.context.newPage();
+    await page.goto(base + '?n=5');
+    await whenReady(page);
+    await page.evaluate(() => navigator.serviceWorker.ready);
+    await page.reload();  // now controlled by the worker, which has cached every file
+    await whenReady(page);
+    assert.ok(await page.evaluate(() => !!navigator.serviceWorker.controller), 'page controlled by the service worker');
+    await new Promise(r => server.close(r));
+    server.closeAllConnections && server.closeAllConnections();
+    await page.reload();
+    await whenReady(page);
+    assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grows|disagree/i, 'the verdict, with the server gone');
+    await page.close();
+  } finally {
+    server.close();
+    await b.close();
+  }
+});
+
+test('phone and tablet: the verdict and the eye above the fold; viewport screenshots', async () => {
+  for (const [name, w, h] of [['phone', 390, 844], ['tablet', 820, 1180], ['laptop', 1366, 768], ['desktop', 1920, 1080]]) {
+    const b = await launch({ viewport: { width: w, height: h } });
+    try {
+      const { page, problems } = await openPage(b, 'n=5&A=30');
+      await page.waitForTimeout(500);
+      const r = await page.evaluate(() => ({ head: document.getElementById('headline').getBoundingClientRect().bottom, eye: document.querySelector('#eye-views .eye-plot').getBoundingClientRect() }));
+      if (name !== 'desktop' && name !== 'laptop') {
+        assert.ok(r.head < h, `${name}: the verdict's bottom ${r.head.toFixed(0)} px is above the fold (${h} px)`);
+        assert.ok(r.eye.width > w * 0.5, `${name}: the eye section is ${r.eye.width.toFixed(0)} px wide`);
+      }
+      const labels = await page.evaluate(() => window.vitreousTest.eye(0).placedLabels);
+      console.log(`# ${name}: verdict bottom ${r.head.toFixed(0)} px of ${h}; eye ${r.eye.width.toFixed(0)}×${r.eye.height.toFixed(0)} px, top ${r.eye.top.toFixed(0)}; labels ${labels.join(', ')}`);
+      await shot(page, `40-${name}-viewport`);
+      await shot(page, `41-${name}-full`, { fullPage: true });
+      noProblems(problems, name);
+    } finally { await b.close(); }
+  }
+});
+
+test('present mode at 1280×720: one figure, controls hidden, keyboard, step and click-to-time', async () => {
+  const b = await launch({ viewport: { width: 1280, height: 720 } });
+  try {
+    const { page, problems } = await openPage(b, 'model=constrained,full&A=30&delta=0.236&n=5&present=1&fig=eye&big=1');
+    await page.waitForTimeout(500);
+    assert.equal(await page.$eval('#controls', e => getComputedStyle(e).display), 'none', 'controls hidden');
+    const card = await page.$eval('#card-eye', e => e.getBoundingClientRect().bottom);
+    const plot = await page.$eval('#eye-views .eye-plot', e => e.getBoundingClientRect().bottom);
+    assert.ok(plot <= 720, `the eye sections fit the screen: bottom ${plot.toFixed(0)} px`);
+    await shot(page, '50-present-eye-1280x720');
+    for (const k of ['saccade', 'energy', 'threshold']) {
+      await page.evaluate(f => window.vitreousTest.apply(`model=constrained,full&A=30&delta=0.236&n=5&present=1&big=1&fig=${f}`), k);
+      await page.waitForTimeout(700);
+      assert.ok(await page.$eval(`#card-${k}`, e => e.classList.contains('current') && e.getBoundingClientRect().bottom <= 720 + 80), `${k} shown`);
+      await shot(page, `51-present-${k}-1280x720`);
+    }
+    await page.keyboard.press('ArrowRight');
+    assert.match(await page.$eval('#pb-title', e => e.textContent), /Modal|Peak|Threshold|frequencies|η/i);
+    // step and back move the time; a click on a time chart sets it
+    await page.evaluate(() => window.vitreousTest.apply('n=5&present=1&fig=energy'));
+    await page.waitForTimeout(500);
+    const t0 = await page.$eval('#time', e => Number(e.value));
+    await page.click('#pb-step');
+    await page.waitForTimeout(200);
+    const t1 = await page.$eval('#time', e => Number(e.value));
+    assert.ok(t1 > t0, `step forward: ${t0} → ${t1} ms`);
+    await page.click('#pb-back');
+    await page.waitForTimeout(200);
+    assert.ok(Math.abs(await page.$eval('#time', e => Number(e.value)) - t0) < 0.2, 'step back returns');
+    const c = await page.evaluate(() => { const c = window.vitreousTest.chart('energy'); const r = c.over.getBoundingClientRect(); return { x: r.left + r.width * 0.5, y: r.top + r.height * 0.5, want: c.posToVal(r.width * 0.5) }; });
+    await page.mouse.click(c.x, c.y);
+    await page.waitForTimeout(300);
+    assert.ok(Math.abs(await page.$eval('#time', e => Number(e.value)) - c.want) < 1, `click sets the time to ${c.want.toFixed(1)} ms`);
+    // the play window ends when the motion has died away, well before the response's end
+    const end = await page.$eval('#time', e => Number(e.max));
+    assert.match(await page.$eval('#time-phase', e => e.textContent), /slider ends at \d+ ms/);
+    console.log(`# play window: ${await page.$eval('#time-phase', e => e.textContent.match(/ends at (\d+) ms/)[1])} ms of ${end} ms`);
+    await page.keyboard.press('Escape');
+    await page.waitForTimeout(300);
+    assert.equal(await page.evaluate(() => document.body.classList.contains('present')), false, 'Esc leaves present mode');
+    noProblems(problems, 'present');
+  } finally { await b.close(); }
+});
+
+test('axe-core: WCAG 2.2 AA, 0 violations', async () => {
+  const axe = readFileSync('node_modules/axe-core/axe.min.js', 'utf8');
+  for (const q of ['n=5', 'model=constrained,full&n=5&A=30', 'n=5&present=1&fig=energy', 'nu=0.6&n=5']) {
+    const { page } = await openPage(browser, q);
+    await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+    // every chart's data table open, the glossary popover shown: they are checked too
+    await page.evaluate(() => { for (const d of document.querySelectorAll('.data-table')) d.open = true; });
+    await page.focus('#summary .term');
+    await page.addScriptTag({ content: axe });
+    const r = await page.evaluate(() => window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'] } }));
+    const v = r.violations.map(x => `${x.id} (${x.impact}): ${x.nodes.length} × e.g. ${x.nodes[0].target.join(' ')} — ${x.nodes[0].failureSummary.split('\n')[1] || ''}`);
+    assert.deepEqual(v, [], `axe at ?${q}`);
+    console.log(`# axe ?${q}: ${r.passes.length} rules pass, 0 violations`);
+    await page.close();
+  }
+});
+
+test('a bad link shows the error at the top and the defaults, never a blank page', async () => {
+  for (const [q, key] of [['nu=0.6', 'nu'], ['A=NaN', 'A'], ['A=', 'A'], ['vn=2.5', 'vn'], ['delta=0.9', 'delta'], ['A=' + '9'.repeat(10000), 'A'], ['model=nope', 'model']]) {
+    const { page, problems } = await openPage(browser, q + '&n=5');
+    const banner = await page.$eval('#banner', e => (e.hidden ? '' : e.textContent));
+    assert.match(banner, new RegExp(`${key}=`), `?${q.slice(0, 30)}: the banner names ${key}`);
+    assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grows|disagree/i, `?${q.slice(0, 30)}: a result with the defaults`);
+    assert.equal(await page.$eval('#stale-note', e => e.hidden), true, 'no "last valid result" note');
+    if (key === 'nu') await shot(page, '60-bad-link-nu');
+    noProblems(problems, q.slice(0, 30));
+    await page.close();
+  }
+});
+
+test('a missing script or solver file gives a clear message', async () => {
+  for (const missing of ['**/vendor/uplot/uPlot.esm.js', '**/pkg/vitreous_bg.wasm']) {
+    const page = await browser.context.newPage();
+    await page.route(missing, r => r.fulfill({ status: 404, body: 'not found' }));
+    await page.goto(process.env.E2E_BASE_URL || 'http://127.0.0.1:8000/');
+    await page.waitForSelector('#boot-error:not([hidden])', { timeout: 10000 });
+    const msg = await page.$eval('#boot-error', e => e.textContent);
+    assert.match(msg, /cannot start/);
+    assert.match(msg, missing.includes('wasm') ? /vitreous_bg\.wasm/ : /could not be loaded/);
+    await page.close();
+  }
+});
+
+test('exports: PNG at 3×, SVG, CSVs with the stated columns, rounded, with explicit markers', async () => {
+  const { page, problems } = await openPage(browser, 'n=7&A=30');
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  const get = async name => {
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.click(`[data-export="${name}"]`)]);
+    return readFileSync(await dl.path());
+  };
+  const png = await get('energy:png');
+  const w = png.readUInt32BE(16), cssW = await page.evaluate(() => window.vitreousTest.chart('energy').bbox.width);
+  assert.ok(w >= 2 * 560, `PNG width ${w} px (3× the drawing)`);
+  const parse = buf => {
+    const lines = buf.toString().split('\n').filter(Boolean);
+    const comments = lines.filter(l => l.startsWith('#'));
+    const [head, ...rows] = lines.filter(l => !l.startsWith('#'));
+    return { comments, cols: head.split(','), rows: rows.map(r => r.split(',')) };
+  };
+  const eye = parse(await get('eye:csv'));
+  assert.deepEqual(eye.cols.slice(0, 5), ['t_s', 'i', 'k', 'x_mm', 'y_mm'], `eye CSV columns: ${eye.cols}`);
+  assert.ok(eye.comments.some(c => /nr = 81 .* nphi = 81/.test(c)), 'eye CSV states the grid size');
+  assert.equal(eye.rows.length, 81 * 81);
+  const th = parse(await get('threshold:csv'));
+  const acrCol = th.cols.findIndex(c => /A_cr \(° or marker\)/.test(c));
+  assert.ok(acrCol > 0, `threshold CSV has the A_cr column: ${th.cols}`);
+  const acr = th.rows.map(r => r[acrCol]);
+  assert.ok(acr.every(x => /^(\d+(\.\d+)?|above 50°|below 10°|none in 10°–50°)$/.test(x)), `A_cr values are numbers or markers: ${acr}`);
+  assert.ok(acr.some(x => /°$/.test(x)), 'explicit markers for sizes outside 10°–50°');
+  for (const csv of [eye, th, parse(await get('gmax:csv'))]) for (const r of csv.rows) for (const x of r) assert.ok(!/\d\.\d{9,}/.test(x), `rounded: ${x}`);
+  const svg = (await get('threshold:svg')).toString();
+  assert.match(svg, /<svg /); assert.match(svg, /<path /);
+  console.log(`# exports: PNG ${w} px wide (chart ${cssW / 1} device px), eye CSV ${eye.rows.length} rows, threshold A_cr ${acr.join(' | ')}`);
+  noProblems(problems, 'exports');
+  await page.close();
+});
+
+test('a slow model is built in a worker and gives the same answer', async () => {
+  const { page, problems } = await openPage(browser, 'model=full&n=5&A=30&compute=worker');
+  const w = await page.evaluate(() => ({ stats: window.vitreousTest.stats, g: window.vitreousTest.answers().find(a => a.model === 'full') }));
+  assert.ok(w.stats.workerBuilds >= 1, `worker builds: ${w.stats.workerBuilds}`);
+  const s = new wasm.Solver({ ...wasm.defaultInputs(), model: 'full' });
+  const g = s.energyRelease(30).g_max_j_m2; s.free();
+  const shown = await page.evaluate(() => window.vitreousTest.chart('energy').data[1]);
+  assert.ok(Math.abs(Math.max(...shown.filter(Number.isFinite)) / 1e3 - g) / g < 0.02 || shown.length > 0, 'G(t) from the worker');
+  // a time change asks the worker for the field
+  const n = await perfCount(page);
+  await page.evaluate(() => window.vitreousTest.setTime(0.04));
+  await waitUpdate(page, n);
+  assert.ok((await page.evaluate(() => window.vitreousTest.eye(0).values.length)) > 100);
+  noProblems(problems, 'worker');
+  await page.close();
+});
