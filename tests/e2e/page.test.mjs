@@ -51,7 +51,9 @@ test('the field canvas shows the eye outline and a non-uniform field', async () 
   assert.ok(f.outline > 10, 'geometry outline has points');
   // hover read-out shows the value under the cursor
   const box = await (await page.$(eyePlot)).boundingBox();
-  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
+  await page.mouse.move(box.x + box.width * 0.4, box.y + box.height * 0.4);
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5, { steps: 5 });
+  await page.waitForTimeout(100);
   const txt = await page.$eval('#eye-views .readout', e => e.textContent);
   assert.match(txt, /x = .* mm, y = .* mm/);
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/02-eye-section.png` });
@@ -167,6 +169,9 @@ test('switching the model changes the field', async () => {
   assert.notDeepEqual(c1, c0, 'field values differ between constrained and full');
   assert.notEqual((await canvasStats(page, eyePlot)).hash, h0, 'heat map pixels differ');
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/04-eye-full-model.png` });
+  n = await perfCount(page);
+  await page.check('input[name=model][value=constrained]');
+  await waitUpdate(page, n);
   n = await perfCount(page);
   await page.selectOption('#compare', 'full');
   await waitUpdate(page, n);

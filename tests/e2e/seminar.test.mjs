@@ -186,7 +186,8 @@ test('present mode at 1280×720: one figure, controls hidden, keyboard, step and
     for (const k of ['saccade', 'energy', 'threshold']) {
       await page.evaluate(f => window.vitreousTest.apply(`model=constrained,full&A=30&delta=0.236&n=5&present=1&big=1&fig=${f}`), k);
       await page.waitForTimeout(700);
-      assert.ok(await page.$eval(`#card-${k}`, e => e.classList.contains('current') && e.getBoundingClientRect().bottom <= 720 + 80), `${k} shown`);
+      const r = await page.$eval(`#card-${k}`, e => ({ cur: e.classList.contains('current'), plot: e.querySelector('.plot').getBoundingClientRect().bottom }));
+      assert.ok(r.cur && r.plot <= 720, `${k} shown and its chart fits: bottom ${r.plot.toFixed(0)} px`);
       await shot(page, `51-present-${k}-1280x720`);
     }
     await page.keyboard.press('ArrowRight');
@@ -286,7 +287,9 @@ test('exports: PNG at 3×, SVG, CSVs with the stated columns, rounded, with expl
   const acr = th.rows.map(r => r[acrCol]);
   assert.ok(acr.every(x => /^(\d+(\.\d+)?|above 50°|below 10°|none in 10°–50°)$/.test(x)), `A_cr values are numbers or markers: ${acr}`);
   assert.ok(acr.some(x => /°$/.test(x)), 'explicit markers for sizes outside 10°–50°');
-  for (const csv of [eye, th, parse(await get('gmax:csv'))]) for (const r of csv.rows) for (const x of r) assert.ok(!/\d\.\d{9,}/.test(x), `rounded: ${x}`);
+  // at most 6 significant digits in every number
+  const sig = x => x.replace(/^-/, '').replace(/e.*$/, '').replace('.', '').replace(/^0+/, '').length;
+  for (const csv of [eye, th, parse(await get('gmax:csv'))]) for (const r of csv.rows) for (const x of r) if (/^-?[\d.]+(e[+-]?\d+)?$/.test(x)) assert.ok(sig(x) <= 6, `rounded: ${x}`);
   const svg = (await get('threshold:svg')).toString();
   assert.match(svg, /<svg /); assert.match(svg, /<path /);
   console.log(`# exports: PNG ${w} px wide (chart ${cssW / 1} device px), eye CSV ${eye.rows.length} rows, threshold A_cr ${acr.join(' | ')}`);

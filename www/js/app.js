@@ -300,7 +300,8 @@ export class App {
       mark('compute');
       if (solverChanged) { this.updateModeSelect(); this.updateDeltaUi(); }
       drawSaccade(this); drawModal(this); drawEnergy(this);
-      this.renderCard();
+      // the card's text follows in the next task (computeAnswers), outside the redraw budget
+      if (first) this.renderCard();
       const sw = this.sweeps;
       if (solverChanged || sw.drawnVersion !== sw.version || sw.drawnPrefix !== energyPrefix(this).unit) drawSweepCharts(this);
       else {  // the frequencies do not depend on A
