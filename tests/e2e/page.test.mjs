@@ -50,6 +50,7 @@ test('the field canvas shows the eye outline and a non-uniform field', async () 
   assert.ok(f.max > f.min);
   assert.ok(f.outline > 10, 'geometry outline has points');
   // hover read-out shows the value under the cursor
+  await (await page.$(eyePlot)).scrollIntoViewIfNeeded();
   const box = await (await page.$(eyePlot)).boundingBox();
   await page.mouse.move(box.x + box.width * 0.4, box.y + box.height * 0.4);
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5, { steps: 5 });

@@ -163,6 +163,7 @@ test('phone and tablet: the verdict and the eye above the fold; viewport screens
       if (name !== 'desktop' && name !== 'laptop') {
         assert.ok(r.head < h, `${name}: the verdict's bottom ${r.head.toFixed(0)} px is above the fold (${h} px)`);
         assert.ok(r.eye.width > w * 0.5, `${name}: the eye section is ${r.eye.width.toFixed(0)} px wide`);
+        assert.ok(r.eye.top < h, `${name}: the eye section starts in the first screen: top ${r.eye.top.toFixed(0)} px`);
       }
       const labels = await page.evaluate(() => window.vitreousTest.eye(0).placedLabels);
       console.log(`# ${name}: verdict bottom ${r.head.toFixed(0)} px of ${h}; eye ${r.eye.width.toFixed(0)}×${r.eye.height.toFixed(0)} px, top ${r.eye.top.toFixed(0)}; labels ${labels.join(', ')}`);

@@ -319,6 +319,8 @@ export class App {
     if (level < LEVEL.AMPLITUDE && !solverChanged) { this.charts.saccade.redrawOverlay(); this.charts.modal.redrawOverlay(); this.charts.energy.redrawOverlay(); }
     this.sweeps.schedule(this.cur.inputs, models, this.state.view.sweepN, this.state.view.freqSym !== 'all');
     this.writeUrl();
+    // a caption that grew (e.g. the negative-G sentence) moves the figure down: fit it again
+    if (this.state.view.present && level >= LEVEL.AMPLITUDE && this.fitPresent()) for (const c of Object.values(this.charts)) c.resize();
     const dt = performance.now() - t0;
     const rec = { level, ms: dt, marks, msWithDraw: undefined };
     // uPlot draws in a microtask after setData: this one runs after those, before the frame is painted
@@ -820,6 +822,13 @@ export class App {
     $('present-bar').hidden = !on;
     const fig = this.state.view.fig || 'eye';
     for (const c of CARDS) $('card-' + c).classList.toggle('current', on && c === fig);
+    this.fitPresent();
+    if (this.cur.ok) { this.schedule(LEVEL.AMPLITUDE); drawSweepCharts(this); for (const c of Object.values(this.charts)) c.resize(); }
+  }
+  /** In present mode, the figure's height: what the bar, the card's heading and caption and the read-out leave. */
+  fitPresent() {
+    const on = this.state.view.present, fig = this.state.view.fig || 'eye';
+    const before = theme.presentHeight;
     if (on) {
       // the figure fills what the bar, the card's heading and caption and the read-out leave
       const card = $('card-' + fig), plot = card.querySelector('.plot, #eye-views');
@@ -829,7 +838,7 @@ export class App {
       const h = $('card-' + fig).querySelector('h2');
       $('pb-title').textContent = `${CARDS.indexOf(fig) + 1} / ${CARDS.length}: ${h ? h.textContent : fig}${this.state.view.gallery ? ` (Figure ${this.state.view.gallery})` : ''}`;
     } else theme.presentHeight = null;
-    if (this.cur.ok) { this.schedule(LEVEL.AMPLITUDE); drawSweepCharts(this); for (const c of Object.values(this.charts)) c.resize(); }
+    return Math.abs((theme.presentHeight || 0) - (before || 0)) > 4;
   }
 
   // ---------------------------------------------------------------- gallery, explainer
