@@ -191,6 +191,7 @@ pub fn constrained_basis(eye: &Eye, material: &Material, n_max: usize, j_max: us
                 symmetric: trial.is_excited_family(),
                 dominant: Dominant { field: Component::Circumferential, n: trial.n, j: trial.j },
                 coefficients,
+                static_correction: false,
             }
         })
         .collect();

@@ -108,6 +108,7 @@ pub fn ritz_modes(trials: &[Trial], matrices: &Matrices, material: &Material) ->
                 symmetric: t.is_excited_family(),
                 dominant: Dominant { field: t.component, n: t.n, j: t.j },
                 coefficients: c.iter().copied().collect(),
+                static_correction: false,
             });
         }
     }

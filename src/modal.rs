@@ -41,6 +41,9 @@ pub struct Mode {
     pub dominant: Dominant,
     /// Coefficients over the basis's trial functions (normalised trials).
     pub coefficients: Vec<f64>,
+    /// Not an eigenmode but the static correction of the modes a finite-element basis leaves
+    /// out (fe/eigen.rs): one more Ritz vector, orthogonal to the modes.
+    pub static_correction: bool,
 }
 
 /// Where a shape is evaluated: radius, mapped angle φ* and the side of C4 (both matter only on it).

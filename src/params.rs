@@ -241,7 +241,7 @@ impl Default for Inputs {
             load: LoadField::Printed,
             release_rate: ReleaseRate::Point,
             mesh_size: DEFAULT_MESH_SIZE,
-            fe_modes: 24,
+            fe_modes: 12,
             fe_families: FeFamilies::Excited,
         }
     }

@@ -265,19 +265,76 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
     })
 }
 
-/// y = A x for a symmetric matrix stored as its lower triangle.
-pub fn symmetric_product(lower: &SparseColMat<usize, f64>, x: &[f64]) -> Vec<f64> {
-    let mut y = vec![0.0; x.len()];
-    let a = lower.as_ref();
-    let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
-    for j in 0..x.len() {
-        for k in col_ptr[j]..col_ptr[j + 1] {
-            let (i, v) = (row_idx[k], values[k]);
-            y[i] += v * x[j];
-            if i != j {
-                y[j] += v * x[i];
+/// A symmetric sparse matrix for repeated products y = A x: both triangles in compressed columns,
+/// so that row i (= column i) is gathered without scattering.
+#[derive(Debug, Clone)]
+pub struct Symmetric {
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    values: Vec<f64>,
+}
+
+impl Symmetric {
+    /// The sum of symmetric matrices given by their lower triangles.
+    pub fn from_lower_parts(parts: &[&SparseColMat<usize, f64>]) -> Self {
+        let n = parts[0].ncols();
+        // Count the entries of every column of the full matrix, then fill.
+        let mut count = vec![0usize; n + 1];
+        for part in parts {
+            let a = part.as_ref();
+            let (col_ptr, row_idx) = (a.symbolic().col_ptr(), a.symbolic().row_idx());
+            for j in 0..n {
+                for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+                    count[j + 1] += 1;
+                    if i != j {
+                        count[i + 1] += 1;
+                    }
+                }
             }
         }
+        for j in 0..n {
+            count[j + 1] += count[j];
+        }
+        let total = count[n];
+        let (mut row_idx_out, mut values_out) = (vec![0usize; total], vec![0.0; total]);
+        let mut next = count.clone();
+        for part in parts {
+            let a = part.as_ref();
+            let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
+            for j in 0..n {
+                for k in col_ptr[j]..col_ptr[j + 1] {
+                    let i = row_idx[k];
+                    row_idx_out[next[j]] = i;
+                    values_out[next[j]] = values[k];
+                    next[j] += 1;
+                    if i != j {
+                        row_idx_out[next[i]] = j;
+                        values_out[next[i]] = values[k];
+                        next[i] += 1;
+                    }
+                }
+            }
+        }
+        Self { col_ptr: count, row_idx: row_idx_out, values: values_out }
     }
-    y
+
+    /// From the lower triangle.
+    pub fn from_lower(lower: &SparseColMat<usize, f64>) -> Self {
+        Self::from_lower_parts(&[lower])
+    }
+
+    /// A x.
+    pub fn apply(&self, x: &[f64]) -> Vec<f64> {
+        (0..self.col_ptr.len() - 1)
+            .map(|i| {
+                let range = self.col_ptr[i]..self.col_ptr[i + 1];
+                self.row_idx[range.clone()].iter().zip(&self.values[range]).map(|(&j, &v)| v * x[j]).sum()
+            })
+            .collect()
+    }
+}
+
+/// y = A x for a symmetric matrix stored as its lower triangle (one product; for many, [`Symmetric`]).
+pub fn symmetric_product(lower: &SparseColMat<usize, f64>, x: &[f64]) -> Vec<f64> {
+    Symmetric::from_lower(lower).apply(x)
 }

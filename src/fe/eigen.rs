@@ -19,20 +19,31 @@ use faer::{MatMut, Side};
 use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::error::{Result, VitreousError};
-use crate::fe::assembly::symmetric_product;
+use crate::fe::assembly::Symmetric;
 
-/// Eigenvalues (ascending) and M-orthonormal eigenvectors.
+/// Eigenvalues (ascending) and M-orthonormal eigenvectors, and the static correction if asked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Eigenpairs {
     pub values: Vec<f64>,
     pub vectors: Vec<Vec<f64>>,
+    /// (Rayleigh quotient, unit-mass vector) of the static residual of a load (see [`lowest_modes`]).
+    pub static_correction: Option<(f64, Vec<f64>)>,
 }
 
 /// Relative residual to which Ritz pairs are converged (eigenvalues then to ~its square).
 const TOLERANCE: f64 = 1e-9;
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+/// a·b with four partial sums (lets the compiler vectorise; the Lanczos loop is dominated by these).
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    let mut acc = [0.0; 4];
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
@@ -41,10 +52,10 @@ fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
     }
 }
 
-/// K + sM from their lower triangles (same pattern union).
-fn shifted(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<usize, f64>, shift: f64) -> Result<SparseColMat<usize, f64>> {
-    let mut entries = Vec::with_capacity(stiffness.compute_nnz() + mass.compute_nnz());
-    for (matrix, factor) in [(stiffness, 1.0), (mass, shift)] {
+/// Σ parts + sM from lower triangles, in one assembly.
+fn shifted(parts: &[&SparseColMat<usize, f64>], mass: &SparseColMat<usize, f64>, shift: f64) -> Result<SparseColMat<usize, f64>> {
+    let mut entries = Vec::with_capacity(parts.iter().map(|p| p.compute_nnz()).sum::<usize>() + mass.compute_nnz());
+    for (matrix, factor) in parts.iter().map(|p| (*p, 1.0)).chain(std::iter::once((mass, shift))) {
         let a = matrix.as_ref();
         let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
         for j in 0..a.ncols() {
@@ -53,37 +64,47 @@ fn shifted(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<usize, f64>
             }
         }
     }
-    SparseColMat::try_new_from_triplets(stiffness.nrows(), stiffness.ncols(), &entries).map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))
+    SparseColMat::try_new_from_triplets(mass.nrows(), mass.ncols(), &entries).map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))
 }
 
-/// The `count` lowest eigenpairs. `shift` is s > 0 (see the module docs); `null_space` selects
+/// The `count` lowest eigenpairs of K = Σ `stiffness` (lower triangles). `shift` is s > 0 (see the module docs); `null_space` selects
 /// T′. Fails (never returns unconverged values) if the Krylov space reaches its limit first.
-pub fn lowest_modes(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<usize, f64>, count: usize, shift: f64, null_space: bool) -> Result<Eigenpairs> {
-    let n = stiffness.nrows();
+///
+/// With a `load` P, also the static correction of the truncated modes (the mode-acceleration
+/// method): r = K⁻¹P⊥ with P⊥ = P − Σ_k (φ_kᵀP) Mφ_k, the static response of the modes left out.
+/// It is K- and M-orthogonal to the kept modes, so as one more Ritz vector it makes the static
+/// response of the modal sum exact and lumps the dynamics of the rest into one degree of
+/// freedom. (With a null space it is solved on the complement: Q r, exact to O(s/λ_{count+1}).)
+pub fn lowest_modes(
+    stiffness: &[&SparseColMat<usize, f64>],
+    mass: &SparseColMat<usize, f64>,
+    count: usize,
+    shift: f64,
+    null_space: bool,
+    load: Option<&[f64]>,
+) -> Result<Eigenpairs> {
+    let n = mass.nrows();
     if count == 0 || count > n {
         return Err(VitreousError::invalid("fe_modes", format!("must be from 1 to {n} for this mesh (got {count})")));
     }
-    let started = std::time::Instant::now();
     let factor: Llt<usize, f64> = shifted(stiffness, mass, shift)?
         .sp_cholesky(Side::Lower)
         .map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
-    if std::env::var_os("VITREOUS_DEBUG_LANCZOS").is_some() {
-        eprintln!("factor {:.3} s", started.elapsed().as_secs_f64());
-    }
     let solve = |rhs: &[f64]| -> Vec<f64> {
         let mut x = rhs.to_vec();
         factor.solve_in_place(MatMut::from_column_major_slice_mut(&mut x, n, 1));
         x
     };
-    let m_times = |x: &[f64]| symmetric_product(mass, x);
-    // T x = (K + sM)⁻¹ M x; Q y = y − s (K + sM)⁻¹ M y.
-    let t = |x: &[f64]| solve(&m_times(x));
+    let mass_operator = Symmetric::from_lower(mass);
+    let m_times = |x: &[f64]| mass_operator.apply(x);
+    // T x = (K + sM)⁻¹ M x; Q y = y − s (K + sM)⁻¹ M y. The operator is applied to basis vectors
+    // whose M v is known, so it takes M x.
     let project = |y: Vec<f64>| {
         let mut out = y.clone();
-        axpy(&mut out, -shift, &t(&y));
+        axpy(&mut out, -shift, &solve(&m_times(&y)));
         out
     };
-    let operator = |x: &[f64]| if null_space { project(t(x)) } else { t(x) };
+    let operator = |mx: &[f64]| if null_space { project(solve(mx)) } else { solve(mx) };
     let m_norm = |x: &[f64]| dot(x, &m_times(x)).sqrt();
 
     // A deterministic start with every component present, cleared of the null space.
@@ -110,18 +131,21 @@ pub fn lowest_modes(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<us
     let mut beta: Vec<f64> = Vec::new();
     loop {
         let j = basis.len() - 1;
-        let mut w = operator(&basis[j]);
+        let mut w = operator(&m_basis[j]);
         alpha.push(dot(&m_basis[j], &w));
         // Full reorthogonalisation; a second pass only where the first cancelled much of w
-        // (Kahan–Parlett: "twice is enough").
-        let mut before = m_norm(&w);
+        // (Kahan–Parlett: "twice is enough"). M w is updated alongside w (it is linear), so a
+        // step costs one product with M.
+        let mut mw = m_times(&w);
+        let mut before = dot(&w, &mw).sqrt();
         let mut b = before;
         for _ in 0..2 {
             for (v, mv) in basis.iter().zip(&m_basis) {
                 let c = dot(mv, &w);
                 axpy(&mut w, -c, v);
+                axpy(&mut mw, -c, mv);
             }
-            b = m_norm(&w);
+            b = dot(&w, &mw).max(0.0).sqrt();
             if b > 0.7 * before {
                 break;
             }
@@ -136,16 +160,31 @@ pub fn lowest_modes(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<us
             order.sort_by(|&x, &y| eigen.eigenvalues[y].total_cmp(&eigen.eigenvalues[x]));
             let wanted = &order[..count];
             let converged = wanted.iter().all(|&i| (b * eigen.eigenvectors[(size - 1, i)]).abs() <= TOLERANCE * eigen.eigenvalues[i].abs());
-            if std::env::var_os("VITREOUS_DEBUG_LANCZOS").is_some() {
-                eprintln!("size {size} at {:.3} s, converged {converged}", started.elapsed().as_secs_f64());
-            }
             if converged || size == limit || b == 0.0 {
                 if !converged && b != 0.0 {
                     return Err(VitreousError::NonConvergence(format!(
                         "the finite-element eigensolver did not converge {count} modes within {limit} Lanczos vectors; ask for fewer modes"
                     )));
                 }
-                return ritz_pairs(stiffness, mass, &basis, &eigen, wanted);
+                let stiffness = Symmetric::from_lower_parts(stiffness);
+                let mut pairs = ritz_pairs(&stiffness, &mass_operator, &basis, &eigen, wanted, shift, null_space)?;
+                if let Some(p) = load {
+                    let mut residual = p.to_vec();
+                    for phi in &pairs.vectors {
+                        let c = dot(phi, p);
+                        axpy(&mut residual, -c, &m_times(phi));
+                    }
+                    let mut r = solve(&residual);
+                    if null_space {
+                        r = project(r);
+                    }
+                    let norm = m_norm(&r);
+                    if norm > 0.0 && norm.is_finite() {
+                        r.iter_mut().for_each(|x| *x /= norm);
+                        pairs.static_correction = Some((dot(&r, &stiffness.apply(&r)), r));
+                    }
+                }
+                return Ok(pairs);
             }
         }
         if b == 0.0 {
@@ -153,19 +192,24 @@ pub fn lowest_modes(stiffness: &SparseColMat<usize, f64>, mass: &SparseColMat<us
         }
         beta.push(b);
         w.iter_mut().for_each(|x| *x /= b);
-        m_basis.push(m_times(&w));
+        mw.iter_mut().for_each(|x| *x /= b);
+        m_basis.push(mw);
         basis.push(w);
     }
 }
 
-/// Ritz vectors V s_i for the selected Ritz values, their Rayleigh quotients, sorted ascending,
-/// with their residuals checked.
+/// Ritz vectors V s_i for the selected Ritz values θ_i, normalised, with their Rayleigh
+/// quotients λ_i, sorted ascending. Each must map back onto its Ritz value — 1/(λ + s) for T,
+/// λ/(λ + s)² for T′ — or the pair is not an eigenpair of the pencil (a null-space vector that
+/// leaked into the Krylov space would have λ ≈ 0 and fail this).
 fn ritz_pairs(
-    stiffness: &SparseColMat<usize, f64>,
-    mass: &SparseColMat<usize, f64>,
+    stiffness: &Symmetric,
+    mass: &Symmetric,
     basis: &[Vec<f64>],
     eigen: &SymmetricEigen<f64, nalgebra::Dyn>,
     wanted: &[usize],
+    shift: f64,
+    null_space: bool,
 ) -> Result<Eigenpairs> {
     let n = basis[0].len();
     let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(wanted.len());
@@ -174,20 +218,21 @@ fn ritz_pairs(
         for (k, v) in basis.iter().enumerate() {
             axpy(&mut x, eigen.eigenvectors[(k, i)], v);
         }
-        let (kx, mx) = (symmetric_product(stiffness, &x), symmetric_product(mass, &x));
-        let (xkx, xmx) = (dot(&x, &kx), dot(&x, &mx));
+        let (xkx, xmx) = (dot(&x, &stiffness.apply(&x)), dot(&x, &mass.apply(&x)));
         let lambda = xkx / xmx;
         let scale = 1.0 / xmx.sqrt();
         x.iter_mut().for_each(|v| *v *= scale);
-        let residual = kx.iter().zip(&mx).map(|(a, b)| (a - lambda * b).powi(2)).sum::<f64>().sqrt();
-        let size = dot(&kx, &kx).sqrt() + lambda.abs() * dot(&mx, &mx).sqrt();
-        if !(lambda.is_finite() && residual <= 1e-6 * size) {
-            return Err(VitreousError::NonConvergence(format!("a finite-element mode failed its residual check (λ = {lambda:e}, residual {:e})", residual / size)));
+        let theta = eigen.eigenvalues[i];
+        let mapped = if null_space { lambda / (lambda + shift).powi(2) } else { 1.0 / (lambda + shift) };
+        if !(lambda.is_finite() && (mapped - theta).abs() <= 1e-6 * theta.abs()) {
+            return Err(VitreousError::NonConvergence(format!(
+                "a finite-element mode failed its check: its Rayleigh quotient {lambda:e} does not map onto its Ritz value {theta:e}"
+            )));
         }
         pairs.push((lambda, x));
     }
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    Ok(Eigenpairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect() })
+    Ok(Eigenpairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect(), static_correction: None })
 }
 
 #[cfg(test)]
@@ -215,14 +260,14 @@ mod tests {
         let n = 400;
         let (k, m) = laplacian(n);
         let h = std::f64::consts::PI / (n + 1) as f64;
-        let pairs = lowest_modes(&k, &m, 12, 1e-3, false).unwrap();
+        let pairs = lowest_modes(&[&k], &m, 12, 1e-3, false, None).unwrap();
         for (i, &l) in pairs.values.iter().enumerate() {
             let exact = (2.0 - 2.0 * ((i + 1) as f64 * h).cos()) / (h * h);
             assert!((l - exact).abs() <= 1e-9 * exact, "λ{i} = {l} vs {exact}");
         }
         for (i, x) in pairs.vectors.iter().enumerate() {
             for (j, y) in pairs.vectors.iter().enumerate() {
-                let mxy = dot(x, &symmetric_product(&m, y));
+                let mxy = dot(x, &crate::fe::assembly::symmetric_product(&m, y));
                 assert!((mxy - f64::from(u8::from(i == j))).abs() < 1e-9);
             }
         }
@@ -245,7 +290,7 @@ mod tests {
         let stiffness = SparseColMat::try_new_from_triplets(total, total, &entries).unwrap();
         let mass = SparseColMat::try_new_from_triplets(total, total, &(0..total).map(|i| Triplet::new(i, i, 1.0)).collect::<Vec<_>>()).unwrap();
         let h = std::f64::consts::PI / (n + 1) as f64;
-        let pairs = lowest_modes(&stiffness, &mass, 8, 1e-3, true).unwrap();
+        let pairs = lowest_modes(&[&stiffness], &mass, 8, 1e-3, true, None).unwrap();
         for (i, &l) in pairs.values.iter().enumerate() {
             let exact = (2.0 - 2.0 * ((i + 1) as f64 * h).cos()) / (h * h);
             assert!((l - exact).abs() <= 1e-8 * exact, "λ{i} = {l} vs {exact}");

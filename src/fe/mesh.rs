@@ -33,6 +33,9 @@ pub struct MeshCounts {
     pub angular: usize,
     /// Cells along each S2 ray.
     pub along_rays: usize,
+    /// Geometric layers (each half the previous) added towards a: in the last ring cell before
+    /// C4 and the last angular cell before the wall.
+    pub layers: usize,
 }
 
 /// Grading exponents: t^p clusters nodes near t = 0.
@@ -40,6 +43,20 @@ const GRADE_TO_O: f64 = 1.3;
 const GRADE_TO_A: f64 = 1.5;
 const GRADE_TO_WALL: f64 = 1.3;
 const GRADE_TO_C4: f64 = 1.3;
+/// Geometric layers towards a: where the retina changes from attached to detached (a free wall),
+/// the stresses at a are singular like a crack tip's, and P2 needs cells shrinking towards a to
+/// keep its order (tests/fe.rs: the free-wall elastic ω1 against scikit-fem's graded mesh).
+const LAYERS_TO_A: usize = 3;
+
+/// Nodes in [0, 1] clustered towards 1: u_k = 1 − (1 − k/n)^p, and the last cell split into
+/// `layers` geometric layers (sizes halving towards 1).
+fn graded(n: usize, p: f64, layers: usize) -> Vec<f64> {
+    let mut u: Vec<f64> = (0..n).map(|k| 1.0 - (1.0 - k as f64 / n as f64).powf(p)).collect();
+    let last = *u.last().expect("n ≥ 1");
+    u.extend((1..=layers).map(|k| 1.0 - (1.0 - last) * 0.5_f64.powi(k as i32)));
+    u.push(1.0);
+    u
+}
 
 impl MeshCounts {
     /// Counts for a target edge length `h` (nondimensional) on `eye`.
@@ -52,6 +69,7 @@ impl MeshCounts {
             outer: cells(eye.detachment_radius - eye.lens_edge_radius, 2),
             angular: cells(FRAC_PI_2 * eye.lens_edge_radius, 4),
             along_rays: cells(eye.detachment(), 2),
+            layers: LAYERS_TO_A,
         }
     }
 }
@@ -100,43 +118,63 @@ struct Macro {
     region: Region,
 }
 
-/// Vertex positions and macro triangles of the unsplit mesh for `eye`.
-fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<[f64; 2]>, Vec<Macro>) {
+/// Where a vertex sits in the structured coordinates of each region it belongs to: (r, t) in S1
+/// (φ = t φw(r)), (t, s) in S2 (along the ray φ = t φa, s from C4 to the wall). C4 vertices have
+/// both; O has (0, t) for any t and a has (t = 1, s) for any s, so those two take the other
+/// vertex's t or s.
+#[derive(Debug, Clone, Copy)]
+struct Vertex {
+    attached: Option<[f64; 2]>,
+    detached: Option<[f64; 2]>,
+}
+
+/// S1's coordinates: φ = t φw(r); the ring's last node lies exactly on C1 (x = 0) or the wall.
+fn attached_point(eye: &Eye, r: f64, t: f64) -> [f64; 2] {
+    let phi = t * eye.wall_angle(r);
+    match (t == 1.0, r <= eye.lens_edge_radius) {
+        (true, true) => [0.0, r],
+        (true, false) => {
+            let on_wall = wall_radius(eye.lens_distance, phi);
+            [on_wall * phi.cos(), on_wall * phi.sin()]
+        }
+        _ => [r * phi.cos(), r * phi.sin()],
+    }
+}
+
+/// S2's coordinates: the ray at φ = t φa from C4 (s = 0) to the wall (s = 1).
+fn detached_point(eye: &Eye, t: f64, s: f64) -> [f64; 2] {
+    let phi = t * eye.detachment_point_angle();
+    let rd = eye.detachment_radius;
+    let r = rd + s * (wall_radius(eye.lens_distance, phi) - rd);
+    [r * phi.cos(), r * phi.sin()]
+}
+
+/// Vertices (with their coordinates) and macro triangles of the unsplit mesh for `eye`.
+fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
     let (d0, rc, rd) = (eye.lens_distance, eye.lens_edge_radius, eye.detachment_radius);
     let mut radii = Vec::new();
     radii.extend((1..=c.inner).map(|k| d0 * (k as f64 / c.inner as f64).powf(GRADE_TO_O)));
     radii.extend((1..=c.middle).map(|k| d0 + (rc - d0) * k as f64 / c.middle as f64));
-    radii.extend((1..=c.outer).map(|k| rc + (rd - rc) * (1.0 - (1.0 - k as f64 / c.outer as f64).powf(GRADE_TO_A))));
+    radii.extend(graded(c.outer, GRADE_TO_A, c.layers).into_iter().skip(1).map(|u| rc + (rd - rc) * u));
     let nr = radii.len();
-    let nt = c.angular;
-    let t: Vec<f64> = (0..=nt).map(|j| 1.0 - (1.0 - j as f64 / nt as f64).powf(GRADE_TO_WALL)).collect();
-    let mut points = vec![[0.0, 0.0]];
-    for &r in &radii {
-        let w = eye.wall_angle(r);
+    let t = graded(c.angular, GRADE_TO_WALL, c.layers);
+    let nt = t.len() - 1;
+    let mut vertices = vec![Vertex { attached: Some([0.0, 0.0]), detached: None }];
+    for (i, &r) in radii.iter().enumerate() {
         for &tj in &t {
-            let phi = tj * w;
-            // The last node of a ring lies exactly on C1 (x = 0) or on the wall.
-            points.push(match (tj == 1.0, r <= rc) {
-                (true, true) => [0.0, r],
-                (true, false) => {
-                    let on_wall = wall_radius(d0, phi);
-                    [on_wall * phi.cos(), on_wall * phi.sin()]
-                }
-                _ => [r * phi.cos(), r * phi.sin()],
-            });
+            let on_c4 = i + 1 == nr;
+            vertices.push(Vertex { attached: Some([r, tj]), detached: on_c4.then_some([tj, 0.0]) });
         }
     }
     let ring = |i: usize, j: usize| 1 + (i - 1) * (nt + 1) + j;
-    let phi_a = eye.detachment_point_angle();
-    let m = c.along_rays;
-    let ray_base = points.len();
+    // Along the rays, clustered towards C4 (s = 0); no geometric layers there: a thin cell next
+    // to the curved C4 would invert.
+    let along: Vec<f64> = graded(c.along_rays, GRADE_TO_C4, 0).iter().rev().map(|u| 1.0 - u).collect();
+    let m = along.len() - 1;
+    let ray_base = vertices.len();
     for &tj in &t[..nt] {
-        let phi = tj * phi_a;
-        let end = wall_radius(d0, phi);
-        for k in 1..=m {
-            let s = (k as f64 / m as f64).powf(GRADE_TO_C4);
-            let r = rd + s * (end - rd);
-            points.push([r * phi.cos(), r * phi.sin()]);
+        for &sk in &along[1..] {
+            vertices.push(Vertex { attached: None, detached: Some([tj, sk]) });
         }
     }
     let a = ring(nr, nt);
@@ -160,38 +198,51 @@ fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<[f64; 2]>, Vec<Macro>) {
                 push([p, q, a], Region::Detached);
             } else {
                 let (s, u) = (ray(j + 1, k + 1), ray(j + 1, k));
-                push([p, q, s], Region::Detached);
                 push([p, s, u], Region::Detached);
+                push([p, q, s], Region::Detached);
             }
         }
     }
+    let position = |v: &Vertex| match (v.attached, v.detached) {
+        (Some([r, t]), _) => attached_point(eye, r, t),
+        (None, Some([t, s])) => detached_point(eye, t, s),
+        (None, None) => unreachable!("every vertex belongs to a region"),
+    };
     // Counter-clockwise orientation.
-    for t in &mut macros {
-        let [p, q, s] = t.vertices.map(|v| points[v]);
+    for tri in &mut macros {
+        let [p, q, s] = tri.vertices.map(|v| position(&vertices[v]));
         if (q[0] - p[0]) * (s[1] - p[1]) - (q[1] - p[1]) * (s[0] - p[0]) < 0.0 {
-            t.vertices.swap(1, 2);
+            tri.vertices.swap(1, 2);
         }
     }
-    (points, macros)
+    (vertices, macros)
 }
 
-/// The midpoint of edge p–q: on the wall when both ends are on it, on C4 when both are on C4,
-/// else the chord's. (Point a, on both, is the only node where they meet; no interior edge of this
-/// mesh joins two wall nodes or two C4 nodes.)
-fn edge_midpoint(eye: &Eye, p: [f64; 2], q: [f64; 2]) -> [f64; 2] {
-    let d0 = eye.lens_distance;
+/// The midpoint of the edge between `p` and `q`: on the wall when the edge lies on it (both
+/// ends at t = 1 in S1 or s = 1 in S2), on C4 when it lies on C4 (both at r = Rd), else the
+/// chord's. Interior edges stay straight: on straight Alfeld-split triangles the divergence of
+/// P2 fields is exactly P1 (the Scott–Vogelius pair), which keeps the shear-only law's kernel
+/// exact (fe/model.rs).
+fn edge_midpoint(eye: &Eye, p: &Vertex, q: &Vertex, region: Region, chord: [f64; 2]) -> [f64; 2] {
     let rd = eye.detachment_radius;
-    let on_wall = |x: [f64; 2]| ((x[0] - d0).hypot(x[1]) - 1.0).abs() < 1e-10;
-    let on_c4 = |x: [f64; 2]| (x[0].hypot(x[1]) - rd).abs() < 1e-10;
-    if on_wall(p) && on_wall(q) {
-        let mid = 0.5 * (p[1].atan2(p[0] - d0) + q[1].atan2(q[0] - d0));
-        return [d0 + mid.cos(), mid.sin()];
+    match region {
+        Region::Attached => {
+            let ([rp, tp], [rq, tq]) = (p.attached.expect("S1 vertex"), q.attached.expect("S1 vertex"));
+            if (tp == 1.0 && tq == 1.0) || (rp == rd && rq == rd) {
+                return attached_point(eye, 0.5 * (rp + rq), 0.5 * (tp + tq));
+            }
+        }
+        Region::Detached => {
+            let coordinates = |v: &Vertex| v.detached.or(v.attached.map(|[_, t]| [t, 0.0])).expect("S2 vertex");
+            let ([tp, sp], [tq, sq]) = (coordinates(p), coordinates(q));
+            // a (t = 1) lies on the wall and on C4: its partner says which edge this is.
+            let (sp, sq) = if tp == 1.0 { (sq, sq) } else if tq == 1.0 { (sp, sp) } else { (sp, sq) };
+            if (sp == 1.0 && sq == 1.0) || (sp == 0.0 && sq == 0.0) {
+                return detached_point(eye, 0.5 * (tp + tq), 0.5 * (sp + sq));
+            }
+        }
     }
-    if on_c4(p) && on_c4(q) {
-        let mid = 0.5 * (p[1].atan2(p[0]) + q[1].atan2(q[0]));
-        return [rd * mid.cos(), rd * mid.sin()];
-    }
-    [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])]
+    chord
 }
 
 impl Mesh {
@@ -233,7 +284,15 @@ impl Mesh {
 
     /// Node positions and P2 triangles after the Alfeld split (node order independent of Rd).
     fn split(eye: &Eye, counts: &MeshCounts) -> (Vec<[f64; 2]>, Vec<Triangle>) {
-        let (mut nodes, macros) = macro_mesh(eye, counts);
+        let (vertices, macros) = macro_mesh(eye, counts);
+        let mut nodes: Vec<[f64; 2]> = vertices
+            .iter()
+            .map(|v| match (v.attached, v.detached) {
+                (Some([r, t]), _) => attached_point(eye, r, t),
+                (None, Some([t, s])) => detached_point(eye, t, s),
+                (None, None) => unreachable!("every vertex belongs to a region"),
+            })
+            .collect();
         let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
         let mut triangles = Vec::with_capacity(3 * macros.len());
         for m in &macros {
@@ -242,7 +301,8 @@ impl Mesh {
             for (e, (i, j)) in [(0, 1), (1, 2), (2, 0)].into_iter().enumerate() {
                 let key = (v[i].min(v[j]), v[i].max(v[j]));
                 mid[e] = *edges.entry(key).or_insert_with(|| {
-                    nodes.push(edge_midpoint(eye, nodes[v[i]], nodes[v[j]]));
+                    let chord = [0.5 * (nodes[v[i]][0] + nodes[v[j]][0]), 0.5 * (nodes[v[i]][1] + nodes[v[j]][1])];
+                    nodes.push(edge_midpoint(eye, &vertices[v[i]], &vertices[v[j]], m.region, chord));
                     nodes.len() - 1
                 });
             }

@@ -5,7 +5,7 @@ use std::sync::Arc;
 use faer::sparse::{SparseColMat, Triplet};
 
 use crate::error::{Result, VitreousError};
-use crate::fe::assembly::{DofMap, Family, Representation, System, assemble, symmetric_product};
+use crate::fe::assembly::{DofMap, Family, Representation, Symmetric, System, assemble};
 use crate::fe::eigen::lowest_modes;
 use crate::fe::mesh::{Mesh, MeshCounts};
 use crate::fe::space::FeSpace;
@@ -86,9 +86,9 @@ pub fn fe_basis_on(problem: &Problem, eye: &Eye, counts: MeshCounts) -> Result<M
             kernel += kernel_dimension(&mesh, &dofs, problem.detached_wall);
         }
         let system = assemble(&mesh, &material, dofs.clone())?;
-        let stiffness = sum(&system.stiffness[0], &system.stiffness[1])?;
         let count = problem.fe.modes.min(dofs.count.saturating_sub(1)).max(1);
-        let pairs = lowest_modes(&stiffness, &system.mass, count, shift, null_space)?;
+        let load = (family == Family::Excited).then_some(system.load.as_slice());
+        let pairs = lowest_modes(&[&system.stiffness[0], &system.stiffness[1]], &system.mass, count, shift, null_space, load)?;
         blocks.push((dofs, offset));
         solved.push((system, pairs, offset));
         offset += blocks.last().map_or(0, |b| b.0.count);
@@ -98,10 +98,12 @@ pub fn fe_basis_on(problem: &Problem, eye: &Eye, counts: MeshCounts) -> Result<M
     // x/√2 there and its mirror image, so P = 2 Pᵀ(x/√2) and k̃ = xᵀKx.
     let mut modes = Vec::new();
     for (system, pairs, offset) in &solved {
-        for (lambda, x) in pairs.values.iter().zip(&pairs.vectors) {
+        let (stiffness_1, stiffness_2) = (Symmetric::from_lower(&system.stiffness[0]), Symmetric::from_lower(&system.stiffness[1]));
+        let correction = pairs.static_correction.iter().map(|(l, x)| (l, x, true));
+        for (lambda, x, static_correction) in pairs.values.iter().zip(&pairs.vectors).map(|(l, x)| (l, x, false)).chain(correction) {
             let omega = lambda.sqrt();
-            let k1: f64 = x.iter().zip(symmetric_product(&system.stiffness[0], x)).map(|(a, b)| a * b).sum();
-            let k2: f64 = x.iter().zip(symmetric_product(&system.stiffness[1], x)).map(|(a, b)| a * b).sum();
+            let k1: f64 = x.iter().zip(stiffness_1.apply(x)).map(|(a, b)| a * b).sum();
+            let k2: f64 = x.iter().zip(stiffness_2.apply(x)).map(|(a, b)| a * b).sum();
             let largest = x.iter().copied().fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
             let sign = if largest < 0.0 { -1.0 } else { 1.0 };
             let scale = sign / std::f64::consts::SQRT_2;
@@ -121,6 +123,7 @@ pub fn fe_basis_on(problem: &Problem, eye: &Eye, counts: MeshCounts) -> Result<M
                 symmetric: excited,
                 dominant: Dominant { field: dominant_component(&mesh, &system.dofs, x), n: 0, j: 0 },
                 coefficients,
+                static_correction,
             });
         }
     }
@@ -179,6 +182,7 @@ pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceler
         symmetric: true,
         dominant: Dominant { field: Component::Circumferential, n: 0, j: 0 },
         coefficients: d.clone(),
+        static_correction: true,
     };
     let basis = ModalBasis { model: problem.model, eye: *eye, material: problem.material, shapes: Arc::new(shapes), modes: vec![mode], kernel_dimension: 0 };
     Ok((basis, d, energy))

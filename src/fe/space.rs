@@ -51,41 +51,53 @@ impl FeSpace {
         Ok(projections(&kinematics(&self.mesh, triangle, self.representation)?)?.1)
     }
 
-    /// The displacement at a sited point for coefficient vector `c`, with its projections.
-    fn displacement(&self, sited: &Sited, point: &element::MappedPoint, projection: &Projections, c: &[f64]) -> Displacement {
+    /// The displacement at a sited point of each coefficient vector of `vectors`, with its
+    /// projections: the kinematics of every local dof once, then one combination per vector.
+    fn displacements(&self, sited: &Sited, point: &element::MappedPoint, projection: &Projections, vectors: &[&[f64]]) -> Vec<Displacement> {
+        let (plain, mirrored) = self.displacements_and_mirror(sited, point, projection, vectors);
+        if sited.mirrored { mirrored } else { plain }
+    }
+
+    /// [`Self::displacements`] at the point and at its mirror image (y → −y) from one pass.
+    fn displacements_and_mirror(&self, sited: &Sited, point: &element::MappedPoint, projection: &Projections, vectors: &[&[f64]]) -> (Vec<Displacement>, Vec<Displacement>) {
         let kinds = self.representation.kinds();
         let per_node = kinds.len();
         let nodes = self.mesh.triangles[sited.triangle].nodes;
         let barycentric = [1.0 - sited.xi[0] - sited.xi[1], sited.xi[0], sited.xi[1]];
         let r = point.x[0].hypot(point.x[1]);
-        let mut total = Displacement::default();
-        for (dofs, offset) in &self.families {
-            let mut d = Displacement::default();
-            let mut projected = [0.0; 2];
-            for (a, &node) in nodes.iter().enumerate() {
-                for (comp, &kind) in kinds.iter().enumerate() {
-                    let local = a * per_node + comp;
-                    let Some(k) = dofs.index[node * per_node + comp] else { continue };
-                    let value = c[offset + k];
-                    if value == 0.0 {
-                        continue;
+        // Per local dof: (u, v) and its projected trace and shear, minus the pointwise ones.
+        let local: Vec<(TrialValue, TrialValue, [f64; 2])> = (0..6 * per_node)
+            .map(|l| {
+                let (a, comp) = (l / per_node, l % per_node);
+                let (u, v) = polar_kinematics(kinds[comp], point.x, point.values[a], point.gradients[a]);
+                let e = strains(r, &u, &v);
+                let projected = [0, 1].map(|slot| (0..3).map(|p| projection[slot][(p, l)] * barycentric[p]).sum::<f64>());
+                (u, v, [projected[0] - (e[0] + e[1]), projected[1] - e[2]])
+            })
+            .collect();
+        vectors
+            .iter()
+            .map(|c| {
+                let (mut plain, mut mirrored) = (Displacement::default(), Displacement::default());
+                for (dofs, offset) in &self.families {
+                    let mut d = Displacement::default();
+                    for (l, (u, v, correction)) in local.iter().enumerate() {
+                        let Some(k) = dofs.index[nodes[l / per_node] * per_node + l % per_node] else { continue };
+                        let value = c[offset + k];
+                        if value != 0.0 {
+                            d.u.add_scaled(u, value);
+                            d.v.add_scaled(v, value);
+                            d.projection[0] += value * correction[0];
+                            d.projection[1] += value * correction[1];
+                        }
                     }
-                    let (u, v) = polar_kinematics(kind, point.x, point.values[a], point.gradients[a]);
-                    d.u.add_scaled(&u, value);
-                    d.v.add_scaled(&v, value);
-                    for (slot, matrix) in projection.iter().enumerate() {
-                        projected[slot] += value * (0..3).map(|p| matrix[(p, local)] * barycentric[p]).sum::<f64>();
-                    }
+                    plain.add_scaled(&d, 1.0);
+                    mirror(&mut d, dofs.family);
+                    mirrored.add_scaled(&d, 1.0);
                 }
-            }
-            let e = strains(r, &d.u, &d.v);
-            d.projection = [projected[0] - (e[0] + e[1]), projected[1] - e[2]];
-            if sited.mirrored {
-                mirror(&mut d, dofs.family);
-            }
-            total.add_scaled(&d, 1.0);
-        }
-        total
+                (plain, mirrored)
+            })
+            .unzip()
     }
 }
 
@@ -125,7 +137,7 @@ impl ShapeSpace for FeSpace {
                     slot.insert(self.projections_of(sited.triangle)?);
                 }
                 let projection = &cache[&sited.triangle];
-                Ok(vectors.iter().map(|c| self.displacement(&sited, &point, projection, c)).collect())
+                Ok(self.displacements(&sited, &point, projection, vectors))
             })
             .collect()
     }
@@ -175,9 +187,8 @@ impl ShapeSpace for FeSpace {
                 let r = point.x[0].hypot(point.x[1]);
                 let phi = point.x[1].atan2(point.x[0]);
                 let s = mesh.eye.angle_scale(r).s;
-                for mirrored in [false, true] {
-                    let sited = Sited { triangle: t, xi: [xi, eta], mirrored };
-                    let sign = if mirrored { -1.0 } else { 1.0 };
+                let (plain, mirrored) = self.displacements_and_mirror(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, &projection, vectors);
+                for (sign, shapes) in [(1.0, plain), (-1.0, mirrored)] {
                     let at = Location { r, mapped_angle: sign * phi * s, region: tri.region };
                     let extension = ExtensionPoint {
                         at,
@@ -185,7 +196,7 @@ impl ShapeSpace for FeSpace {
                         theta: [th[0], sign * th[1]],
                         grad_theta: [[grad[0][0], sign * grad[0][1]], [sign * grad[1][0], grad[1][1]]],
                     };
-                    out.push((extension, vectors.iter().map(|c| self.displacement(&sited, &point, &projection, c)).collect()));
+                    out.push((extension, shapes));
                 }
             }
         }
@@ -207,9 +218,8 @@ struct FePlan {
 impl EvaluationPlan for FePlan {
     fn for_each(&self, a: &[f64], b: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement)) {
         for (k, (sited, point, projection)) in self.points.iter().enumerate() {
-            let d = self.space.displacement(sited, point, projection, a);
-            let rate = self.space.displacement(sited, point, projection, b);
-            visit(k, &d, &rate);
+            let both = self.space.displacements(sited, point, projection, &[a, b]);
+            visit(k, &both[0], &both[1]);
         }
     }
 }

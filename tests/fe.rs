@@ -1,0 +1,216 @@
+//! The finite-element models against independent references and identities:
+//! scikit-fem (tests/fixtures/fe/), dense spectra of coarse meshes (the kernel count), mass
+//! orthonormality and Rayleigh quotients, the homogeneous body's δ-independence, the seed's Ritz
+//! values as upper bounds, and the domain-integral energy release rate against the compliance
+//! method (two static solutions a small detachment step apart).
+
+mod common;
+use common::{fixture, numbers};
+use nalgebra::DMatrix;
+use vitreous::detachment::DomainProbe;
+use vitreous::fe::assembly::{DofMap, Family, Representation, assemble, symmetric_product};
+use vitreous::fe::mesh::{Mesh, MeshCounts};
+use vitreous::fe::model::{kernel_dimension, static_response};
+use vitreous::geometry::Eye;
+use vitreous::params::{DetachedLaw, DetachedWall, FeFamilies, Inputs, LoadField, Metric, ModelKind};
+use vitreous::solver::Solver;
+
+fn inputs(model: ModelKind, delta: f64, wall: DetachedWall, law: DetachedLaw, h: f64) -> Inputs {
+    Inputs { model, detachment: delta, detached_wall: wall, detached_law: law, mesh_size: h, fe_families: FeFamilies::Both, ..Default::default() }
+}
+
+fn omegas(solver: &Solver, symmetric: bool) -> Vec<f64> {
+    solver.basis.modes.iter().filter(|m| m.symmetric == symmetric).map(|m| m.omega).collect()
+}
+
+#[test]
+fn fe_vonly_converges_to_the_scikit_fem_constrained_problem() {
+    // The lowest ω of each family and wall variant where the reference's Richardson extrapolation
+    // is clean to 1e-3 (higher ones crowd towards the S2 string band and do not converge one by one).
+    let data = fixture("fe/fe_constrained.json");
+    let mut compared = 0;
+    for entry in data["convergence"].as_array().unwrap() {
+        let delta = entry["delta"].as_f64().unwrap();
+        if ![0.136, 0.236, 0.436].contains(&delta) {
+            continue;
+        }
+        let lowest = &entry["lowest"][0];
+        let reference = lowest["richardson"].as_f64().unwrap();
+        if lowest["correction"].as_f64().unwrap().abs() > 1e-3 * reference {
+            continue;
+        }
+        let wall = if entry["variant"] == "free" { DetachedWall::Free } else { DetachedWall::Clamped };
+        let symmetric = entry["symmetry"] == "symmetric";
+        let errors: Vec<f64> = [0.06, 0.03]
+            .iter()
+            .map(|&h| {
+                let solver = Solver::new(&inputs(ModelKind::FeVonly, delta, wall, DetachedLaw::Shear, h)).unwrap();
+                (omegas(&solver, symmetric)[0] - reference).abs() / reference
+            })
+            .collect();
+        let what = format!("δ {delta} {} {:?}", entry["symmetry"], wall);
+        assert!(errors[0] < 1e-3, "{what}: default mesh off by {:e}", errors[0]);
+        assert!(errors[1] < 2e-4 && errors[1] < errors[0], "{what}: h = 0.03 off by {:e} (h = 0.06: {:e})", errors[1], errors[0]);
+        compared += 1;
+    }
+    assert!(compared >= 10, "compared {compared}");
+}
+
+#[test]
+fn fe_matches_scikit_fem_elasticity_with_an_isotropic_detached_region() {
+    let data = fixture("fe/fe_elastic.json");
+    let mut compared = 0;
+    for case in data["reference"].as_array().unwrap() {
+        let delta = case["delta"].as_f64().unwrap();
+        let wall = if case["wall"] == "free" { DetachedWall::Free } else { DetachedWall::Clamped };
+        let g2 = case["g2"].as_f64().unwrap();
+        let symmetric = case["family"] == "sym";
+        let reference = numbers(&case["omega"]);
+        let i = Inputs { detached_shear_modulus_pa: 10.0 * g2, ..inputs(ModelKind::Fe, delta, wall, DetachedLaw::Isotropic, 0.06) };
+        let solver = Solver::new(&i).unwrap();
+        let ours = omegas(&solver, symmetric);
+        for k in 0..4 {
+            let rel = (ours[k] - reference[k]).abs() / reference[k];
+            assert!(rel < 5e-4, "δ {delta} {:?} G2 {g2} {} ω{}: {} vs {} ({rel:e})", wall, case["family"], k + 1, ours[k], reference[k]);
+            compared += 1;
+        }
+    }
+    assert!(compared >= 96, "compared {compared}");
+}
+
+#[test]
+fn the_homogeneous_clamped_body_has_a_spectrum_independent_of_the_interface() {
+    // G2 = G1, ν2 = ν1, clamped wall: C4 is only a mesh line, so the exact spectrum cannot
+    // depend on δ; what moves is the discretisation error.
+    let spectra: Vec<Vec<f64>> = [0.036, 0.236, 0.436]
+        .iter()
+        .map(|&d| omegas(&Solver::new(&inputs(ModelKind::Fe, d, DetachedWall::Clamped, DetachedLaw::Isotropic, 0.06)).unwrap(), true))
+        .collect();
+    for k in 0..6 {
+        let (lo, hi) = spectra.iter().map(|s| s[k]).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), w| (a.min(w), b.max(w)));
+        assert!((hi - lo) / lo < 3e-4, "ω{} spreads over {lo}..{hi}", k + 1);
+    }
+}
+
+/// Dense generalised eigenvalues of one family on a coarse mesh.
+fn dense_spectrum(delta: f64, h: f64, wall: DetachedWall) -> (Vec<f64>, usize) {
+    let eye = Eye::new(4.8 / 11.0, delta, Metric::True).unwrap();
+    let mesh = Mesh::new(&eye, MeshCounts::for_size(&eye, h)).unwrap();
+    let material = Inputs::default().problem().unwrap().material;
+    let dofs = DofMap::new(&mesh, Representation::Cartesian, Family::Excited, wall);
+    let kernel = kernel_dimension(&mesh, &dofs, wall);
+    let system = assemble(&mesh, &material, dofs).unwrap();
+    let dense = |m: &faer::sparse::SparseColMat<usize, f64>| {
+        let n = m.nrows();
+        let mut d = DMatrix::zeros(n, n);
+        for j in 0..n {
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            for (i, v) in symmetric_product(m, &e).into_iter().enumerate() {
+                d[(i, j)] = v;
+            }
+        }
+        d
+    };
+    let k = dense(&system.stiffness[0]) + dense(&system.stiffness[1]);
+    let l = dense(&system.mass).cholesky().unwrap().l();
+    let li = l.try_inverse().unwrap();
+    let a = &li * k * li.transpose();
+    let mut values: Vec<f64> = ((&a + a.transpose()) * 0.5).symmetric_eigenvalues().iter().copied().collect();
+    values.sort_by(f64::total_cmp);
+    (values, kernel)
+}
+
+#[test]
+fn the_shear_only_kernel_has_the_counted_dimension() {
+    // Zero energy ⇔ Π γ = 0 on every S2 triangle and nothing in S1: N_S2 − 3 n_S2 (+ 1 with a
+    // clamped wall). Between the kernel (λ ≲ 1e-6) and the genuine modes (λ ≳ 1) lies a gap of
+    // six orders of magnitude.
+    for (delta, wall) in [(0.236, DetachedWall::Clamped), (0.236, DetachedWall::Free), (0.436, DetachedWall::Clamped), (0.036, DetachedWall::Clamped)] {
+        let (values, kernel) = dense_spectrum(delta, 0.2, wall);
+        let below = values.iter().filter(|&&l| l < 1e-5).count();
+        assert_eq!(below, kernel, "δ {delta} {wall:?}: {below} eigenvalues below 1e-5, counted kernel {kernel}");
+        assert!(kernel > 0 && values[kernel] > 1.0, "δ {delta} {wall:?}: first genuine λ = {}", values[kernel]);
+    }
+}
+
+#[test]
+fn fe_modes_are_mass_orthonormal_eigenvectors() {
+    for (model, law) in [(ModelKind::Fe, DetachedLaw::Shear), (ModelKind::Fe, DetachedLaw::Incompressible), (ModelKind::FeVonly, DetachedLaw::Shear)] {
+        let i = Inputs { fe_families: FeFamilies::Excited, ..inputs(model, 0.236, DetachedWall::Free, law, 0.08) };
+        let solver = Solver::new(&i).unwrap();
+        let eye = solver.basis.eye;
+        let mesh = Mesh::new(&eye, MeshCounts::for_size(&eye, 0.08)).unwrap();
+        let representation = if model == ModelKind::Fe { Representation::Cartesian } else { Representation::Circumferential };
+        let system = assemble(&mesh, &solver.basis.material, DofMap::new(&mesh, representation, Family::Excited, DetachedWall::Free)).unwrap();
+        let modes = &solver.basis.modes;
+        for (a, ma) in modes.iter().enumerate() {
+            let (ka, mass_a) = ([0, 1].map(|s| symmetric_product(&system.stiffness[s], &ma.coefficients)), symmetric_product(&system.mass, &ma.coefficients));
+            let energy: f64 = (0..2).map(|s| 2.0 * ka[s].iter().zip(&ma.coefficients).map(|(x, y)| x * y).sum::<f64>()).sum();
+            assert!((energy - ma.omega * ma.omega).abs() <= 1e-9 * ma.omega * ma.omega, "{model:?} {law:?} mode {a}: Rayleigh {energy} vs ω² {}", ma.omega * ma.omega);
+            for (b, mb) in modes.iter().enumerate() {
+                // Both halves: twice the half-section inner product.
+                let m_ab: f64 = 2.0 * mass_a.iter().zip(&mb.coefficients).map(|(x, y)| x * y).sum::<f64>();
+                assert!((m_ab - f64::from(u8::from(a == b))).abs() < 1e-8, "{model:?} {law:?} M[{a}][{b}] = {m_ab}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_seeds_ritz_values_lie_above_the_fe_values_of_their_class() {
+    // A conforming Ritz basis bounds the operator's min–max values from above: v-only Ritz over
+    // fe-vonly, and the full Ritz model over fe with an isotropic S2 (with the shear-only law the
+    // min–max values are those of an infinite-dimensional kernel, so there is nothing to bound).
+    // fe is converged to ~1e-4 at this mesh, hence the margin.
+    for delta in [0.136, 0.236, 0.436] {
+        for (ritz, fe, law) in [(ModelKind::Vonly, ModelKind::FeVonly, DetachedLaw::Shear), (ModelKind::Full, ModelKind::Fe, DetachedLaw::Isotropic)] {
+            let seed = Solver::new(&Inputs { model: ritz, detachment: delta, detached_law: law, ..Default::default() }).unwrap();
+            let reference = Solver::new(&inputs(fe, delta, DetachedWall::Clamped, law, 0.06)).unwrap();
+            for symmetric in [true, false] {
+                let (s, f) = (omegas(&seed, symmetric), omegas(&reference, symmetric));
+                for (k, (a, b)) in s.iter().zip(&f).enumerate() {
+                    assert!(*a >= b * (1.0 - 2e-4), "δ {delta} {ritz:?} sym {symmetric} ω{}: Ritz {a} below FE {b}", k + 1);
+                }
+            }
+        }
+    }
+}
+
+fn compliance(model: ModelKind, law: DetachedLaw, delta0: f64, wall: DetachedWall, load: LoadField, h: f64) -> (f64, f64) {
+    let i = Inputs { load, ..inputs(model, delta0, wall, law, h) };
+    let problem = i.problem().unwrap();
+    let eye0 = Eye::new(problem.lens_distance, delta0, Metric::True).unwrap().with_load(load);
+    let counts = MeshCounts::for_size(&eye0, h);
+    let (basis, d, _) = static_response(&problem, &eye0, counts, 1.0).unwrap();
+    let domain = DomainProbe::static_release(&basis, &d, 1.0).unwrap();
+    let step = 1e-3;
+    let energy = |delta: f64| static_response(&problem, &Eye::new(problem.lens_distance, delta, Metric::True).unwrap().with_load(load), counts, 1.0).unwrap().2;
+    // Rd = R0 − δ, so dΠ/dRd = −dΠ/dδ; G = τ dΠ/dRd.
+    (domain, -eye0.wall_tangent_projection() * (energy(delta0 + step) - energy(delta0 - step)) / (2.0 * step))
+}
+
+#[test]
+fn the_domain_release_rate_is_the_energy_derivative_of_static_solutions() {
+    // The compliance method: two static FE solutions a small detachment step apart, no formula
+    // for G involved. The discrete field is transported differently by the two (mesh motion vs
+    // the domain integral's θ), so they agree to the discretisation error.
+    for (delta, wall, load) in [
+        (0.136, DetachedWall::Clamped, LoadField::Rotation),
+        (0.236, DetachedWall::Clamped, LoadField::Printed),
+        (0.236, DetachedWall::Free, LoadField::Printed),
+        (0.436, DetachedWall::Free, LoadField::Rotation),
+    ] {
+        let (domain, energy) = compliance(ModelKind::FeVonly, DetachedLaw::Shear, delta, wall, load, 0.06);
+        assert!((domain - energy).abs() <= 1e-4 * energy.abs(), "fe-vonly δ {delta} {wall:?} {load:?}: domain {domain:e}, compliance {energy:e}");
+    }
+    // The full elastic problem with a free wall: the difference is the discretisation error and
+    // falls with h.
+    let coarse = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Free, LoadField::Printed, 0.08);
+    let fine = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Free, LoadField::Printed, 0.04);
+    let rel = |p: (f64, f64)| ((p.0 - p.1) / p.1).abs();
+    assert!(rel(fine) < 1.5e-3 && rel(fine) < 0.5 * rel(coarse), "fe free: {:e} (h 0.08) → {:e} (h 0.04)", rel(coarse), rel(fine));
+    // A homogeneous clamped body does not change when C4 moves: G = 0 (to the discretisation).
+    let (domain, energy) = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Clamped, LoadField::Printed, 0.06);
+    assert!(domain.abs() < 1e-4 * fine.1.abs() && energy.abs() < 1e-4 * fine.1.abs(), "homogeneous: domain {domain:e}, compliance {energy:e}");
+}
