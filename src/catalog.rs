@@ -183,8 +183,8 @@ pub enum InputKind {
     Choice { options: Vec<ChoiceInfo> },
 }
 
-/// One input a user can set.
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+/// One input a user can set. (Its TypeScript type is written out below: tsify renders the
+/// flattened `kind` as `extends` of a union, which TypeScript rejects.)
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct InputSpec {
     /// Its key in [`Inputs`] (dotted for nested ones: "basis.v_n"); errors name this.
@@ -205,7 +205,17 @@ pub struct InputSpec {
     /// Why values beyond the bounds are refused (appended to the range message).
     pub reason: &'static str,
     pub help: &'static str,
+    /// The range the model's empirical laws were fitted on, if narrower than the accepted one
+    /// (the page warns outside it).
+    pub fitted: Option<[f64; 2]>,
 }
+
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]
+const INPUT_SPEC_TYPESCRIPT: &'static str = r#"
+/** One input a user can set: its key in Inputs, CLI flag, URL key, label, symbol, SI unit, kind and range, and texts. */
+export type InputSpec = { key: string; flag: string; url: string; label: string; symbol: string; unit: string; rule: string; reason: string; help: string; fitted: [number, number] | null } & InputKind;
+"#;
 
 impl InputSpec {
     /// `value` if it is finite and inside [min, max], else the error naming this input.
@@ -270,6 +280,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Which model produces the modes.",
+        fitted: None,
     },
     InputSpec {
         key: "detachment",
@@ -282,6 +293,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "0.001 ≤ δ ≤ R0 − r_c − 0.001 (points a and b must lie on the retina); R0 − r_c = 0.5366 for the default eye",
         reason: "",
         help: "Thickness of the detached layer at the posterior pole, over the eye radius: δ = (R0 − Rd)/R̄ (its length in mm is δ·R̄).",
+        fitted: None,
     },
     InputSpec {
         key: "amplitude_deg",
@@ -294,6 +306,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "the saccade law (2.7)–(2.8) is fitted on 10°–50°; above about 67° its minimum-jerk profile runs backwards",
         reason: "",
         help: "Angle the eye turns through in one saccade.",
+        fitted: Some([10.0, 50.0]),
     },
     InputSpec {
         key: "peak_velocity_deg_s",
@@ -306,6 +319,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Peak angular velocity of the saccade (Eq. 2.10e); leave it out for the minimum-jerk profile.",
+        fitted: None,
     },
     InputSpec {
         key: "eye_radius_mm",
@@ -318,6 +332,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Radius of the eye; every length is scaled by it.",
+        fitted: None,
     },
     InputSpec {
         key: "lens_distance_mm",
@@ -330,6 +345,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "5 % to 90 % of the eye radius",
         reason: "",
         help: "Distance from the eye centre to O, the posterior point of the lens.",
+        fitted: None,
     },
     InputSpec {
         key: "shear_modulus_pa",
@@ -342,6 +358,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Storage modulus of the attached gel (Nickerson et al.: 10 Pa).",
+        fitted: None,
     },
     InputSpec {
         key: "detached_shear_modulus_pa",
@@ -354,6 +371,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Shear modulus of the detached region (the CLI's default: the same as --shear-modulus).",
+        fitted: None,
     },
     InputSpec {
         key: "density_kg_m3",
@@ -366,6 +384,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Density of the vitreous (water: 1000 kg/m³).",
+        fitted: None,
     },
     InputSpec {
         key: "poisson",
@@ -378,6 +397,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "ν must stay below 0.5: the plane-strain law (2.4) divides by 1 − 2ν (ν = 0.5 is incompressible)",
         help: "Poisson ratio of both regions (nearly incompressible gel: 0.49).",
+        fitted: None,
     },
     InputSpec {
         key: "damping",
@@ -390,6 +410,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Viscous stress = μ × the elastic law of the strain rate (Eq. 2.29), nondimensional (0.354 from the loss modulus).",
+        fitted: None,
     },
     InputSpec {
         key: "bond_energy_j_m2",
@@ -402,6 +423,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Energy to detach a unit area of cortex from the retina; the critical level is 4γ (2γ at a and at b). Not measured: the default is a calibration.",
+        fitted: None,
     },
     InputSpec {
         key: "basis.v_n",
@@ -414,6 +436,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Circumferential orders n = 1..v_n of the v-trials (constrained modes).",
+        fitted: None,
     },
     InputSpec {
         key: "basis.v_j",
@@ -426,6 +449,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Radial orders j = 1..v_j of the v-trials.",
+        fitted: None,
     },
     InputSpec {
         key: "basis.u_n",
@@ -438,6 +462,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Circumferential orders of the u-trials (full model).",
+        fitted: None,
     },
     InputSpec {
         key: "basis.u_j",
@@ -450,6 +475,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Radial orders of the u-trials (full model).",
+        fitted: None,
     },
     InputSpec {
         key: "metric",
@@ -462,6 +488,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "How the Ritz models measure derivatives and areas.",
+        fitted: None,
     },
     InputSpec {
         key: "detached_law",
@@ -474,6 +501,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Constitutive law of the detached region.",
+        fitted: None,
     },
     InputSpec {
         key: "detached_wall",
@@ -486,6 +514,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "Whether the detached region is held on the retina or slides along it.",
+        fitted: None,
     },
     InputSpec {
         key: "load",
@@ -498,6 +527,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "The body force the saccade puts on the gel.",
+        fitted: None,
     },
     InputSpec {
         key: "release_rate",
@@ -510,6 +540,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "How G, the energy released per unit growth of the detachment, is computed.",
+        fitted: None,
     },
     InputSpec {
         key: "mesh_size",
@@ -522,6 +553,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "below 0.015 a basis takes tens of seconds and hundreds of MB",
         help: "Target edge length of the finite-element mesh, as a fraction of the eye radius (finite-element models only).",
+        fitted: None,
     },
     InputSpec {
         key: "fe_modes",
@@ -534,6 +566,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "How many of the lowest modes the finite-element models keep (docs/VALIDATION.md: the modal sum's truncation error).",
+        fitted: None,
     },
     InputSpec {
         key: "fe_families",
@@ -546,6 +579,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "The other family is never excited by a saccade; compute it to see its modes.",
+        fitted: None,
     },
 ]);
 

@@ -13,7 +13,7 @@ use crate::fields::{FieldGrid, Quantity};
 use crate::geometry::Eye;
 use crate::modal::{Dominant, ModalResponse};
 use crate::oscillator::State;
-use crate::params::ModelKind;
+use crate::params::{ModelKind, ReleaseRate};
 use crate::saccade::Saccade;
 use crate::solver::{Progression, Solver, ThresholdRow, threshold_stability};
 use crate::trial::Component;
@@ -123,8 +123,11 @@ pub struct ModeRow {
     /// "u" or "v": the component of the dominant trial.
     pub dominant_field: Component,
     pub dominant: Dominant,
-    /// Coefficients over the basis's trials, divided by the largest (Appendix A form).
+    /// Coefficients over the basis's trials, divided by the largest (Appendix A form); empty for
+    /// finite elements (whose coefficients are nodal values).
     pub coefficients: Vec<f64>,
+    /// Not an eigenmode: the static correction of the modes a finite-element basis leaves out.
+    pub static_correction: bool,
 }
 
 /// A trial function of the basis.
@@ -145,6 +148,8 @@ pub struct ModeTable {
     pub count: usize,
     pub modes: Vec<ModeRow>,
     pub trials: Vec<TrialRow>,
+    /// Zero-energy deformations removed from the modes (finite elements with a shear-only S2).
+    pub kernel_dimension: usize,
 }
 
 impl ModeTable {
@@ -169,7 +174,8 @@ impl ModeTable {
                     symmetry: if m.symmetric { "sym" } else { "anti" },
                     dominant_field: m.dominant.field,
                     dominant: m.dominant,
-                    coefficients: m.coefficients.iter().map(|c| c / largest).collect(),
+                    coefficients: if solver.basis.shapes.trials().is_empty() { Vec::new() } else { m.coefficients.iter().map(|c| c / largest).collect() },
+                    static_correction: m.static_correction,
                 }
             })
             .collect();
@@ -179,6 +185,7 @@ impl ModeTable {
             count: modes.len(),
             modes,
             trials: solver.basis.shapes.trials().iter().map(|t| TrialRow { field: t.component, n: t.n, j: t.j }).collect(),
+            kernel_dimension: solver.basis.kernel_dimension,
         }
     }
 }
@@ -214,6 +221,8 @@ impl ResponseReport {
 #[allow(non_snake_case)]
 pub struct EnergyReleaseReport {
     pub model: ModelKind,
+    /// How G was evaluated ("point": Eq. 2.38; "domain": the energy derivative).
+    pub release_rate: ReleaseRate,
     pub time_s: Samples,
     /// G, nondimensional (× `G_scale_j_m2` for J/m²).
     pub G: Samples,
@@ -238,6 +247,7 @@ impl EnergyReleaseReport {
         let critical = solver.problem.critical_energy_release;
         Ok(Self {
             model: solver.problem.model,
+            release_rate: solver.problem.release_rate,
             time_s: curve.time.iter().map(|t| t * scales.time_s).collect::<Vec<_>>().into(),
             g_j_m2: curve.g.iter().map(|g| g * unit).collect::<Vec<_>>().into(),
             G: curve.g.into(),
@@ -448,6 +458,8 @@ pub struct ThresholdRowReport {
     pub critical_amplitude_deg: Option<f64>,
     pub omega: Vec<f64>,
     pub frequency_hz: Samples,
+    /// Whether each frequency's mode belongs to the excited family (v even in φ).
+    pub symmetric: Vec<bool>,
 }
 
 impl ThresholdRowReport {
@@ -460,6 +472,7 @@ impl ThresholdRowReport {
             critical_amplitude_deg: row.critical_amplitude_deg,
             omega: row.omega.clone(),
             frequency_hz: row.omega.iter().map(|&w| scales.frequency_hz(w)).collect::<Vec<_>>().into(),
+            symmetric: row.symmetric.clone(),
         }
     }
 }

@@ -134,8 +134,10 @@ pub struct ThresholdRow {
     /// G_max per amplitude (nondimensional).
     pub g_max: Vec<f64>,
     pub critical_amplitude_deg: Option<f64>,
-    /// Natural frequencies (nondimensional) of this configuration's basis.
+    /// Natural frequencies (nondimensional) of this configuration's basis (eigenmodes only).
     pub omega: Vec<f64>,
+    /// Whether each belongs to the excited family.
+    pub symmetric: Vec<bool>,
 }
 
 /// G_max over `amplitudes_deg` and A_cr at detachment size `detachment`.
@@ -148,7 +150,8 @@ pub fn threshold_row(inputs: &Inputs, detachment: f64, amplitudes_deg: &[f64]) -
         detachment,
         g_max,
         critical_amplitude_deg: solver.critical_amplitude(&table)?,
-        omega: solver.basis.modes.iter().map(|m| m.omega).collect(),
+        omega: solver.basis.modes.iter().filter(|m| !m.static_correction).map(|m| m.omega).collect(),
+        symmetric: solver.basis.modes.iter().filter(|m| !m.static_correction).map(|m| m.symmetric).collect(),
     })
 }
 
