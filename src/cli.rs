@@ -116,6 +116,8 @@ impl ModelInputs {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Every input (name, flag, unit, range, default, help), model and field quantity, as JSON
+    Catalog,
     /// The saccade profile (Eqs. 2.7–2.10)
     Saccade {
         #[arg(long, allow_hyphen_values = true, help = input("amplitude_deg").label)]
@@ -226,6 +228,7 @@ fn to_json<T: serde::Serialize>(value: &T) -> String {
 
 fn run(cli: Cli) -> Result<String> {
     match cli.command {
+        Command::Catalog => Ok(to_json(&crate::catalog::catalog())),
         Command::Saccade { amplitude, peak_velocity, json } => {
             let mut inputs = Inputs::default();
             inputs.apply("amplitude_deg", &amplitude)?;

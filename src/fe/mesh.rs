@@ -249,17 +249,13 @@ impl Mesh {
     /// The split P2 mesh of `eye` with counts `counts`, with θ = ∂X/∂Rd.
     pub fn new(eye: &Eye, counts: MeshCounts) -> Result<Self> {
         let (nodes, triangles) = Self::split(eye, &counts);
-        // θ by central differences of the node positions at Rd ± ε (same topology).
-        let eps = 1e-6 * eye.detachment().min(eye.detachment_radius - eye.lens_edge_radius).max(1e-9);
-        let shifted = |delta: f64| Eye::new(eye.lens_distance, eye.detachment() - delta, eye.metric);
-        let theta = match (shifted(eps), shifted(-eps)) {
-            (Ok(plus), Ok(minus)) => {
-                let (p, _) = Self::split(&plus, &counts);
-                let (q, _) = Self::split(&minus, &counts);
-                p.iter().zip(&q).map(|(p, q)| [(p[0] - q[0]) / (2.0 * eps), (p[1] - q[1]) / (2.0 * eps)]).collect()
-            }
-            _ => return Err(VitreousError::invalid("detachment", "too close to the end of its range for the finite-element mesh")),
-        };
+        // θ by central differences of the node positions at Rd ± ε (same topology). ε is far
+        // inside the geometric limits r_c < Rd < R0 even at the ends of the accepted range.
+        let eps = 1e-6 * eye.detachment().min(eye.detachment_radius - eye.lens_edge_radius);
+        let shifted = |by: f64| Eye { detachment_radius: eye.detachment_radius + by, ..*eye };
+        let (plus, _) = Self::split(&shifted(eps), &counts);
+        let (minus, _) = Self::split(&shifted(-eps), &counts);
+        let theta = plus.iter().zip(&minus).map(|(p, q)| [(p[0] - q[0]) / (2.0 * eps), (p[1] - q[1]) / (2.0 * eps)]).collect();
         let d0 = eye.lens_distance;
         let rd = eye.detachment_radius;
         let tags = nodes

@@ -14,10 +14,11 @@ use crate::modal::{Dominant, ModalBasis, Mode};
 use crate::params::{DetachedLaw, DetachedWall, FeFamilies, ModelKind, Problem};
 use crate::trial::Component;
 
-/// Lanczos shift s relative to the slowest shear-wave scale min G/ρ: λ1 lies far above it (ω1 ≳
-/// 1 for G/ρ = 1), and a near-kernel deformation (λ ≲ 1e-6, see `kernel_dimension`) maps to
-/// λ/s² ≪ 1/λ1 under T′ (eigen.rs), so it never competes with the genuine modes.
-const SHIFT_FRACTION: f64 = 0.05;
+/// Lanczos shift s relative to the slowest shear-wave scale min G/ρ: λ1 lies well above it
+/// (λ1 ≥ 2.4 G/ρ: ω1 ≥ 1.55 over the whole δ range), and a near-kernel deformation (λ ≲ 1e-5,
+/// in the thinnest S2 at δ = 0.001; see `kernel_dimension`) maps to λ/s² ≲ 2e-4, far below the
+/// 1/λ_N ≳ 5e-3 of the modes kept under T′ (eigen.rs), so it never competes with them.
+const SHIFT_FRACTION: f64 = 0.3;
 
 /// Width of the virtual extension's support beyond C4, in mesh sizes (and at most 0.1).
 const EXTENSION_CELLS: f64 = 3.0;

@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""Write the page's data files (www/data/): the converged models' threshold tables and the
+uncertainty of every model's headline numbers against the converged model.
+
+    cargo build --release
+    python3 scripts/converged_tables.py            # writes www/data/*.json (a few minutes)
+    python3 scripts/converged_tables.py --quick    # coarse grids into a temporary directory (CI)
+
+Every number comes from the `vitreous` CLI (`--json`). The converged models are the finite-element
+ones (`fe`, `fe-vonly`) with the energy-derivative release rate (`--err domain`); the page reads a
+table when its inputs other than δ and A equal the table's `inputs` (www/README.md, "Data files").
+
+Uncertainty (www/README.md): for each model and headline number (ω1, G_max, A_cr) at the
+detachment presets, `relative` = (value − reference)/reference with the reference the converged
+`fe` model on a mesh twice as fine as the default (h/2, which is within ~1e-4 in ω1 of its
+extrapolation for the clamped wall; docs/VALIDATION.md); for `fe` itself the reference is the
+same h/2 mesh, so `relative` is its own discretisation error at the default mesh.
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BIN = os.path.join(ROOT, "target", "release", "vitreous")
+AMPLITUDES = [10, 15, 20, 25, 30, 35, 40, 45, 50]
+PRESETS = [0.136, 0.236, 0.436]
+SWEEP_POINTS = 30  # the page's default sweep (www/js/sweeps.js)
+CONVERGED = ["fe", "fe-vonly"]
+T_START = time.time()
+
+
+def progress(msg):
+    print(f"[{time.time() - T_START:6.1f} s] {msg}", file=sys.stderr, flush=True)
+
+
+def cli(*args):
+    out = subprocess.run([BIN, *map(str, args), "--json"], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(f"vitreous {' '.join(map(str, args))}: {out.stderr.strip()}")
+    return json.loads(out.stdout)
+
+
+def flags(inputs, skip=("model", "detachment", "amplitude_deg", "basis")):
+    """CLI flags for an Inputs object (catalog flag names)."""
+    catalog = cli_catalog()
+    out = []
+    for spec in catalog["inputs"]:
+        key, flag = spec["key"], spec["flag"]
+        if not flag or key in skip:
+            continue
+        value = inputs
+        for part in key.split("."):
+            value = value[part]
+        if value is None:
+            continue
+        out += [f"--{flag}", value]
+    b = inputs["basis"]
+    out += ["--basis", f"{b['v_n']},{b['v_j']},{b['u_n']},{b['u_j']}"]
+    return out
+
+
+_CATALOG = None
+
+
+def cli_catalog():
+    global _CATALOG
+    if _CATALOG is None:
+        out = subprocess.run([BIN, "catalog"], capture_output=True, text=True, check=True)
+        _CATALOG = json.loads(out.stdout)
+    return _CATALOG
+
+
+def inputs_for(model, **changes):
+    inputs = json.loads(json.dumps(cli_catalog()["defaults"]))
+    inputs["model"] = model
+    if model in CONVERGED:
+        inputs["release_rate"] = "domain"
+    inputs.update(changes)
+    return inputs
+
+
+def detachment_grid(points):
+    lo, hi = 1e-3, None
+    d0 = 4.8 / 11.0
+    hi = 1.0 + d0 - (1.0 - d0 * d0) ** 0.5 - 1e-3
+    return [round(lo + (hi - lo) * k / (points - 1), 6) for k in range(points)]
+
+
+def threshold_table(model, detachments, amplitudes):
+    inputs = inputs_for(model)
+    progress(f"threshold table {model}: {len(detachments)} δ × {len(amplitudes)} A")
+    t = cli("threshold", "--model", model, "--detachments", ",".join(map(str, detachments)),
+            "--amplitudes", ",".join(map(str, amplitudes)), *flags(inputs))
+    rows = t["rows"]
+    return {
+        "schema": 1,
+        "model": model,
+        "generated_by": "scripts/converged_tables.py",
+        "inputs": inputs,
+        "amplitudes_deg": amplitudes,
+        "detachments": detachments,
+        "g_max_j_m2": [r["g_max_j_m2"] for r in rows],
+        "critical_amplitude_deg": t["critical_amplitude"],
+        "stability": t["stability"],
+        "frequency_hz": [r["frequency_hz"] for r in rows],
+        "symmetric": [r["symmetric"] for r in rows],
+    }
+
+
+def headline(model, inputs, presets, amplitudes):
+    """ω1 (lowest symmetric), G_max (J/m²) at each amplitude, A_cr per preset δ."""
+    out = {}
+    for d in presets:
+        m = cli("modes", "--model", model, "--detachment", d, *flags(inputs))
+        sym = [x for x in m["modes"] if x["symmetric"] and not x.get("static_correction")]
+        g = {a: cli("err", "--model", model, "--detachment", d, "--amplitude", a, *flags(inputs))["g_max_j_m2"] for a in amplitudes}
+        t = cli("threshold", "--model", model, "--detachments", str(d), "--amplitudes", ",".join(map(str, AMPLITUDES)), *flags(inputs))
+        row = t["rows"][0]
+        crit = t["critical_amplitude"][0]
+        level = 4 * inputs["bond_energy_j_m2"]
+        text = None
+        if crit is None:
+            text = "below 10°" if row["g_max_j_m2"][0] >= level else "above 50°"
+        out[d] = {"omega1": sym[0]["omega"], "g_max": g, "a_cr": crit, "a_cr_text": text}
+    return out
+
+
+def relative(value, reference):
+    if value is None or reference is None or reference == 0:
+        return None
+    return (value - reference) / reference
+
+
+def uncertainty(presets, amplitudes, reference_mesh):
+    fe_inputs = inputs_for("fe")
+    progress(f"reference: fe at h = {reference_mesh}")
+    ref = headline("fe", dict(fe_inputs, mesh_size=reference_mesh), presets, amplitudes)
+    models = {}
+    for model in [m["name"] for m in cli_catalog()["models"]]:
+        progress(f"uncertainty of {model}")
+        inputs = inputs_for(model)
+        ours = headline(model, inputs, presets, amplitudes)
+        rows = {"omega1": [], "g_max": [], "a_cr": []}
+        for d in presets:
+            o, r = ours[d], ref[d]
+            rows["omega1"].append({"detachment": d, "amplitude_deg": None, "value": o["omega1"], "reference": r["omega1"], "relative": relative(o["omega1"], r["omega1"])})
+            for a in amplitudes:
+                rows["g_max"].append({"detachment": d, "amplitude_deg": a, "value": o["g_max"][a], "reference": r["g_max"][a], "relative": relative(o["g_max"][a], r["g_max"][a])})
+            row = {"detachment": d, "amplitude_deg": None, "value": o["a_cr"], "reference": r["a_cr"], "relative": relative(o["a_cr"], r["a_cr"])}
+            if o["a_cr_text"]:
+                row["value_text"] = o["a_cr_text"]
+            if r["a_cr_text"]:
+                row["reference_text"] = r["a_cr_text"]
+            rows["a_cr"].append(row)
+        basis = {"fe": f"mesh h = {inputs['mesh_size']}", "fe-vonly": f"mesh h = {inputs['mesh_size']}"}.get(model, "seed basis")
+        models[model] = {"basis": basis, "release_rate": inputs["release_rate"], "headline": rows}
+    return {
+        "schema": 1,
+        "generated_by": "scripts/converged_tables.py",
+        "reference": f"fe (finite elements, energy-derivative G, mesh h = {reference_mesh})",
+        "models": models,
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="coarse grids, written to a temporary directory")
+    ap.add_argument("--out", default=os.path.join(ROOT, "www", "data"))
+    args = ap.parse_args()
+    if not os.path.exists(BIN):
+        sys.exit(f"{BIN} not found: run `cargo build --release` first")
+    out_dir = tempfile.mkdtemp(prefix="vitreous-data-") if args.quick else args.out
+    os.makedirs(out_dir, exist_ok=True)
+    detachments = detachment_grid(4 if args.quick else SWEEP_POINTS)
+    amplitudes = [10, 30, 50] if args.quick else AMPLITUDES
+    presets = [0.236] if args.quick else PRESETS
+    files = []
+    for model in CONVERGED:
+        table = threshold_table(model, detachments, amplitudes)
+        name = f"threshold-{model}.json"
+        with open(os.path.join(out_dir, name), "w") as f:
+            json.dump(table, f, indent=1)
+        files.append(name)
+    mesh = cli_catalog()["defaults"]["mesh_size"]
+    u = uncertainty(presets, [20, 30] if not args.quick else [20], mesh / 2)
+    with open(os.path.join(out_dir, "uncertainty.json"), "w") as f:
+        json.dump(u, f, indent=1)
+    files.append("uncertainty.json")
+    with open(os.path.join(out_dir, "manifest.json"), "w") as f:
+        json.dump({"schema": 1, "files": files}, f, indent=1)
+    progress(f"wrote {', '.join(files)} and manifest.json to {out_dir}")
+
+
+if __name__ == "__main__":
+    main()
