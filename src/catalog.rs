@@ -620,6 +620,10 @@ pub struct ModelInfo {
     pub converged: bool,
     /// What it assumes beyond the seed's equations.
     pub assumptions: &'static str,
+    /// Why its answers differ from the converged model's.
+    pub why_it_differs: &'static str,
+    /// Whether a basis takes long enough (≳ 0.1 s) to be built off the page's main thread.
+    pub slow: bool,
 }
 
 /// The catalog.
@@ -638,6 +642,8 @@ pub fn catalog() -> Catalog {
                 radial_motion: m.radial_motion(),
                 converged: m.converged(),
                 assumptions: m.assumptions(),
+                why_it_differs: m.why_it_differs(),
+                slow: m.uses_mesh(),
             })
             .collect(),
         quantities: crate::fields::Quantity::ALL.iter().map(|&q| q.info()).collect(),

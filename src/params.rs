@@ -65,6 +65,17 @@ impl ModelKind {
         }
     }
 
+    /// One sentence on why its answers differ from the converged model's (for the result card).
+    pub fn why_it_differs(self) -> &'static str {
+        match self {
+            Self::Constrained => "Its modes are exact on a mapped half-disk, not on the eye's shape (ω1 9–31 % off), and its point formula for G takes the singular stresses at a (G grows without bound with more modes).",
+            Self::Full => "The seed's 42 trial functions are far from converged (ω1 still falls by 10 % and more with a larger basis) and one coefficient drives u on both sides of C4.",
+            Self::Vonly => "With u ≡ 0 and the seed's trials it is close to the converged constrained problem (fe-vonly), but without radial motion.",
+            Self::Fe => "It is the reference: mesh-converged, with the energy-derivative release rate.",
+            Self::FeVonly => "Converged, but without radial motion (u ≡ 0): the constrained problem solved on the true shape.",
+        }
+    }
+
     /// Whether the model can represent `law` in the detached region.
     pub fn supports_law(self, law: DetachedLaw) -> bool {
         match self {
