@@ -12,9 +12,9 @@ table when its inputs other than δ and A equal the table's `inputs` (www/README
 
 Uncertainty (www/README.md): for each model and headline number (ω1, G_max, A_cr) at the
 detachment presets, `relative` = (value − reference)/reference with the reference the converged
-`fe` model on a mesh twice as fine as the default (h/2, which is within ~1e-4 in ω1 of its
-extrapolation for the clamped wall; docs/VALIDATION.md); for `fe` itself the reference is the
-same h/2 mesh, so `relative` is its own discretisation error at the default mesh.
+model of the same physics on a mesh twice as fine as the default (h/2): `fe-vonly` for the models
+without radial motion (constrained, vonly, fe-vonly), `fe` for those with it (full, fe). For the
+converged models themselves `relative` is then their own discretisation error at the default mesh.
 """
 
 import argparse
@@ -137,12 +137,17 @@ def relative(value, reference):
 
 
 def uncertainty(presets, amplitudes, reference_mesh):
-    fe_inputs = inputs_for("fe")
-    progress(f"reference: fe at h = {reference_mesh}")
-    ref = headline("fe", dict(fe_inputs, mesh_size=reference_mesh), presets, amplitudes)
+    catalog = cli_catalog()
+    references = {}
+    for converged in CONVERGED:
+        progress(f"reference: {converged} at h = {reference_mesh}")
+        references[converged] = headline(converged, dict(inputs_for(converged), mesh_size=reference_mesh), presets, amplitudes)
     models = {}
-    for model in [m["name"] for m in cli_catalog()["models"]]:
-        progress(f"uncertainty of {model}")
+    for info in catalog["models"]:
+        model = info["name"]
+        reference_model = "fe" if info["radial_motion"] else "fe-vonly"
+        ref = references[reference_model]
+        progress(f"uncertainty of {model} against {reference_model}")
         inputs = inputs_for(model)
         ours = headline(model, inputs, presets, amplitudes)
         rows = {"omega1": [], "g_max": [], "a_cr": []}
@@ -157,12 +162,12 @@ def uncertainty(presets, amplitudes, reference_mesh):
             if r["a_cr_text"]:
                 row["reference_text"] = r["a_cr_text"]
             rows["a_cr"].append(row)
-        basis = {"fe": f"mesh h = {inputs['mesh_size']}", "fe-vonly": f"mesh h = {inputs['mesh_size']}"}.get(model, "seed basis")
-        models[model] = {"basis": basis, "release_rate": inputs["release_rate"], "headline": rows}
+        basis = f"mesh h = {inputs['mesh_size']}" if info["uses_mesh"] else "seed basis"
+        models[model] = {"basis": basis, "release_rate": inputs["release_rate"], "reference_model": reference_model, "headline": rows}
     return {
         "schema": 1,
         "generated_by": "scripts/converged_tables.py",
-        "reference": f"fe (finite elements, energy-derivative G, mesh h = {reference_mesh})",
+        "reference": f"the converged model of the same physics (fe-vonly without radial motion, fe with it), energy-derivative G, mesh h = {reference_mesh}",
         "models": models,
     }
 
