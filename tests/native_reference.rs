@@ -1,12 +1,60 @@
 //! The values the in-browser suite (tests/web.rs) must reproduce in wasm. This native test keeps
 //! tests/fixtures/native_reference.json current: it fails when the solver's native output changes;
 //! `REGENERATE_NATIVE_REFERENCE=1 cargo test --release --test native_reference` rewrites it.
+//!
+//! `reports` holds what the CLI prints with `--json` (the binary itself is run) for a set of input
+//! cases covering every model; tests/web.rs asks the wasm API the same questions and compares the
+//! two field by field.
+
+mod common;
+
+use std::process::Command;
 
 use serde_json::{Value, json};
+use vitreous::catalog::input;
 use vitreous::params::{Inputs, ModelKind};
 use vitreous::saccade::Saccade;
 use vitreous::solver::Solver;
 use vitreous::special::bessel_j;
+
+/// The input cases of `reports`: every model, and each of the variants the seed models lack.
+fn report_cases() -> Vec<Value> {
+    vec![
+        json!({}),
+        json!({"model": "full"}),
+        json!({"model": "vonly", "release_rate": "domain", "load": "rotation"}),
+        json!({"model": "fe", "mesh_size": 0.15, "detached_wall": "free", "release_rate": "domain"}),
+        json!({"model": "fe-vonly", "mesh_size": 0.15, "fe_families": "both"}),
+    ]
+}
+
+/// Runs `vitreous <command> <args> <the case's inputs as flags> --json`.
+fn cli(command: &str, args: &[&str], case: &Value) -> Value {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_vitreous"));
+    cmd.arg(command).args(args).arg("--json");
+    for (key, value) in case.as_object().unwrap() {
+        let text = value.as_str().map(str::to_owned).unwrap_or_else(|| value.to_string());
+        cmd.arg(format!("--{}", input(key).flag)).arg(text);
+    }
+    let out = cmd.output().expect("the CLI runs");
+    assert!(out.status.success(), "vitreous {command} {case}: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).expect("the CLI prints JSON")
+}
+
+fn reports() -> Vec<Value> {
+    report_cases()
+        .into_iter()
+        .map(|case| {
+            json!({
+                "modes": cli("modes", &[], &case),
+                "err": cli("err", &["--amplitude", "20"], &case),
+                "fields": cli("fields", &["--amplitude", "20", "--time-ms", "30", "--quantity", "sigma_rphi", "--nr", "9", "--nphi", "7"], &case),
+                "threshold": cli("threshold", &["--detachments", "0.236", "--amplitudes", "15,20,25"], &case),
+                "inputs": case,
+            })
+        })
+        .collect()
+}
 
 fn compute() -> Value {
     let mut models = serde_json::Map::new();
@@ -26,37 +74,9 @@ fn compute() -> Value {
         "bessel_j": bessel,
         "saccade_20deg": Saccade::new(20.0, None).unwrap().coefficients,
         "models": models,
+        "saccade_report": cli("saccade", &["--amplitude", "20"], &json!({})),
+        "reports": reports(),
     })
-}
-
-/// Walks two JSON values side by side; numbers must agree to `tol(path)` relative.
-fn compare(path: &str, stored: &Value, fresh: &Value, failures: &mut Vec<String>) {
-    match (stored, fresh) {
-        (Value::Number(a), Value::Number(b)) => {
-            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-            // The time of a flat maximum moves with last-bit changes of G (builds differ in how
-            // LLVM folds powi); everything else is a plain evaluation.
-            let tol = if path.contains("time_of_max") { 1e-6 } else { 1e-12 };
-            if !((a - b).abs() <= tol * b.abs().max(1e-300)) {
-                failures.push(format!("{path}: stored {a:e}, now {b:e}"));
-            }
-        }
-        (Value::Array(a), Value::Array(b)) if a.len() == b.len() => {
-            for (k, (x, y)) in a.iter().zip(b).enumerate() {
-                compare(&format!("{path}[{k}]"), x, y, failures);
-            }
-        }
-        (Value::Object(a), Value::Object(b)) if a.len() == b.len() => {
-            for (k, x) in a {
-                match b.get(k) {
-                    Some(y) => compare(&format!("{path}.{k}"), x, y, failures),
-                    None => failures.push(format!("{path}.{k}: missing")),
-                }
-            }
-        }
-        (a, b) if a == b => {}
-        _ => failures.push(format!("{path}: shape changed")),
-    }
 }
 
 #[test]
@@ -68,6 +88,9 @@ fn native_reference_fixture_is_current() {
     }
     let stored: Value = serde_json::from_str(&std::fs::read_to_string(&path).expect("fixture exists; regenerate it")).unwrap();
     let mut failures = Vec::new();
-    compare("", &stored, &fresh, &mut failures);
+    // The time of a flat maximum moves with last-bit changes of G (builds differ in how LLVM folds
+    // powi); everything else is a plain evaluation.
+    let tol = |path: &str| if path.contains("time_of_max") { 1e-6 } else { 1e-12 };
+    common::compare_json("", &stored, &fresh, &tol, &mut failures);
     assert!(failures.is_empty(), "native output changed (regenerate tests/fixtures/native_reference.json if intended):\n{}", failures.join("\n"));
 }

@@ -1,10 +1,13 @@
 //! The in-browser suite: the solver compiled to wasm32 and run in headless Chromium reproduces the
 //! native values (tests/fixtures/native_reference.json) to rounding, and the JS boundary reports
-//! errors with the offending field.
+//! errors with the offending field. The reports the wasm API returns equal, field by field, what the
+//! CLI prints with `--json` for the same inputs (`reports` in the fixture, every model).
 #![cfg(target_arch = "wasm32")]
 
+use serde::Serialize;
 use serde_json::Value;
-use wasm_bindgen::JsValue;
+use js_sys::{Array, Float64Array, Object, Reflect};
+use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
 use vitreous::params::{Inputs, ModelKind};
@@ -13,6 +16,8 @@ use vitreous::solver::Solver;
 use vitreous::special::bessel_j;
 
 wasm_bindgen_test_configure!(run_in_browser);
+
+mod common;
 
 fn reference() -> Value {
     serde_json::from_str(include_str!("fixtures/native_reference.json")).unwrap()
@@ -78,4 +83,60 @@ fn js_boundary_builds_a_solver_and_reports_bad_fields() {
     js_sys::Reflect::set(&inputs, &"poisson".into(), &JsValue::from(0.5)).unwrap();
     let err = vitreous::wasm::WasmSolver::new(inputs).err().expect("ν = 0.5 is rejected");
     assert_eq!(js_sys::Reflect::get(&err, &"field".into()).unwrap().as_string().as_deref(), Some("poisson"));
+}
+
+/// A JS value (plain objects, arrays, `Float64Array`s, numbers, strings, booleans, null) as JSON.
+fn to_json(value: &JsValue) -> Value {
+    if value.is_null() || value.is_undefined() {
+        Value::Null
+    } else if let Some(b) = value.as_bool() {
+        Value::Bool(b)
+    } else if let Some(x) = value.as_f64() {
+        serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
+    } else if let Some(s) = value.as_string() {
+        Value::String(s)
+    } else if let Some(samples) = value.dyn_ref::<Float64Array>() {
+        Value::Array(samples.to_vec().into_iter().map(|x| serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)).collect())
+    } else if Array::is_array(value) {
+        Value::Array(value.unchecked_ref::<Array>().iter().map(|item| to_json(&item)).collect())
+    } else {
+        let object: &Object = value.unchecked_ref();
+        Value::Object(Object::keys(object).iter().map(|key| (key.as_string().unwrap(), to_json(&Reflect::get(object, &key).unwrap()))).collect())
+    }
+}
+
+#[wasm_bindgen_test]
+fn wasm_reports_equal_the_cli_field_by_field() {
+    use vitreous::wasm::{WasmSolver, js_threshold_row};
+    let r = reference();
+    let js = |v: &Value| v.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).unwrap();
+    let mut failures = Vec::new();
+    let mut check = |what: String, cli: &Value, wasm: &JsValue, tol: f64| {
+        // The time of a flat maximum moves with last-bit changes of G.
+        let tol = |path: &str| if path.contains("time_of_max") { 1e-6 } else { tol };
+        common::compare_json(&what, cli, &to_json(wasm), &tol, &mut failures);
+    };
+    let saccade = WasmSolver::new(js(&serde_json::json!({}))).unwrap().saccade(20.0).unwrap();
+    check("saccade".into(), &r["saccade_report"], &saccade, 1e-12);
+    for case in r["reports"].as_array().unwrap() {
+        let inputs = &case["inputs"];
+        // FE: faer's kernels sum in a different order in wasm (no SIMD), so eigenvectors agree to
+        // the Lanczos tolerance's rounding, not to the last bit.
+        let tol = if inputs["model"].as_str().is_some_and(|m| m.starts_with("fe")) { 1e-7 } else { 1e-9 };
+        let solver = WasmSolver::new(js(inputs)).unwrap();
+        check(format!("{inputs} modes"), &case["modes"], &solver.modes(), tol);
+        check(format!("{inputs} err"), &case["err"], &solver.energy_release(20.0).unwrap(), tol);
+        // The CLI prints every quantity of one frame under `fields`; the wasm frame is one quantity.
+        let mut frame = case["fields"].clone();
+        let quantity = frame["fields"]["sigma_rphi"].clone();
+        let frame = frame.as_object_mut().unwrap();
+        for context in ["model", "detachment", "amplitude_deg", "time_ms", "fields"] {
+            frame.remove(context);
+        }
+        frame.extend(quantity.as_object().unwrap().clone());
+        check(format!("{inputs} field"), &Value::Object(frame.clone()), &solver.field(20.0, 0.03, "sigma_rphi", 9, 7).unwrap(), tol);
+        let row = js_threshold_row(js(inputs), 0.236, vec![15.0, 20.0, 25.0]).unwrap();
+        check(format!("{inputs} threshold row"), &case["threshold"]["rows"][0], &row, tol);
+    }
+    assert!(failures.is_empty(), "wasm and CLI reports differ:\n{}", failures.join("\n"));
 }
