@@ -112,14 +112,17 @@ def threshold_table(model, detachments, amplitudes):
     }
 
 
-def headline(model, inputs, presets, amplitudes):
-    """ω1 (lowest symmetric), G_max (J/m²) at each amplitude, A_cr per preset δ."""
+def headline(model, inputs, presets, amplitudes, run=None):
+    """ω1 (lowest symmetric), G_max (J/m²) at each amplitude, A_cr per preset δ. `run(*args)` runs
+    `vitreous ARGS --json` and returns its parsed answer (default: `cli`; scripts/validation_report.py
+    passes its caching runner)."""
+    run = run or cli
     out = {}
     for d in presets:
-        m = cli("modes", "--model", model, "--detachment", d, *flags(inputs))
+        m = run("modes", "--model", model, "--detachment", d, *flags(inputs))
         sym = [x for x in m["modes"] if x["symmetric"] and not x.get("static_correction")]
-        g = {a: cli("err", "--model", model, "--detachment", d, "--amplitude", a, *flags(inputs))["g_max_j_m2"] for a in amplitudes}
-        t = cli("threshold", "--model", model, "--detachments", str(d), "--amplitudes", ",".join(map(str, AMPLITUDES)), *flags(inputs))
+        g = {a: run("err", "--model", model, "--detachment", d, "--amplitude", a, *flags(inputs))["g_max_j_m2"] for a in amplitudes}
+        t = run("threshold", "--model", model, "--detachments", str(d), "--amplitudes", ",".join(map(str, AMPLITUDES)), *flags(inputs))
         row = t["rows"][0]
         crit = t["critical_amplitude"][0]
         level = 4 * inputs["bond_energy_j_m2"]
@@ -136,12 +139,14 @@ def relative(value, reference):
     return (value - reference) / reference
 
 
-def uncertainty(presets, amplitudes, reference_mesh):
+def uncertainty(presets, amplitudes, reference_mesh, run=None, mesh=None):
+    """The uncertainty table (module docstring). `run`: as for `headline`; `mesh`: the mesh size the
+    converged models run on (default: the catalog's), for reduced runs."""
     catalog = cli_catalog()
     references = {}
     for converged in CONVERGED:
         progress(f"reference: {converged} at h = {reference_mesh}")
-        references[converged] = headline(converged, dict(inputs_for(converged), mesh_size=reference_mesh), presets, amplitudes)
+        references[converged] = headline(converged, dict(inputs_for(converged), mesh_size=reference_mesh), presets, amplitudes, run)
     models = {}
     for info in catalog["models"]:
         model = info["name"]
@@ -149,7 +154,9 @@ def uncertainty(presets, amplitudes, reference_mesh):
         ref = references[reference_model]
         progress(f"uncertainty of {model} against {reference_model}")
         inputs = inputs_for(model)
-        ours = headline(model, inputs, presets, amplitudes)
+        if mesh is not None and info["uses_mesh"]:
+            inputs["mesh_size"] = mesh
+        ours = headline(model, inputs, presets, amplitudes, run)
         rows = {"omega1": [], "g_max": [], "a_cr": []}
         for d in presets:
             o, r = ours[d], ref[d]
