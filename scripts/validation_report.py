@@ -39,11 +39,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import converged_tables as ct  # noqa: E402  (section 17 reuses its uncertainty table)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "target", "release", "vitreous")
 OUT_DEFAULT = os.path.join(ROOT, "docs", "VALIDATION.md")
 NOTES = os.path.join(ROOT, "docs", "validation-notes.md")
 FE_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "fe", "fe_constrained.json")
+ELASTIC_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "fe", "fe_elastic.json")
 ROOTS_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "constrained_roots.json")
 
 # Model constants the report's own arithmetic needs (the solver's defaults, MODEL.md §1).
@@ -79,7 +83,24 @@ class Grids:
     timing_amps: tuple  # saccade timing table
     probe_amps: tuple  # amplitudes above the law's monotone range
     progressions: tuple  # (model, δ0, A)
+    # sections 12–17 (converged answers)
+    pg_deltas: tuple  # δ of the point-vs-domain tables
+    pg_series: tuple  # (model, label, nested bases) of the seed models
+    pg_meshes: tuple  # fe mesh sizes of the point-vs-domain table
+    laws: tuple  # detached-region laws of the mesh study
+    mesh_h: tuple  # mesh sizes of the mesh study
+    mesh_ext: tuple  # finer meshes, fe with the shear-only law only
+    fe_modes: tuple  # modes kept per family (the last is the reference)
+    trunc_deltas: tuple  # δ of the truncation table
+    var_deltas: tuple  # δ of the variants table
+    seed_deltas: tuple  # δ of the FE-vs-seed and uncertainty tables
+    width_h: tuple  # mesh sizes of the extension-width table (either side of the width's cap)
+    width_cases: tuple  # (model, law) of the extension-width table
+    fe_mesh: object  # mesh size where a section does not vary it (None: the default)
+    ref_mesh: float  # the converged reference's mesh size (the default halved)
 
+
+NESTED_V = ("6,3,1,1", "8,4,1,1", "10,5,1,1", "12,6,1,1", "14,7,1,1", "16,8,1,1")
 
 FULL = Grids(
     deltas4=(0.036, 0.136, 0.236, 0.436),
@@ -93,6 +114,24 @@ FULL = Grids(
     probe_amps=(60, 66, 67, 67.5, 68, 70, 80, 90),
     progressions=(("constrained", 0.136, 30), ("constrained", 0.036, 30), ("constrained", 0.236, 10),
                   ("full", 0.136, 30), ("full", 0.236, 50)),
+    pg_deltas=(0.236, 0.136),
+    pg_series=(("constrained", "v_n = N angular modes, v_j = 3", ("6,3,1,1", "8,3,1,1", "12,3,1,1", "16,3,1,1", "24,3,1,1")),
+               ("constrained", "v_n = N, v_j = N/2 (18 → 128 modes)", NESTED_V),
+               ("vonly", "v_n = N, v_j = N/2", NESTED_V),
+               ("full", "growing bases", ("6,3,6,4", "8,4,8,6", "10,5,10,8", "12,6,12,10", "16,8,16,12"))),
+    pg_meshes=(0.12, 0.06, 0.045, 0.03, 0.015),
+    laws=("shear", "isotropic", "incompressible"),
+    mesh_h=(0.12, 0.06, 0.045, 0.03),
+    mesh_ext=(0.022, 0.015),
+    fe_modes=(4, 8, 12, 24, 40),
+    trunc_deltas=(0.136, 0.236, 0.436),
+    var_deltas=(0.136, 0.236, 0.436),
+    seed_deltas=(0.136, 0.236, 0.436),
+    width_h=(0.1, 0.06, 0.05, 0.04, 0.035, 0.03, 0.025, 0.022, 0.015),
+    width_cases=(("fe", "shear"), ("fe-vonly", "shear"), ("fe", "isotropic"), ("fe-vonly", "isotropic"),
+                 ("fe", "incompressible")),
+    fe_mesh=None,
+    ref_mesh=0.03,
 )
 QUICK = Grids(
     deltas4=(0.136, 0.436),
@@ -105,6 +144,22 @@ QUICK = Grids(
     timing_amps=(20, 65),
     probe_amps=(66, 70),
     progressions=(("constrained", 0.136, 30), ("full", 0.236, 50)),
+    pg_deltas=(0.236,),
+    pg_series=(("constrained", "v_n = N, v_j = 3", ("6,3,1,1", "12,3,1,1", "24,3,1,1")),
+               ("vonly", "v_n = N, v_j = N/2", ("6,3,1,1", "8,4,1,1")),
+               ("full", "growing bases", ("6,3,6,4", "8,4,8,6"))),
+    pg_meshes=(0.2, 0.12),
+    laws=("shear", "isotropic"),
+    mesh_h=(0.2, 0.15, 0.12),
+    mesh_ext=(),
+    fe_modes=(4, 8, 12, 16),
+    trunc_deltas=(0.236,),
+    var_deltas=(0.236,),
+    seed_deltas=(0.236,),
+    width_h=(0.06, 0.05, 0.03),
+    width_cases=(("fe-vonly", "shear"), ("fe-vonly", "isotropic")),
+    fe_mesh=0.12,
+    ref_mesh=0.06,
 )
 
 
@@ -1240,6 +1295,711 @@ def section_fe(ctx):
     return "\n".join(md), verdicts
 
 
+# ================================================================= sections 12–17: converged answers (issue 11)
+FE_MODELS = ("fe", "fe-vonly")
+SEED_MODELS = ("constrained", "vonly", "full")
+FIXTURE_TOL = 1e-3  # |ω_FE,finest / ω_fixture − 1| for the independent scikit-fem references
+SETTLED_TOL = 5e-3  # issue 11's 0.5 % (the locking target at the default mesh)
+
+
+def extension_width_rule():
+    """(cells, cap) of the domain integral's support width min(cells·h, cap, δ), read from
+    src/fe/model.rs (so the table cannot silently go stale), or None."""
+    try:
+        with open(os.path.join(ROOT, "src", "fe", "model.rs")) as fh:
+            src = fh.read()
+    except OSError:
+        return None
+    m1 = re.search(r"const EXTENSION_CELLS: f64 = ([\d.]+);", src)
+    m2 = re.search(r"\(EXTENSION_CELLS \* problem\.fe\.mesh_size\)\.min\(([\d.]+)\)", src)
+    return (float(m1.group(1)), float(m2.group(1))) if m1 and m2 else None
+
+
+def relch(a, b):
+    """(a − b)/b, or None."""
+    if a is None or b is None or b == 0:
+        return None
+    return (a - b) / b
+
+
+def pct(x, sig=2):
+    """A relative change as a signed percentage: +1.5 %, −0.7 %, +213 %."""
+    if x is None:
+        return "—"
+    v = 100 * x
+    if abs(v) >= 99.5:
+        return ("+" if v > 0 else "−") + f"{abs(v):.0f} %"
+    return f"{pm(v, sig)} %"
+
+
+def pct_span(xs, sig=2):
+    """'−19 % to +1 %' (or one value) for relative changes."""
+    xs = [x for x in xs if x is not None]
+    if not xs:
+        return "—"
+    lo, hi = min(xs), max(xs)
+    return pct(lo, sig) if pct(lo, sig) == pct(hi, sig) else f"{pct(lo, sig)} to {pct(hi, sig)}"
+
+
+def signed_span(xs, sig=3):
+    """'−1.3 to −1.1' (or one value) for signed numbers."""
+    xs = [x for x in xs if x is not None]
+    if not xs:
+        return "—"
+    lo, hi = pm(min(xs), sig), pm(max(xs), sig)
+    return lo if lo == hi else f"{lo} to {hi}"
+
+
+def steps(xs):
+    """Relative change of each entry from the previous one (None first, and around missing entries)."""
+    return [None] + [relch(b, a) for a, b in zip(xs, xs[1:])]
+
+
+def log_slope(h0, x0, h1, x1):
+    """s in x ∝ h^s between two meshes (None unless both values are positive)."""
+    if x0 is None or x1 is None or x0 <= 0 or x1 <= 0:
+        return None
+    return math.log(x1 / x0) / math.log(h1 / h0)
+
+
+def observed_order(hs, xs):
+    """(p, limit) from the finest three (h, x) with x − x∞ ∝ h^p (ratios of h may differ), or None where
+    the three are not monotone or their differences do not shrink faster than any positive order."""
+    if len(xs) < 3 or any(x is None for x in xs[-3:]):
+        return None
+    (h1, h2, h3), (x1, x2, x3) = hs[-3:], xs[-3:]
+    d1, d2 = x1 - x2, x2 - x3
+    if d1 == 0 or d2 == 0 or (d1 > 0) != (d2 > 0):
+        return None
+    ratio = d1 / d2
+
+    def shape(p):
+        return (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p)
+
+    if ratio <= math.log(h1 / h2) / math.log(h2 / h3) or ratio >= shape(30.0):
+        return None
+    lo, hi = 1e-9, 30.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if shape(mid) < ratio else (lo, mid)
+    p = 0.5 * (lo + hi)
+    return p, x3 - d2 * h3 ** p / (h2 ** p - h3 ** p)
+
+
+def order_text(res):
+    return "not monotone / not converging" if res is None else f"p = {f(res[0], 2)}, limit {f(res[1], 5)}"
+
+
+def lowest(ms, fam="sym"):
+    """The lowest ω of a family ('sym' = v even in φ, the excited one) among eigenmodes, or None."""
+    xs = [m["omega"] for m in ms if not m.get("static_correction")
+          and (m.get("symmetry") or ("sym" if m["symmetric"] else "anti")) == fam]
+    return xs[0] if xs else None
+
+
+def fe_extra(ctx, model):
+    """The mesh flag where a section does not vary the mesh (the quick grids use a coarse one)."""
+    return ("--mesh-size", ctx.g.fe_mesh) if model in FE_MODELS and ctx.g.fe_mesh is not None else ()
+
+
+def g_domain(ctx, model, d, *extra):
+    return err(ctx, model, d, A_REF, "--err", "domain", *extra)["G_max"]
+
+
+def reproduce(*args):
+    return f"Reproduce a row: `{repro(*args)}`.\n"
+
+
+def basis_modes(model, b):
+    vn, vj, un, uj = (int(x) for x in b.split(","))
+    return vn * vj + (un * uj if model == "full" else 0)
+
+
+def refusal(e):
+    """The message of a refused call, without the 'error: ' prefix and the exit-status line."""
+    return str(e).split(": ", 1)[1].removeprefix("error: ").split(" Usage:")[0]
+
+
+def load_fixture(path):
+    if not os.path.exists(path):
+        return None
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def constrained_fixture_omega(fx, d, family, variant):
+    """The fe_constrained fixture's lowest ω (Richardson from its levels, else the finest level)."""
+    cs = sorted([c for c in fx["cases"] if abs(c["delta"] - d) < 1e-9 and c["symmetry"] == family
+                 and c["variant"] == variant], key=lambda c: c["level"])
+    if not cs:
+        return None
+    w_fe, ext = fe_reference(cs)
+    return ext if ext is not None else w_fe
+
+
+def elastic_fixture_omega(fx, d, family, wall):
+    """The fe_elastic fixture's reference ω1 (P3, finest level) for an isotropic S2 with G2 = G1."""
+    for r in fx.get("reference", []):
+        if abs(r["delta"] - d) < 1e-9 and r["family"] == family and r["wall"] == wall and r.get("g2") == 1.0:
+            return r["omega"][0]
+    return None
+
+
+# ================================================================= section 12: point vs domain G
+def section_point_domain(ctx):
+    g = ctx.g
+    ctx.progress("12: point against domain release rate (bases, meshes)")
+    md = [f"## 12. Point-value against energy-derivative release rate (`--err point|domain`), A = {A_REF}°\n",
+          "*point* is the seed's formula (2.38): strain-energy and kinetic terms at a and b plus the C4 "
+          "term; *domain* is −dΠ/da as a domain integral around C4, a and b (docs/MODEL.md). Both come "
+          "from the same modal response, so they differ only in how G is read off it. 'step' is the "
+          "relative change from the previous row. The seed models against their basis "
+          "(`--basis v_n,v_j,u_n,u_j`; the u counts are unused by constrained and v-only); the "
+          "finite-element model against its mesh size h, where 'per halving' is the step divided by "
+          "log2(h_prev/h) and s the local exponent in G ∝ h^s (s < 0: G grows without bound as h → 0).\n"]
+    verdicts = []
+    c_rows = []  # (series label, δ, point steps, domain steps)
+    c_last = None  # the constrained model's largest accepted basis
+    for model, label, bases in g.pg_series:
+        rows, vals, refused = [], [], []
+        for b in bases:
+            got, bad = {}, None
+            for d in g.pg_deltas:
+                for kind in ("point", "domain"):
+                    r, e = ctx.cli.attempt("err", "--model", model, "--detachment", d, "--amplitude", A_REF,
+                                           "--err", kind, "--basis", b)
+                    if e is not None:
+                        bad = e
+                        break
+                    got[(d, kind)] = r["G_max"]
+                if bad is not None:
+                    break
+            if bad is not None:
+                refused.append((b, bad))
+            else:
+                vals.append((b, got))
+        cols = {(d, k): [v[(d, k)] for _, v in vals] for d in g.pg_deltas for k in ("point", "domain")}
+        st = {key: steps(xs) for key, xs in cols.items()}
+        for i, (b, v) in enumerate(vals):
+            row = [b, basis_modes(model, b)]
+            for d in g.pg_deltas:
+                row += [v[(d, "point")], pct(st[(d, "point")][i]), v[(d, "domain")], pct(st[(d, "domain")][i])]
+            rows.append(row)
+        md.append(f"### {model}: {label}\n")
+        md.append(table(["basis", "# modes"] + [h for d in g.pg_deltas for h in
+                                                (f"point G_max (δ = {d})", "step", f"domain G_max (δ = {d})", "step")], rows))
+        md.append(reproduce("err", "--model", model, "--detachment", g.pg_deltas[0], "--amplitude", A_REF,
+                            "--err", "domain", "--basis", vals[-1][0] if vals else bases[-1]))
+        if refused:
+            md.append("The CLI refuses " + "; ".join(f"`--basis {b}` (exit status {e.status}: “{refusal(e)}”)"
+                                                     for b, e in refused) + ".\n")
+        if len(vals) >= 2:
+            parts = []
+            for d in g.pg_deltas:
+                p, q = cols[(d, "point")], cols[(d, "domain")]
+                sp, sq = st[(d, "point")][1:], st[(d, "domain")][1:]
+                grows = all(s > 0 for s in sp)
+                parts.append(f"at δ = {d} point G changes by {pct(relch(p[-1], p[0]))} and domain G by "
+                             f"{pct(relch(q[-1], q[0]))} (last step: point {pct(sp[-1])}, domain {pct(sq[-1])}); "
+                             + ("point G grows at every step" if grows else
+                                f"point G {'falls' if all(s < 0 for s in sp) else 'rises and falls'} along the sequence"))
+                if model == "constrained":
+                    c_rows.append((label, d, sp, sq))
+                    c_last = vals[-1][0]
+            md.append(f"From {vals[0][0]} to {vals[-1][0]} ({basis_modes(model, vals[0][0])} → "
+                      f"{basis_modes(model, vals[-1][0])} modes): " + "; ".join(parts) + ".\n")
+    if c_rows:
+        grows = all(all(s > 0 for s in sp) for _, _, sp, _ in c_rows)
+        settles = all(abs(sq[-1]) < abs(sp[-1]) for _, _, sp, sq in c_rows)
+        verdicts.append(check(
+            "Constrained: point G grows with every basis step, and domain G's last step is smaller",
+            "point steps > 0; |last domain step| < |last point step|",
+            "; ".join(f"{lab}, δ = {d}: point steps {fl([100 * s for s in sp], 2)} %, domain last step {pct(sq[-1])}"
+                      for lab, d, sp, sq in c_rows),
+            grows and settles, "the point formula reads the corner singularity at a; the energy derivative does not",
+            repro("err", "--model", "constrained", "--err", "point", "--detachment", D_REF, "--amplitude", A_REF,
+                  "--basis", c_last)))
+
+    # the catalog's uses_basis against what --basis does
+    info = {m["name"]: m for m in ct.cli_catalog()["models"]}
+    moved = {}
+    for model, _, bases in g.pg_series:
+        gs = [r["G_max"] for r in (ctx.cli.attempt("err", "--model", model, "--detachment", g.pg_deltas[0], "--amplitude",
+                                                    A_REF, "--err", "domain", "--basis", b)[0] for b in bases) if r]
+        moved[model] = moved.get(model, False) or (len(gs) > 1 and any(x != gs[0] for x in gs))
+    mismatch = [m for m in moved if bool(info[m]["uses_basis"]) != moved[m]]
+    verdicts.append(check(
+        "The catalog's `uses_basis` says whether `--basis` changes a model's answer", "equal",
+        "; ".join(f"{m}: uses_basis = {info[m]['uses_basis']}, --basis changes G: {yes_no(moved[m]).replace('**', '')}"
+                  for m in moved), not mismatch,
+        "docs/API.md: `uses_basis` (reads `basis`); the page shows the basis controls by it",
+        repro("err", "--model", first(mismatch, "constrained"), "--basis", "16,8,1,1", "--detachment", g.pg_deltas[0])))
+
+    # fe against the mesh
+    fe_point_bad = []
+    for d in g.pg_deltas:
+        rows, pts, dms, hs = [], [], [], []
+        for h in g.pg_meshes:
+            pts.append(err(ctx, "fe", d, A_REF, "--err", "point", "--mesh-size", h)["G_max"])
+            dms.append(err(ctx, "fe", d, A_REF, "--err", "domain", "--mesh-size", h)["G_max"])
+            hs.append(h)
+        sp, sq = steps(pts), steps(dms)
+        halv = [None] + [math.log2(a / b) for a, b in zip(hs, hs[1:])]
+        slope_p = [None] + [log_slope(hs[i - 1], pts[i - 1], hs[i], pts[i]) for i in range(1, len(hs))]
+        for i, h in enumerate(hs):
+            rows.append([h, pts[i], pct(sp[i]), "—" if slope_p[i] is None else pm(slope_p[i], 3), dms[i], pct(sq[i]),
+                         pct(None if sq[i] is None else sq[i] / halv[i])])
+        md.append(f"### fe against the mesh size, δ = {d}\n")
+        md.append(table(["h", "point G_max", "step", "s (point)", "domain G_max", "step", "per halving"], rows))
+        md.append(reproduce("err", "--model", "fe", "--detachment", d, "--amplitude", A_REF, "--err", "point",
+                            "--mesh-size", hs[-1]))
+        if len(hs) >= 2:
+            falls = [(hs[i], sp[i]) for i in range(1, len(hs)) if sp[i] <= 0]
+            fe_point_bad += [(h, d, s) for h, s in falls]
+            rising = [slope_p[i] for i in range(1, len(hs)) if sp[i] > 0 and slope_p[i] is not None]
+            halving = [0]
+            for i in range(1, len(hs)):
+                if abs(hs[halving[-1]] / hs[i] - 2) < 1e-9:
+                    halving.append(i)
+            s_halv = [log_slope(hs[a], pts[a], hs[b], pts[b]) for a, b in zip(halving, halving[1:])]
+            md.append(f"From h = {hs[0]} to {hs[-1]} the point G goes from {f(pts[0], 4)} to {f(pts[-1], 4)} "
+                      f"(×{f(pts[-1] / pts[0], 3)})"
+                      + (f"; on the halving sequence h = {fl([hs[i] for i in halving], 3)} alone s = "
+                         f"{', '.join('—' if x is None else pm(x, 3) for x in s_halv)}" if len(halving) >= 3 else "")
+                      + (f", growing like h^s with s = {signed_span(rising, 2)} over the refinements where it grows"
+                         if rising else "")
+                      + ("" if not falls else "; it *falls* at h = " + ", ".join(f"{hh} ({pct(s)})" for hh, s in falls)
+                         + ", so the point value does not even diverge regularly")
+                      + f". The domain G moves by {pct_span([sq[i] / halv[i] for i in range(1, len(hs))])} per halving "
+                      f"({pct(relch(dms[-1], dms[0]))} in all).\n")
+    if len(g.pg_meshes) >= 2:
+        verdicts.append(check(
+            "fe point G grows under every mesh refinement (a regular divergence)", "every step > 0",
+            "falls at " + "; ".join(f"h = {h}, δ = {d} ({pct(s)})" for h, d, s in fe_point_bad) if fe_point_bad
+            else f"grows at every step ({len(g.pg_meshes)} meshes, δ = {fl(g.pg_deltas)})",
+            not fe_point_bad,
+            "the point formula evaluates the singular stresses at a, in the first mesh triangle found there; "
+            "a drop means its value depends on which triangle, not only on h",
+            repro("err", "--model", "fe", "--err", "point", "--detachment", fe_point_bad[0][1] if fe_point_bad else D_REF,
+                  "--amplitude", A_REF, "--mesh-size", fe_point_bad[0][0] if fe_point_bad else g.pg_meshes[-1])))
+    md.append(note(ctx, "point-domain"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 13: FE mesh study
+def section_mesh(ctx):
+    g = ctx.g
+    ctx.progress("13: finite-element mesh study")
+    md = [f"## 13. Finite-element mesh study (δ = {D_REF}, A = {A_REF}°)\n",
+          "ω1 of each symmetry family (`modes --fe-families both`: 'sym' = v even in φ, the excited family; "
+          "'anti' the other), the kernel dimension (zero-energy deformations removed, both families) and the "
+          "domain G_max, for fe and fe-vonly, against the mesh size h, for each law of the detached region. "
+          "'step' is the relative change from the previous row. The observed order p (x − x∞ ∝ h^p) and the "
+          "extrapolated limit come from the three finest meshes, only where those are monotone and their "
+          "differences shrink.\n"]
+    verdicts = []
+    summary, refused, kernels, g_conv = [], [], {}, {}
+    finest = {}
+    for law in g.laws:
+        for model in FE_MODELS:
+            meshes = list(g.mesh_h) + (list(g.mesh_ext) if (model, law) == ("fe", "shear") else [])
+            hs, ws, wa, ks, gs = [], [], [], [], []
+            bad = None
+            for h in meshes:
+                r, e = ctx.cli.attempt("modes", "--model", model, "--detachment", D_REF, "--detached-law", law,
+                                       "--mesh-size", h, "--fe-families", "both")
+                if e is not None:
+                    bad = e
+                    break
+                hs.append(h)
+                ws.append(lowest(r["modes"], "sym"))
+                wa.append(lowest(r["modes"], "anti"))
+                ks.append(r["kernel_dimension"])
+                gs.append(g_domain(ctx, model, D_REF, "--detached-law", law, "--mesh-size", h))
+            if bad is not None:
+                refused.append((model, law, bad))
+                continue
+            kernels[(model, law)] = ks
+            finest[(model, law)] = (hs[-1], ws[-1], wa[-1])
+            s_ws, s_wa, s_gs = steps(ws), steps(wa), steps(gs)
+            rows = [[h, ks[i], ws[i], pct(s_ws[i]), wa[i], pct(s_wa[i]), gs[i], pct(s_gs[i])] for i, h in enumerate(hs)]
+            md.append(f"### {model}, `--detached-law {law}`\n")
+            md.append(table(["h", "kernel dim.", "ω1 (sym)", "step", "ω1 (anti)", "step", "domain G_max", "step"], rows))
+            md.append(reproduce("modes", "--model", model, "--detachment", D_REF, "--detached-law", law,
+                                "--mesh-size", hs[-1], "--fe-families", "both"))
+            for name, xs, sx in (("ω1 (sym)", ws, s_ws), ("ω1 (anti)", wa, s_wa), ("G_max", gs, s_gs)):
+                res = observed_order(hs, xs)
+                summary.append([model, law, name, monotone_report(xs) if len(xs) > 1 else "—", order_text(res),
+                                pct(sx[-1] if len(xs) > 1 else None)])
+                if name == "G_max":
+                    g_conv[(model, law)] = (res, sx[-1] if len(xs) > 1 else None, hs, xs)
+    md.append("### Summary: monotonicity, observed order, extrapolation\n")
+    md.append(table(["model", "law", "quantity", "along h", "finest three", "last step"], summary))
+    if refused:
+        md.append("Not representable: " + "; ".join(f"{m} with `--detached-law {l}` (exit status {e.status}: “{refusal(e)}”)"
+                                                    for m, l, e in refused) + ".\n")
+    # kernel
+    with_k = sorted({k for k, ks in kernels.items() if any(x > 0 for x in ks)})
+    grows = all(all(b > a for a, b in zip(ks, ks[1:])) for k, ks in kernels.items() if k in with_k)
+    expect = [k for k in kernels if k == ("fe", "shear")]
+    md.append("**Kernel.** A zero-energy kernel appears for " + (", ".join(f"{m} with the {l} law" for m, l in with_k) or "no model")
+              + (" and grows with every refinement" if with_k and grows else "") + "; every other model and law has "
+              "kernel dimension 0 on every mesh.\n")
+    verdicts.append(check(
+        "A kernel exists only for fe with the shear-only S2 (u and v free, Πγ = 0), and grows under refinement",
+        "fe/shear > 0 and growing; others 0", "kernel for " + (", ".join(f"{m}/{l}" for m, l in with_k) or "none")
+        + (f"; fe/shear: {fl(kernels[('fe', 'shear')], 6)}" if ("fe", "shear") in kernels else ""),
+        with_k == expect and grows, "docs/MODEL.md, 'The shear-only law's kernel'",
+        repro("modes", "--model", "fe", "--detachment", D_REF, "--fe-families", "both")))
+    # independent references at the finest mesh
+    fc, fel = load_fixture(FE_FIXTURE), load_fixture(ELASTIC_FIXTURE)
+    ref_rows, ref_bad = [], []
+    for (model, law, fx, getter, variant) in (("fe-vonly", "shear", fc, constrained_fixture_omega, "fixed"),
+                                              ("fe", "isotropic", fel, elastic_fixture_omega, "clamped")):
+        if fx is None or (model, law) not in finest:
+            continue
+        h, w_s, w_a = finest[(model, law)]
+        for fam, w, fam_fx in (("sym", w_s, "symmetric" if getter is constrained_fixture_omega else "sym"),
+                               ("anti", w_a, "antisymmetric" if getter is constrained_fixture_omega else "anti")):
+            ref = getter(fx, D_REF, fam_fx, variant)
+            if ref is None or w is None:
+                continue
+            r = relch(w, ref)
+            ref_rows.append([model, law, fam, h, w, ref, f(r, 2)])
+            if abs(r) > FIXTURE_TOL:
+                ref_bad.append((model, law, fam, r))
+    if ref_rows:
+        md.append("**Against the independent scikit-fem references** (`tests/fixtures/fe/`: fe_constrained.json, "
+                  "P2 Richardson, clamped wall, for fe-vonly; fe_elastic.json, P3 on the finest level, for fe with "
+                  "an isotropic S2 with G2 = G1), at the finest mesh of this study:\n")
+        md.append(table(["model", "law", "family", "h", "ω1 (ours)", "ω1 (fixture)", "rel. diff"], ref_rows))
+    verdicts.append(check(
+        "fe-vonly (shear) and fe (isotropic S2) ω1 = the scikit-fem fixtures at the finest mesh", f"|rel. diff| ≤ {f(FIXTURE_TOL)}",
+        f"{len(ref_rows) - len(ref_bad)}/{len(ref_rows)} within; largest {f(max((abs(float(r[6])) for r in ref_rows), default=0), 2)}",
+        not ref_bad, "independent P2/P3 discretisations of the same problems",
+        repro("modes", "--model", first(ref_bad, "fe-vonly"), "--detachment", D_REF, "--fe-families", "both",
+              "--mesh-size", g.mesh_h[-1])))
+    # G convergence per law
+    conv = {k: v for k, v in g_conv.items() if len(v[2]) >= 3}
+    spread3 = {k: (max(xs[-3:]) - min(xs[-3:])) / abs(xs[-1]) for k, (_, _, _, xs) in conv.items()}
+    bad = [k for k, (res, _, _, _) in conv.items() if res is None and spread3[k] > SETTLED_TOL]
+    md.append("**Domain G under refinement.** " + ("; ".join(
+        f"{m}/{l}: {order_text(res)}, finest three within {f(100 * spread3[(m, l)], 2)} %, last step {pct(last)}"
+        for (m, l), (res, last, _, _) in conv.items()) or "too few meshes for an order") + ".\n")
+    if conv:
+        verdicts.append(check(
+            "Domain G_max settles with the mesh for every FE model and law",
+            f"finest three within {f(100 * SETTLED_TOL)} % (issue 11's tolerance), or an observed order p > 0",
+            ("not settled for " + ", ".join(f"{m}/{l} ({f(100 * spread3[(m, l)], 2)} %)" for m, l in bad)) if bad
+            else "settled for all", not bad,
+            "the energy derivative is the converged quantity of issue 11 (see also the extension-width table)",
+            repro("err", "--model", bad[0][0] if bad else "fe", "--err", "domain", "--detachment", D_REF,
+                  "--amplitude", A_REF, "--detached-law", bad[0][1] if bad else "shear", "--mesh-size", g.mesh_h[-1])))
+
+    # the virtual extension's width: min(cells·h, cap, δ) in src/fe/model.rs
+    rule = extension_width_rule()
+    if g.width_cases:
+        ctx.progress("13: domain G against the virtual extension's width")
+        cols, cases = {}, []
+        for model, law in g.width_cases:
+            cols[(model, law)] = [g_domain(ctx, model, D_REF, "--detached-law", law, "--mesh-size", h) for h in g.width_h]
+            cases.append((model, law))
+        width = (lambda h: min(rule[0] * h, rule[1], D_REF)) if rule else (lambda h: None)
+        md.append("### Domain G against the virtual extension's width\n")
+        md.append("The domain integral weights the fields by θ, a hat function of r that is 1 on C4 and 0 at a "
+                  + ("width w = min({c:g}·h, {cap:g}, δ) beyond it (read from src/fe/model.rs: `EXTENSION_CELLS`)"
+                     .format(c=rule[0], cap=rule[1]) if rule else "width beyond it (its rule was not found in src/fe/model.rs)")
+                  + ". For the exact field G does not depend on θ; so G should move with h alone, at the rate of the "
+                  "meshes where w is fixed.\n")
+        md.append(table(["h", "w"] + [f"{m}/{l}" for m, l in cases],
+                        [[h, width(h)] + [cols[c][i] for c in cases] for i, h in enumerate(g.width_h)]))
+        md.append(reproduce("err", "--model", "fe", "--detached-law", "isotropic", "--err", "domain", "--detachment", D_REF,
+                            "--amplitude", A_REF, "--mesh-size", g.width_h[-1]))
+        if rule:
+            cap = min(rule[1], D_REF)
+            fixed = [i for i, h in enumerate(g.width_h) if width(h) >= cap - 1e-12]
+            shrink = [i for i, h in enumerate(g.width_h) if width(h) < cap - 1e-12]
+
+            def rate(c, i0, i1):
+                xs = cols[c]
+                return relch(xs[i1], xs[i0]) / math.log2(g.width_h[i0] / g.width_h[i1])
+
+            parts, wbad = [], []
+            for c in cases:
+                rf = rate(c, fixed[0], fixed[-1]) if len(fixed) >= 2 else None
+                rs = rate(c, fixed[-1], shrink[-1]) if fixed and shrink else None
+                parts.append(f"{c[0]}/{c[1]}: {pct(rf)} per halving with w fixed, {pct(rs)} once it shrinks")
+                if rs is not None and abs(rs) > 3 * abs(rf or 0.0) + 1e-3:
+                    wbad.append((c, rf, rs))
+            md.append(f"Per halving of h, from h = {g.width_h[fixed[0]] if fixed else '—'} to "
+                      f"{g.width_h[fixed[-1]] if fixed else '—'} (w = {f(cap, 3)}) and from there to "
+                      f"{g.width_h[shrink[-1]] if shrink else '—'} (w = {f(width(g.width_h[shrink[-1]]), 3) if shrink else '—'}): "
+                      + "; ".join(parts) + ".\n")
+            if fixed and shrink:
+                verdicts.append(check(
+                    "Domain G_max does not depend on the virtual extension's width",
+                    "the rate per halving of h at most 3× (+0.1 %) larger once w shrinks with h",
+                    ("jumps for " + "; ".join(f"{m}/{l}: {pct(rf)} → {pct(rs)} per halving" for (m, l), rf, rs in wbad))
+                    if wbad else "no jump", not wbad,
+                    "the θ-independence of the domain form; a jump where w starts shrinking means the domain form "
+                    "misses a term (or carries a θ-dependent error larger than the mesh error)",
+                    repro("err", "--model", wbad[0][0][0] if wbad else "fe", "--detached-law", wbad[0][0][1] if wbad else "shear",
+                          "--err", "domain", "--detachment", D_REF, "--amplitude", A_REF, "--mesh-size", g.width_h[shrink[-1]])))
+    md.append(note(ctx, "mesh-study"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 14: modal truncation
+def section_truncation(ctx):
+    g = ctx.g
+    ctx.progress("14: modal truncation")
+    cat = ct.cli_catalog()
+    switch = [s for s in cat["inputs"] if "static" in (s["key"] + s["label"] + s["help"]).lower()]
+    default_n = cat["defaults"]["fe_modes"]
+    md = [f"## 14. Modal truncation of the finite-element models (A = {A_REF}°)\n",
+          f"Domain G_max against the number of modes kept per family (`--fe-modes`; default {default_n}), with the "
+          "static correction of the modes left out (one more Ritz vector, docs/MODEL.md). "
+          + ("The CLI has no input that switches the static correction off (no catalog input mentions it), so "
+             "only the corrected sum is shown. " if not switch else
+             f"The catalog has input(s) {[s['flag'] for s in switch]} mentioning the static correction; this "
+             "section does not tabulate them yet. ")
+          + "'spread' is (max − min)/value at the most modes over the counts ≥ 8.\n"]
+    verdicts = []
+    rows, spreads, d_default, d_8 = [], [], [], []
+    last_n = g.fe_modes[-1]
+    for model in FE_MODELS:
+        for d in g.trunc_deltas:
+            gs = [g_domain(ctx, model, d, "--fe-modes", n, *fe_extra(ctx, model)) for n in g.fe_modes]
+            ref = gs[-1]
+            big = [x for n, x in zip(g.fe_modes, gs) if n >= 8]
+            spread = (max(big) - min(big)) / ref if len(big) > 1 else None
+            dn = relch(gs[g.fe_modes.index(default_n)], ref) if default_n in g.fe_modes and default_n != last_n else None
+            d8 = relch(gs[g.fe_modes.index(8)], ref) if 8 in g.fe_modes and last_n != 8 else None
+            spreads.append((model, d, spread))
+            d_default.append((model, d, dn))
+            d_8.append((model, d, d8))
+            rows.append([model, d] + gs + ["—" if spread is None else f"{f(100 * spread, 2)} %", pct(dn)])
+    md.append(table(["model", "δ"] + [f"{n} modes" for n in g.fe_modes]
+                    + ["spread (≥ 8)", f"{default_n} vs {last_n} modes"], rows))
+    md.append(reproduce("err", "--model", "fe", "--err", "domain", "--detachment", g.trunc_deltas[-1], "--amplitude",
+                        A_REF, "--fe-modes", last_n, *fe_extra(ctx, "fe")))
+    sp = [s for *_, s in spreads if s is not None]
+    dd = [abs(x) for *_, x in d_default if x is not None]
+    if sp:
+        worst = max((s for s in spreads if s[2] is not None), key=lambda s: s[2])
+        md.append(f"Over {', '.join(str(n) for n in g.fe_modes if n >= 8)} modes G_max spreads by "
+                  f"{f(100 * min(sp), 2)}–{f(100 * max(sp), 2)} % (largest: {worst[0]} at δ = {worst[1]})"
+                  + (f"; the default {default_n} modes are within {f(100 * max(dd), 2)} % of {last_n}" if dd else "")
+                  + ".\n")
+    d8v = [(m, d, x) for m, d, x in d_8 if x is not None]
+    if d8v:
+        worst8 = max(d8v, key=lambda r: abs(r[2]))
+        verdicts.append(check(
+            "docs/MODEL.md: 'G_max changes by < 1e-3 from 8 to 40 modes' (static correction on)", "< 1e-3",
+            f"max |G(8)/G({last_n}) − 1| = {f(abs(worst8[2]), 2)} ({worst8[0]}, δ = {worst8[1]})",
+            abs(worst8[2]) < 1e-3, "the statement in docs/MODEL.md, 'Modes kept and the static correction'",
+            repro("err", "--model", worst8[0], "--err", "domain", "--detachment", worst8[1], "--amplitude", A_REF,
+                  "--fe-modes", 8, *fe_extra(ctx, worst8[0]))))
+    _, cat_err = ctx.cli.attempt("catalog")
+    verdicts.append(check(
+        "Every command takes `--json` (README.md, 'Command line')", "accepted",
+        "accepted" if cat_err is None else f"`catalog` refuses it (exit status {cat_err.status}: “{refusal(cat_err)}”)",
+        cat_err is None, "README.md: 'Every command takes `--json`'; `catalog` prints JSON without it", repro("catalog")))
+    md.append(note(ctx, "truncation"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 15: variants
+VARIANTS = (("baseline", ()), ("free wall", ("--detached-wall", "free")), ("rotation load", ("--load", "rotation")),
+            ("free wall + rotation", ("--detached-wall", "free", "--load", "rotation")))
+
+
+def section_variants(ctx):
+    g = ctx.g
+    ctx.progress("15: wall and load variants")
+    md = [f"## 15. Variants: clamped or free detached wall, printed or rotation load (A = {A_REF}°)\n",
+          "`--detached-wall free` lets the detached region slide along the retina (the seed's stated condition "
+          "3.7′–3.8′); `--load rotation` is the rigid-rotation inertial load about the eye centre instead of the "
+          "printed (2.13). ω1 is the lowest symmetric mode; 'Δ' is the change against the same model's baseline "
+          "(clamped, printed) at the same δ. The seed models' own release rate is the point formula; it is shown "
+          "beside the domain G for them.\n"]
+    verdicts = []
+    rows, refused, changes, omega_load = [], [], {}, []
+    for model in ("constrained", "vonly", "full") + FE_MODELS:
+        base = {}
+        for name, extra in VARIANTS:
+            bad = None
+            for d in g.var_deltas:
+                ms, e = ctx.cli.attempt("modes", "--model", model, "--detachment", d, *extra, *fe_extra(ctx, model))
+                if e is not None:
+                    bad = e
+                    break
+                w1 = lowest(ms["modes"])
+                gd = g_domain(ctx, model, d, *extra, *fe_extra(ctx, model))
+                gp = err(ctx, model, d, A_REF, "--err", "point", *extra)["G_max"] if model in SEED_MODELS else None
+                if name == "baseline":
+                    base[d] = (w1, gd, gp)
+                b = base[d]
+                changes.setdefault((model, name), []).append((d, relch(gd, b[1]), relch(gp, b[2])))
+                if "rotation" in name:
+                    omega_load.append(abs(relch(w1, lowest(modes(ctx, model, d, *[x for x in extra if x not in ("--load", "rotation")],
+                                                                 *fe_extra(ctx, model)))) or 0.0))
+                dl = (lambda x, y: "—") if name == "baseline" else (lambda x, y: pct(relch(x, y)))
+                rows.append([model, name, d, w1, dl(w1, b[0]), gd, dl(gd, b[1]), gp, dl(gp, b[2])])
+            if bad is not None:
+                refused.append((model, name, bad))
+                rows.append([model, name, "all", "not representable", "", "", "", "", ""])
+    md.append(table(["model", "variant", "δ", "ω1 (S)", "Δ", "domain G_max", "Δ", "point G_max", "Δ"], rows))
+    md.append(reproduce("err", "--model", "fe", "--err", "domain", "--detachment", g.var_deltas[-1], "--amplitude", A_REF,
+                        "--detached-wall", "free", *fe_extra(ctx, "fe")))
+    if refused:
+        # one message per model; say so where they differ only in the model's name
+        msgs = {m: refusal(e) for m, _, e in refused}
+        generic = {x.replace(f"the {m} model", "the MODEL model") for m, x in msgs.items()}
+        m0 = refused[0][0]
+        md.append("Not representable (the CLI refuses them with exit status "
+                  + "/".join(sorted({str(e.status) for *_, e in refused})) + "): "
+                  + ", ".join(f"{m} with {n}" for m, n, _ in refused) + ". "
+                  + (f"The message, for {m0} (the others' differ only in the model's name): “{msgs[m0]}”"
+                     if len(generic) == 1 else " ".join(f"{m}: “{x}”" for m, x in msgs.items())) + "\n")
+
+    def span(model_set, name, k):
+        xs = [c[k] for m in model_set for c in changes.get((m, name), []) if c[k] is not None]
+        return (min(xs), max(xs)) if xs else None
+
+    def span_text(s):
+        return "—" if s is None else pct_span(s)
+
+    fe_free, fe_rot = span(("fe",), "free wall", 1), span(("fe",), "rotation load", 1)
+    fv_free, fv_rot = span(("fe-vonly",), "free wall", 1), span(("fe-vonly",), "rotation load", 1)
+    sd_rot, sp_rot = span(SEED_MODELS, "rotation load", 1), span(SEED_MODELS, "rotation load", 2)
+    md.append(f"Over δ = {fl(g.var_deltas)}: the free wall changes the domain G_max of fe by {span_text(fe_free)} and of "
+              f"fe-vonly by {span_text(fv_free)}; the rotation load changes fe by {span_text(fe_rot)}, fe-vonly by "
+              f"{span_text(fv_rot)}, and the seed models by {span_text(sd_rot)} (domain G) and {span_text(sp_rot)} "
+              f"(their point G). The load changes no frequency (largest |Δω1| {f(max(omega_load, default=0), 2)}).\n")
+    clean = [r for r in refused if r[2].status == 2 and "models that can" in str(r[2])]
+    verdicts.append(check(
+        "Variants a model cannot represent are refused with exit 2 and a message naming the models that can",
+        "exit 2, names the models", f"{len(clean)}/{len(refused)} refusals clean", len(clean) == len(refused),
+        "issue 11: 'a clear error for the ones that cannot'",
+        repro("modes", "--model", refused[0][0] if refused else "constrained", "--detached-wall", "free")))
+    verdicts.append(check("The load field changes no frequency", "Δω1 = 0", f"max |Δω1|/ω1 = {f(max(omega_load, default=0), 2)}",
+                          max(omega_load, default=0) < 1e-12, "the load enters the participation only",
+                          repro("modes", "--model", "fe", "--load", "rotation", "--detachment", D_REF)))
+    # free wall against the fixture
+    fc = load_fixture(FE_FIXTURE)
+    free_rows, free_bad = [], []
+    if fc is not None:
+        for d in g.var_deltas:
+            ref = constrained_fixture_omega(fc, d, "symmetric", "free")
+            if ref is None:
+                continue
+            w = lowest(modes(ctx, "fe-vonly", d, "--detached-wall", "free", *fe_extra(ctx, "fe-vonly")))
+            r = relch(w, ref)
+            free_rows.append((d, w, ref, r))
+            if abs(r) > FIXTURE_TOL:
+                free_bad.append((d, r))
+        if free_rows:
+            md.append("fe-vonly with a free wall against the scikit-fem fixture (`fe_constrained.json`, variant 'free'): "
+                      + "; ".join(f"δ = {d}: {f(w, 6)} vs {f(ref, 6)} ({f(r, 2)})" for d, w, ref, r in free_rows) + ".\n")
+            verdicts.append(check(
+                "fe-vonly free-wall ω1 (S) = the scikit-fem fixture", f"|rel. diff| ≤ {f(FIXTURE_TOL)}",
+                f"{len(free_rows) - len(free_bad)}/{len(free_rows)} within; largest {f(max(abs(r[3]) for r in free_rows), 2)}"
+                + (f" (at mesh h = {ctx.g.fe_mesh})" if ctx.g.fe_mesh else ""),
+                not free_bad, "an independent P2 discretisation of the same problem",
+                repro("modes", "--model", "fe-vonly", "--detached-wall", "free", "--detachment", first(free_bad, D_REF))))
+    md.append(note(ctx, "variants"))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 16: FE against the seed bases
+def section_fe_vs_seed(ctx):
+    g = ctx.g
+    ctx.progress("16: finite elements against every seed basis")
+    h = g.ref_mesh
+    md = [f"## 16. Finite elements against every seed basis (A = {A_REF}°)\n",
+          f"Lowest symmetric ω and domain G_max of each seed model at its default basis against the finite-element "
+          f"model of the same physics on the mesh h = {h}: the u-free models (constrained, v-only) against fe-vonly, "
+          "full against fe. Ritz is a Galerkin method, so the v-only and full ω1 bound the exact ones from above; "
+          "the constrained ω are mapped-domain roots, bound by nothing. The seed's own G (point formula) is shown "
+          "for scale.\n"]
+    verdicts = []
+    rows, rel_w, rel_g, below = [], {}, {}, []
+    for d in g.seed_deltas:
+        ref = {m: (lowest(modes(ctx, m, d, "--mesh-size", h)), g_domain(ctx, m, d, "--mesh-size", h)) for m in FE_MODELS}
+        for model, rm in (("constrained", "fe-vonly"), ("vonly", "fe-vonly"), ("full", "fe")):
+            w = lowest(modes(ctx, model, d))
+            gd = g_domain(ctx, model, d)
+            gp = err(ctx, model, d, A_REF, "--err", "point")["G_max"]
+            rw, rg = relch(w, ref[rm][0]), relch(gd, ref[rm][1])
+            rel_w.setdefault(model, []).append(rw)
+            rel_g.setdefault(model, []).append(rg)
+            if model != "constrained" and w < ref[rm][0] * (1 - FIXTURE_TOL):
+                below.append((model, d, w, ref[rm][0]))
+            rows.append([model, rm, d, w, ref[rm][0], pct(rw), gd, ref[rm][1], pct(rg), gp, pct(relch(gp, ref[rm][1]))])
+    md.append(table(["seed model", "FE model", "δ", "ω1 (S)", "ω1 FE", "rel.", "domain G_max", "G_max FE", "rel.",
+                     "point G_max (seed)", "rel. to FE"], rows))
+    md.append(reproduce("modes", "--model", "fe", "--detachment", g.seed_deltas[-1], "--mesh-size", h))
+    md.append("Relative differences over δ = " + fl(g.seed_deltas) + ": "
+              + "; ".join(f"{m}: ω1 {pct_span(rel_w[m])}, domain G {pct_span(rel_g[m])}" for m in rel_w) + ".\n")
+    verdicts.append(check(
+        "Seed Ritz ω1 (v-only, full) ≥ the FE ω1 of the same physics", f"≥ (1 − {f(FIXTURE_TOL)}) × FE",
+        f"{sum(len(v) for k, v in rel_w.items() if k != 'constrained') - len(below)} of "
+        f"{sum(len(v) for k, v in rel_w.items() if k != 'constrained')} hold" + (f"; below: {below}" if below else ""),
+        not below, "Ritz values bound the exact ones from above; the FE values are converged to ~1e-3 (section 13)",
+        repro("modes", "--model", below[0][0] if below else "vonly", "--detachment", below[0][1] if below else g.seed_deltas[-1])))
+    return "\n".join(md), verdicts
+
+
+# ================================================================= section 17: uncertainty
+def section_uncertainty(ctx):
+    g = ctx.g
+    ctx.progress("17: uncertainty of the headline numbers (scripts/converged_tables.py)")
+    default_h = ct.cli_catalog()["defaults"]["mesh_size"]
+    model_h = g.fe_mesh if g.fe_mesh is not None else default_h
+    ref_h = g.ref_mesh
+    u = ct.uncertainty(list(g.seed_deltas), [A_REF], ref_h, run=lambda *a: ctx.cli(*a), mesh=g.fe_mesh)
+    md = [f"## 17. Uncertainty of each headline number\n",
+          f"ω1 (lowest symmetric), G_max({A_REF}°) in J/m² and A_cr (threshold in {ct.AMPLITUDES[0]}°–"
+          f"{ct.AMPLITUDES[-1]}°, default γ) of each model at its own default — the seed basis for the seed models, "
+          f"their point release rate, the mesh h = {model_h} for the FE models, with the energy derivative — "
+          f"against the reference: {u['reference']}. Computed by `scripts/converged_tables.py`'s `uncertainty()` "
+          f"(the same code writes www/data/uncertainty.json for the page). For fe and fe-vonly 'relative' is their "
+          f"own discretisation error at h = {model_h}.\n"]
+    verdicts = []
+    rows, worst = [], {}
+    for model, info in u["models"].items():
+        for q, label in (("omega1", "ω1"), ("g_max", f"G_max({A_REF}°) [J/m²]"), ("a_cr", "A_cr [°]")):
+            for r in info["headline"][q]:
+                val = r.get("value_text") or r["value"]
+                ref = r.get("reference_text") or r["reference"]
+                rows.append([model, info["reference_model"], info["release_rate"], label, r["detachment"], val, ref,
+                             pct(r["relative"], 3)])
+                if r["relative"] is not None:
+                    worst.setdefault(model, {}).setdefault(q, []).append(abs(r["relative"]))
+    md.append(table(["model", "reference", "G", "quantity", "δ", "value", "reference", "relative"], rows))
+    md.append(reproduce("threshold", "--model", "fe", "--err", "domain", "--detachments", g.seed_deltas[-1],
+                        "--mesh-size", ref_h))
+    names = {"omega1": "ω1", "g_max": "G_max", "a_cr": "A_cr"}
+    md.append("Largest |relative| per model: " + "; ".join(
+        f"{m}: " + ", ".join(f"{names[q]} {pct(max(v))[1:]}" for q, v in qs.items()) for m, qs in worst.items())
+        + ("" if any("a_cr" in qs for qs in worst.values()) else
+           "; A_cr has no relative error anywhere (a value or its reference lies outside the window)") + ".\n")
+    conv = [m for m in FE_MODELS if m in worst]
+    seed = [m for m in worst if m not in FE_MODELS]
+    if conv and seed:
+        gaps = {q: (max(max(worst[m][q]) for m in conv), min(max(worst[s][q]) for s in seed))
+                for q in ("omega1", "g_max") if all(q in worst[m] for m in conv + seed)}
+        bad = [q for q, (c, s) in gaps.items() if c >= s]
+        verdicts.append(check(
+            "The converged models' own mesh error is smaller than every seed model's error (ω1, G_max)",
+            "max |rel| (fe, fe-vonly) < the smallest seed model's max |rel|",
+            "; ".join(f"{names[q]}: {f(100 * c, 2)} % vs {f(100 * s, 2)} %" for q, (c, s) in gaps.items()),
+            not bad, "otherwise 'converged' would not mean more accurate",
+            repro("modes", "--model", "fe", "--detachment", D_REF, "--mesh-size", ref_h)))
+    return "\n".join(md), verdicts
+
+
 # ================================================================= section 9: verdicts
 def section_verdicts(ctx, verdicts):
     seed = sorted((v for v in verdicts if not v.is_check), key=lambda v: CLAIM_ORDER.index(v.key))
@@ -1284,6 +2044,15 @@ SECTIONS = [  # (number, function, what it checks); section 9 and 11 are built f
     (7, section_convergence, "convergence of the full model with the basis size."),
     (8, section_shear, "shear-modulus study."),
     (10, section_fe, "finite-element check of the v-only problem (fixture in `tests/fixtures/fe/`)."),
+    (12, section_point_domain, "point-value (seed, 2.38) against energy-derivative release rate: against the basis "
+                               "of the seed models and the mesh of `fe`."),
+    (13, section_mesh, "finite-element mesh study: ω1 of each family, kernel dimension, domain G_max, observed "
+                       "orders, for each law of the detached region; the scikit-fem fixtures."),
+    (14, section_truncation, "modal truncation of the FE models (`--fe-modes`, static correction)."),
+    (15, section_variants, "variants: clamped or free detached wall, printed or rotation load, for every model."),
+    (16, section_fe_vs_seed, "finite elements against every seed basis (ω1, domain G_max)."),
+    (17, section_uncertainty, "uncertainty of each headline number (ω1, G_max, A_cr) against the converged "
+                              "model (scripts/converged_tables.py)."),
 ]
 
 
