@@ -1564,10 +1564,10 @@ def section_point_domain(ctx):
             s_halv = [log_slope(hs[a], pts[a], hs[b], pts[b]) for a, b in zip(halving, halving[1:])]
             md.append(f"From h = {hs[0]} to {hs[-1]} the point G goes from {f(pts[0], 4)} to {f(pts[-1], 4)} "
                       f"(×{f(pts[-1] / pts[0], 3)})"
-                      + (f"; on the halving sequence h = {fl([hs[i] for i in halving], 3)} alone s = "
-                         f"{', '.join('—' if x is None else pm(x, 3) for x in s_halv)}" if len(halving) >= 3 else "")
                       + (f", growing like h^s with s = {signed_span(rising, 2)} over the refinements where it grows"
                          if rising else "")
+                      + (f" (on the halving sequence h = {fl([hs[i] for i in halving], 3)} alone s = "
+                         f"{', '.join('—' if x is None else pm(x, 3) for x in s_halv)})" if len(halving) >= 3 else "")
                       + ("" if not falls else "; it *falls* at h = " + ", ".join(f"{hh} ({pct(s)})" for hh, s in falls)
                          + ", so the point value does not even diverge regularly")
                       + f". The domain G moves by {pct_span([sq[i] / halv[i] for i in range(1, len(hs))])} per halving "
