@@ -11,11 +11,24 @@ fn inputs(model: ModelKind) -> Inputs {
     Inputs { model, ..Default::default() }
 }
 
+/// Every model at its defaults (the meshed models take 0.2–0.5 s each: 10 samples).
 fn basis(c: &mut Criterion) {
     let mut g = c.benchmark_group("basis");
-    g.sample_size(20);
-    g.bench_function("constrained", |b| b.iter(|| Solver::new(black_box(&inputs(ModelKind::Constrained))).unwrap()));
-    g.bench_function("full", |b| b.iter(|| Solver::new(black_box(&inputs(ModelKind::Full))).unwrap()));
+    for &model in ModelKind::ALL {
+        g.sample_size(if model.uses_mesh() { 10 } else { 20 });
+        g.bench_function(model.name(), |b| b.iter(|| Solver::new(black_box(&inputs(model))).unwrap()));
+    }
+    g.finish();
+}
+
+/// Cost of the FE basis against the mesh size (shear-only S2, excited family, 12 modes).
+fn fe_mesh(c: &mut Criterion) {
+    let mut g = c.benchmark_group("fe_mesh");
+    g.sample_size(10);
+    for h in [0.12, 0.09, 0.06, 0.045, 0.03] {
+        let i = Inputs { model: ModelKind::Fe, mesh_size: h, ..Default::default() };
+        g.bench_function(format!("fe_{h}"), |b| b.iter(|| Solver::new(black_box(&i)).unwrap()));
+    }
     g.finish();
 }
 
@@ -32,7 +45,7 @@ fn basis_growth(c: &mut Criterion) {
 
 fn from_cached_basis(c: &mut Criterion) {
     let mut g = c.benchmark_group("cached");
-    for model in [ModelKind::Constrained, ModelKind::Full] {
+    for &model in ModelKind::ALL {
         let solver = Solver::new(&inputs(model)).unwrap();
         g.bench_function(format!("energy_release_{}", model.name()), |b| b.iter(|| solver.energy_release(black_box(20.0)).unwrap()));
         let response = solver.response(20.0).unwrap();
@@ -65,12 +78,13 @@ fn threshold(c: &mut Criterion) {
     g.sample_size(10);
     let amplitudes: Vec<f64> = (0..9).map(|k| 10.0 + 5.0 * k as f64).collect();
     let deltas: Vec<f64> = (0..30).map(|k| 0.036 + 0.4 * k as f64 / 29.0).collect();
-    for model in [ModelKind::Constrained, ModelKind::Full] {
+    // The converged models' tables are precomputed (scripts/converged_tables.py): not timed here.
+    for &model in ModelKind::ALL.iter().filter(|m| !m.uses_mesh()) {
         let i = inputs(model);
         g.bench_function(model.name(), |b| b.iter(|| deltas.iter().map(|&d| threshold_row(&i, d, &amplitudes).unwrap()).count()));
     }
     g.finish();
 }
 
-criterion_group!(benches, basis, basis_growth, from_cached_basis, field_growth, threshold);
+criterion_group!(benches, basis, fe_mesh, basis_growth, from_cached_basis, field_growth, threshold);
 criterion_main!(benches);

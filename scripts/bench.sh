@@ -124,6 +124,11 @@ const optLevel = name => {
 const rows = [
   ['Modal basis, constrained model (`new Solver`)', crit('basis/constrained'), W.basis_constrained, 2, '≤ 2 ms'],
   ['Modal basis, full model (seed size, 42 trials)', crit('basis/full'), W.basis_full, 20, '≤ 20 ms'],
+  ['Modal basis, fe (finite elements, u and v; default mesh h = 0.06, 12 modes)', crit('basis/fe'), W.basis_fe, 800, '≤ 0.8 s (browser; ≤ 0.3 s native)'],
+  ['Modal basis, fe-vonly (finite elements, v only; default mesh)', crit('basis/fe-vonly'), W['basis_fe-vonly'], 800, '≤ 0.8 s (browser)'],
+  ['Energy-release curve G(t), cached basis, fe (domain G)', crit('cached/energy_release_fe'), W.energy_release_fe, 5, '≤ 5 ms'],
+  ['Field 128×128 first call, fe', sum(crit('cached/field_grid_build_128_fe'), crit('cached/field_evaluate_128_fe')), W.field_first_128_fe, 50, '≤ 50 ms'],
+  ['Field 128×128 repeat, fe', crit('cached/field_evaluate_128_fe'), W.field_repeat_128_fe, 5, '≤ 5 ms'],
   ['Energy-release curve G(t), cached basis, constrained (`energyRelease(20)`)', crit('cached/energy_release_constrained'), W.energy_release_constrained, 1, '≤ 1 ms'],
   ['Energy-release curve G(t), cached basis, full', crit('cached/energy_release_full'), W.energy_release_full, 1, '≤ 1 ms'],
   ['Field 128×128 first call (grid build + evaluation), constrained ¹', sum(crit('cached/field_grid_build_128_constrained'), crit('cached/field_evaluate_128_constrained')), W.field_first_128_constrained, 5, '≤ 5 ms'],
@@ -165,6 +170,17 @@ const growthField = gridNs.map(nn => {
   const nodes = nn * nn;
   const per = t => (t == null ? '—' : `${(t * 1e6 / nodes).toFixed(0)} ns`);
   return `| ${nn}×${nn} (${nodes.toLocaleString('en')} nodes) | ${fmt(n)} | ${per(n)} | ${fmt(w)} | ${per(w)} | ${n != null && w != null ? (w / n).toFixed(2) + '×' : '—'} |`;
+});
+
+const feMesh = ((wasm.growth || {}).fe_mesh || []);
+const feHs = [...new Set([...critIds('fe_mesh').map(d => +d.replace('fe_', '')), ...feMesh.map(r => r.h)])].filter(Number.isFinite).sort((a, b) => b - a);
+const growthFe = feHs.map((h, i) => {
+  const n = crit(`fe_mesh/fe_${h}`), w = W[`fe_mesh_${h}`];
+  const prev = feHs[i - 1];
+  // cost ∝ h^(−p): p from consecutive sizes
+  const slope = (t, t0) => (i > 0 && t != null && t0 != null ? (Math.log(t / t0) / Math.log(prev / h)).toFixed(1) : '—');
+  const mem = (feMesh.find(r => r.h === h) || {}).memory_bytes;
+  return `| ${h} | ${fmt(n)} | ${slope(n, i > 0 ? crit(`fe_mesh/fe_${prev}`) : null)} | ${fmt(w)} | ${slope(w, i > 0 ? W[`fe_mesh_${prev}`] : null)} | ${mem ? (mem / 2 ** 20).toFixed(0) + ' MiB' : '—'} |`;
 });
 
 // machine
@@ -242,11 +258,11 @@ ${main.join('\n')}
    separately). The wasm call \`solver.field(20, 0.03, "sigma_phiphi", 128, 128)\` on a fresh solver also
    computes the modal response at A = 20° and copies the arrays (x, y, values, u, v) into JS typed arrays.
 2. wasm: first call minus a repeated call on the same solver (derived, median of the per-solver differences).
-3. The page's own measurement \`window.__app.perf.last.msWithDraw\`: its \`update()\` for an amplitude-level
+3. The page's own measurement \`window.vitreousTest.last.msWithDraw\`: its \`update()\` for an amplitude-level
    change (saccade, response and G(t) for the new amplitude, 81×81 field, eye section and uPlot charts),
    including the charts' drawing microtasks; the frame's paint/composite is not included.${breakdown ? '\n   Cumulative marks inside \`update()\` (medians, ms since its start; the rest up to the total is uPlot drawing): ' + breakdown + '.' : ''}
 4. From \`performance.now()\` just before the \`input\` event to one animation frame after the page's update
-   counter (\`window.__app.perf.count\`) moved. The page runs the update in the next animation frame after the
+   counter (\`window.vitreousTest.count\`) moved. The page runs the update in the next animation frame after the
    input event, so this includes up to one frame interval of waiting (≈ 16.7 ms at 60 Hz) plus one more frame.
 
 ## Cost growth
@@ -264,6 +280,17 @@ Field evaluation from a cached grid, full model, quantity v (\`field_growth/eval
 | grid | native | native per node | wasm | wasm per node | wasm/native |
 |---|---:|---:|---:|---:|---:|
 ${growthField.join('\n')}
+
+Finite-element basis against the mesh size (\`fe_mesh/fe_<h>\`: model fe, shear-only S2, excited family, 12
+modes; h = target edge length / R̄). "slope" is p in cost ∝ h^(−p) (2 would be linear in the number of
+unknowns); memory is the wasm linear memory after that basis (it never shrinks, so it is the peak so far;
+the finest mesh is last).
+
+| h | native | slope | wasm | slope | wasm memory |
+|---|---:|---:|---:|---:|---:|
+${growthFe.join('\n')}
+
+Peak wasm memory over the whole browser run: ${m.wasm_peak_memory_bytes ? (m.wasm_peak_memory_bytes / 2 ** 20).toFixed(0) + ' MiB' : '?'} (budget ≤ 200 MB).
 
 ## Machine and load
 

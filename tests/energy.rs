@@ -9,8 +9,9 @@ use vitreous::solver::Solver;
 #[test]
 fn work_of_the_inertial_load_equals_kinetic_plus_strain_plus_dissipated() {
     // Per mode (unit modal mass): ∫ g η̇ dt = ½η̇² + ½ω²η² + ∫ 2ζω η̇² dt, integrated by Gauss–Legendre
-    // on [0, ts] and on [ts, T] (the load jumps at ts).
-    for model in [ModelKind::Constrained, ModelKind::Full] {
+    // on [0, ts] and on [ts, T] (the load jumps at ts). Every model, the FE ones with their
+    // static-correction vector (an oscillator at its Rayleigh quotient like any mode).
+    for &model in ModelKind::ALL {
         let solver = Solver::new(&Inputs { model, ..Default::default() }).unwrap();
         let response = solver.response(20.0).unwrap();
         let frame = response.frame;

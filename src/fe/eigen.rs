@@ -75,6 +75,13 @@ fn shifted(parts: &[&SparseColMat<usize, f64>], mass: &SparseColMat<usize, f64>,
 /// It is K- and M-orthogonal to the kept modes, so as one more Ritz vector it makes the static
 /// response of the modal sum exact and lumps the dynamics of the rest into one degree of
 /// freedom. (With a null space it is solved on the complement: Q r, exact to O(s/λ_{count+1}).)
+///
+/// With a null space, a near-kernel deformation (λ ≪ s: the discrete remnant of the kernel in a
+/// thin S2, λ = 4e-4 at δ = 0.001 with a free wall on h = 0.12) maps to λ/s², which can equal the
+/// Ritz value of a kept mode and mix with it (caught by the check of each pair), or be kept as a
+/// spurious slow mode. Under T′ no pair with λ < s is accepted: the shift is raised fourfold, at
+/// most [`SHIFT_RAISES`] times, which lowers λ/s² sixteenfold each time while the kept modes
+/// (λ ≥ 8 s at the first shift) stay on the monotone branch.
 pub fn lowest_modes(
     stiffness: &[&SparseColMat<usize, f64>],
     mass: &SparseColMat<usize, f64>,
@@ -83,6 +90,48 @@ pub fn lowest_modes(
     null_space: bool,
     load: Option<&[f64]>,
 ) -> Result<Eigenpairs> {
+    let pencil = Pencil { stiffness, mass, count, null_space, load };
+    let mut shift = shift;
+    let mut raises = 0;
+    loop {
+        let outcome = shift_invert_lanczos(pencil, shift);
+        let mixed = match &outcome {
+            Ok(pairs) => null_space && pairs.values.first().is_some_and(|&l| l < shift),
+            Err(VitreousError::NonConvergence(_)) => null_space,
+            Err(_) => false,
+        };
+        if !mixed {
+            return outcome;
+        }
+        if raises == SHIFT_RAISES {
+            return Err(match outcome {
+                Ok(pairs) => VitreousError::NonConvergence(format!(
+                    "a near-kernel deformation (λ = {:e}) stays among the finite-element modes at the shift {shift:e}; use a coarser mesh",
+                    pairs.values[0]
+                )),
+                Err(e) => e,
+            });
+        }
+        shift *= 4.0;
+        raises += 1;
+    }
+}
+
+/// How often [`lowest_modes`] may raise the shift under T′.
+const SHIFT_RAISES: usize = 3;
+
+/// The arguments of [`lowest_modes`] that stay fixed while its shift is raised.
+#[derive(Clone, Copy)]
+struct Pencil<'a> {
+    stiffness: &'a [&'a SparseColMat<usize, f64>],
+    mass: &'a SparseColMat<usize, f64>,
+    count: usize,
+    null_space: bool,
+    load: Option<&'a [f64]>,
+}
+
+fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
+    let Pencil { stiffness, mass, count, null_space, load } = pencil;
     let n = mass.nrows();
     if count == 0 || count > n {
         return Err(VitreousError::invalid("fe_modes", format!("must be from 1 to {n} for this mesh (got {count})")));

@@ -88,11 +88,32 @@ pub fn map(nodes: &[[f64; 2]; 6], xi: f64, eta: f64) -> Option<MappedPoint> {
     Some(MappedPoint { x, det, values, gradients })
 }
 
-/// Reference coordinates of physical point `x` in the element, by Newton's method from the
-/// centroid; None if it does not converge or the point lies outside (beyond `slack` in barycentric terms).
+/// Reference coordinates of physical point `x` in the element, by Newton's method; None if it
+/// does not converge or the point lies outside (beyond `slack` in barycentric terms). Newton starts
+/// from the centroid, then from the vertices and edge midpoints: from the centroid alone it can
+/// diverge on a curved sliver (the wall near the lens corner, where the wall is nearly tangent to
+/// the rings), and a point on the wall was then "outside the mesh".
 pub fn inverse_map(nodes: &[[f64; 2]; 6], x: [f64; 2], slack: f64) -> Option<[f64; 2]> {
-    let mut xi = [1.0 / 3.0, 1.0 / 3.0];
-    for _ in 0..30 {
+    let size = nodes.iter().flat_map(|n| nodes.iter().map(move |m| (n[0] - m[0]).hypot(n[1] - m[1]))).fold(0.0, f64::max);
+    let starts = [[1.0 / 3.0, 1.0 / 3.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]];
+    let inside = |xi: &[f64; 2]| (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0);
+    let mut best: Option<[f64; 2]> = None;
+    for start in starts {
+        let Some(xi) = newton_inverse(nodes, x, start, 1e-13 * size.max(1e-300)) else { continue };
+        if inside(&xi) <= 0.0 {
+            return Some(xi);
+        }
+        if best.is_none_or(|b| inside(&xi) < inside(&b)) {
+            best = Some(xi);
+        }
+    }
+    best.filter(|xi| inside(xi) <= slack)
+}
+
+/// Newton's method for F(ξ) = x from `start`; the converged ξ (residual below `tolerance`) or None.
+fn newton_inverse(nodes: &[[f64; 2]; 6], x: [f64; 2], start: [f64; 2], tolerance: f64) -> Option<[f64; 2]> {
+    let mut xi = start;
+    for _ in 0..40 {
         let (values, dn) = shape(xi[0], xi[1]);
         let mut f = [0.0; 2];
         let mut jac = [[0.0; 2]; 2];
@@ -105,18 +126,20 @@ pub fn inverse_map(nodes: &[[f64; 2]; 6], x: [f64; 2], slack: f64) -> Option<[f6
             }
         }
         let r = [x[0] - f[0], x[1] - f[1]];
+        if r[0].hypot(r[1]) <= tolerance {
+            return Some(xi);
+        }
         let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
-        if det == 0.0 {
+        if det == 0.0 || !det.is_finite() {
             return None;
         }
         let step = [(jac[1][1] * r[0] - jac[0][1] * r[1]) / det, (-jac[1][0] * r[0] + jac[0][0] * r[1]) / det];
         xi = [xi[0] + step[0], xi[1] + step[1]];
-        if step[0].abs() + step[1].abs() < 1e-14 {
-            break;
+        if xi[0].abs() + xi[1].abs() > 1e3 {
+            return None;
         }
     }
-    let l0 = 1.0 - xi[0] - xi[1];
-    (xi[0] >= -slack && xi[1] >= -slack && l0 >= -slack).then_some(xi)
+    None
 }
 
 /// How a degree of freedom enters the displacement: a Cartesian component of the nodal

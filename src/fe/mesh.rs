@@ -74,6 +74,15 @@ impl MeshCounts {
     }
 }
 
+/// The lens distances d0 (over R̄) the ring mesh accepts. For d0 → 0 the eye centre nears O and
+/// the wall runs along the rings about O, so the cells between the outer rings and the wall
+/// become slivers whose curved edges fold; for large d0 the wall meets the lens plane at a small
+/// angle and the cells at the lens edge leave points of the lens plane uncovered. Measured over
+/// the δ range and h = 0.06–0.25 ([`Mesh::for_size`] with its refinements; examples/mesh_range.rs):
+/// every mesh is valid and covers the lens plane for d0 = 0.3–0.7; some fail at 0.25 and below
+/// and at 0.75 and above. The human eye has d0 ≈ 0.44.
+pub const LENS_DISTANCE_RANGE: (f64, f64) = (0.3, 0.7);
+
 /// One P2 triangle of the (split) mesh.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Triangle {
@@ -278,6 +287,26 @@ impl Mesh {
         Ok(Self { eye: *eye, counts, nodes, tags, triangles, theta, locator })
     }
 
+    /// The mesh for target edge length `h`: [`MeshCounts::for_size`], refined where that leaves an
+    /// inverted cell. Near a the wall meets the rings at an angle that vanishes with δ, so a thin
+    /// detachment on a coarse mesh (δ = 0.001 with h ≥ 0.12) has slivers whose curved edges fold
+    /// them; doubling the ring cells on [r_c, Rd] (then the angular and ray cells) mends them.
+    pub fn for_size(eye: &Eye, h: f64) -> Result<Self> {
+        let base = MeshCounts::for_size(eye, h);
+        let mut failure = None;
+        for (outer, angular, rays) in [(1, 1, 1), (2, 1, 1), (2, 2, 1), (4, 2, 2), (4, 4, 2)] {
+            let counts = MeshCounts { outer: outer * base.outer, angular: angular * base.angular, along_rays: rays * base.along_rays, ..base };
+            match Self::new(eye, counts) {
+                Ok(mesh) => return Ok(mesh),
+                Err(e) => failure = Some(e),
+            }
+        }
+        Err(VitreousError::invalid(
+            "mesh_size",
+            format!("no valid finite-element mesh of size {h} at δ = {:.4} ({}); use a smaller mesh size", eye.detachment(), failure.map_or_else(String::new, |e| e.to_string())),
+        ))
+    }
+
     /// Node positions and P2 triangles after the Alfeld split (node order independent of Rd).
     fn split(eye: &Eye, counts: &MeshCounts) -> (Vec<[f64; 2]>, Vec<Triangle>) {
         let (vertices, macros) = macro_mesh(eye, counts);
@@ -339,7 +368,9 @@ impl Mesh {
 
     /// The triangle of `region` containing point `x` (y ≥ 0) and its reference coordinates; a
     /// point just outside the curved boundary (the P2 wall is exact to O(h³)) is taken from the
-    /// nearest triangle, its reference point clamped into it.
+    /// nearest triangle, at the nearest point of its edges. "Just outside" is measured in physical
+    /// distance (below [`BOUNDARY_GAP`] of the cell), not in reference coordinates: the thin cells where the
+    /// wall is nearly tangent to the rings put a wall point 3e-6 outside at −1.6e-3 in ξ.
     pub fn locate(&self, x: [f64; 2], region: Region) -> Option<(usize, [f64; 2])> {
         let mut best: Option<(f64, usize, [f64; 2])> = None;
         for &t in self.locator.candidates(x) {
@@ -347,19 +378,42 @@ impl Mesh {
                 continue;
             }
             let Some(xi) = element::inverse_map(&self.geometry(t), x, f64::INFINITY) else { continue };
-            let outside = (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0).max(0.0);
-            if outside == 0.0 {
+            if (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0) <= 0.0 {
                 return Some((t, xi));
             }
-            if best.is_none_or(|b| outside < b.0) {
-                best = Some((outside, t, xi));
+            let (distance, nearest) = self.nearest_on_edges(t, x);
+            let g = self.geometry(t);
+            let diameter = g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max);
+            let gap = distance / diameter;
+            if best.is_none_or(|b| gap < b.0) {
+                best = Some((gap, t, nearest));
             }
         }
-        best.filter(|b| b.0 < 1e-3).map(|(_, t, xi)| {
-            let (a, b) = (xi[0].max(0.0), xi[1].max(0.0));
-            let s = (a + b).max(1.0);
-            (t, [a / s, b / s])
-        })
+        best.filter(|b| b.0 < BOUNDARY_GAP).map(|(_, t, xi)| (t, xi))
+    }
+
+    /// The point of triangle `t`'s edges nearest to `x` in physical space: its distance and
+    /// reference coordinates (each edge sampled, then refined by golden-section search).
+    fn nearest_on_edges(&self, t: usize, x: [f64; 2]) -> (f64, [f64; 2]) {
+        let edges: [fn(f64) -> [f64; 2]; 3] = [|s| [s, 0.0], |s| [1.0 - s, s], |s| [0.0, 1.0 - s]];
+        let distance = |xi: [f64; 2]| self.map(t, xi).map_or(f64::INFINITY, |m| (m.x[0] - x[0]).hypot(m.x[1] - x[1]));
+        let mut best = (f64::INFINITY, [1.0 / 3.0, 1.0 / 3.0]);
+        const SAMPLES: usize = 16;
+        for edge in edges {
+            let at = |s: f64| distance(edge(s));
+            let k = (0..=SAMPLES).min_by(|&i, &j| at(i as f64 / SAMPLES as f64).total_cmp(&at(j as f64 / SAMPLES as f64))).unwrap_or(0);
+            let (mut lo, mut hi) = ((k.saturating_sub(1)) as f64 / SAMPLES as f64, ((k + 1).min(SAMPLES)) as f64 / SAMPLES as f64);
+            let golden = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..40 {
+                let (a, b) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
+                if at(a) < at(b) { hi = b } else { lo = a }
+            }
+            let s = 0.5 * (lo + hi);
+            if at(s) < best.0 {
+                best = (at(s), edge(s));
+            }
+        }
+        best
     }
 
     /// The map of triangle `t` at reference point `xi`.
@@ -367,6 +421,12 @@ impl Mesh {
         element::map(&self.geometry(t), xi[0], xi[1])
     }
 }
+
+/// How far a point on the true boundary may lie outside the P2 boundary and still be located (in
+/// the nearest cell, at its nearest edge point), as a fraction of that cell's diameter: the P2
+/// chord error of the wall and of C4 is a small fraction of the cell (O(h³) against h), up to
+/// 3e-3 of R̄ for the long wall edges of the coarsest accepted mesh.
+const BOUNDARY_GAP: f64 = 0.02;
 
 /// A uniform bucket grid over the triangles' bounding boxes, for point location.
 #[derive(Debug, Clone)]

@@ -20,8 +20,12 @@ use crate::trial::Component;
 /// 1/λ_N ≳ 5e-3 of the modes kept under T′ (eigen.rs), so it never competes with them.
 const SHIFT_FRACTION: f64 = 0.3;
 
-/// Width of the virtual extension's support beyond C4, in mesh sizes (and at most 0.1).
-const EXTENSION_CELLS: f64 = 3.0;
+/// Width of the virtual extension's support beyond C4 (over R̄): fixed, not in mesh sizes, so θ
+/// is the same field on every mesh (at most δ, the layer's thickness). Measured: a width of 0.05
+/// instead changes the domain G by 0.3 %, and its drift with the mesh is the same.
+fn extension_width(eye: &Eye) -> f64 {
+    0.1_f64.min(eye.detachment())
+}
 
 fn sum(a: &SparseColMat<usize, f64>, b: &SparseColMat<usize, f64>) -> Result<SparseColMat<usize, f64>> {
     let mut entries = Vec::with_capacity(a.compute_nnz() + b.compute_nnz());
@@ -59,18 +63,19 @@ pub fn kernel_dimension(mesh: &Mesh, dofs: &DofMap, wall: DetachedWall) -> usize
 
 /// The finite-element basis of a checked problem on `eye`.
 pub fn fe_basis(problem: &Problem, eye: &Eye) -> Result<ModalBasis> {
-    fe_basis_on(problem, eye, MeshCounts::for_size(eye, problem.fe.mesh_size))
+    fe_basis_on(problem, Mesh::for_size(eye, problem.fe.mesh_size)?)
 }
 
 fn representation(problem: &Problem) -> Representation {
     if problem.model == ModelKind::FeVonly { Representation::Circumferential } else { Representation::Cartesian }
 }
 
-/// The basis on a mesh with explicit cell counts (fixed counts make it smooth in δ).
-pub fn fe_basis_on(problem: &Problem, eye: &Eye, counts: MeshCounts) -> Result<ModalBasis> {
+/// The basis on `mesh` (a mesh of explicit cell counts is smooth in δ).
+pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
     let representation = representation(problem);
     let material = problem.material;
-    let mesh = Arc::new(Mesh::new(eye, counts)?);
+    let eye = mesh.eye;
+    let mesh = Arc::new(mesh);
     let families: &[Family] = match problem.fe.families {
         FeFamilies::Excited => &[Family::Excited],
         FeFamilies::Both => &[Family::Excited, Family::Other],
@@ -129,9 +134,9 @@ pub fn fe_basis_on(problem: &Problem, eye: &Eye, counts: MeshCounts) -> Result<M
         }
     }
     modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
-    let extension_width = (EXTENSION_CELLS * problem.fe.mesh_size).min(0.1).min(eye.detachment());
+    let extension_width = extension_width(&eye);
     let shapes = FeSpace { mesh, representation, families: blocks, extension_width };
-    Ok(ModalBasis { model: problem.model, eye: *eye, material, shapes: Arc::new(shapes), modes, kernel_dimension: kernel })
+    Ok(ModalBasis { model: problem.model, eye, material, shapes: Arc::new(shapes), modes, kernel_dimension: kernel })
 }
 
 /// u or v, whichever carries more of the mode's nodal values (in the polar frame at each node).
@@ -171,7 +176,7 @@ pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceler
     use faer::linalg::solvers::Solve;
     factor.solve_in_place(faer::MatMut::from_column_major_slice_mut(&mut d, dofs.count, 1));
     let energy = -force.iter().zip(&d).map(|(f, x)| f * x).sum::<f64>();
-    let extension_width = (EXTENSION_CELLS * problem.fe.mesh_size).min(0.1).min(eye.detachment());
+    let extension_width = extension_width(eye);
     let shapes = FeSpace { mesh, representation, families: vec![(dofs, 0)], extension_width };
     let mode = Mode {
         omega: 1.0,

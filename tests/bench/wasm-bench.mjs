@@ -89,7 +89,7 @@ async function benchApi(page, { reps, slowReps }) {
   return page.evaluate(async ({ reps, slowReps }) => {
     const v = await import(new URL('./pkg/vitreous.js', location.href).href);
     const tInit = performance.now();
-    await v.default();
+    const wasmMemory = (await v.default()).memory;
     const initMs = performance.now() - tInit;
     const samples = {};
     const batches = {};
@@ -119,13 +119,17 @@ async function benchApi(page, { reps, slowReps }) {
     };
     const inputsFor = (model, extra = {}) => ({ ...v.defaultInputs(), model, ...extra });
     const free = s => { try { s.free(); } catch { /* already freed */ } };
-    const MODELS = ['constrained', 'full'];
+    // Every model of the catalog; the slow ones (FE: the basis takes 0.2–0.8 s) get fewer repetitions
+    // and no live threshold path (the page ships their tables, scripts/converged_tables.py).
+    const SLOW = new Set(v.catalog().models.filter(m => m.slow).map(m => m.name));
+    const MODELS = v.catalog().models.map(m => m.name);
+    const memoryBytes = () => wasmMemory.buffer.byteLength;
 
     // Warm-up round: V8 runs wasm first in its baseline compiler (Liftoff) and tiers hot functions
     // up to TurboFan in the background. Exercise every operation until the timings settle, so the
     // medians are the steady state a page reaches after a few interactions, whichever model is first.
     for (let round = 0; round < 3; round++) {
-      for (const m of MODELS) {
+      for (const m of MODELS.filter(m => !SLOW.has(m))) {
         const inp = inputsFor(m);
         const t0 = performance.now();
         while (performance.now() - t0 < 400) {
@@ -142,21 +146,22 @@ async function benchApi(page, { reps, slowReps }) {
 
     for (const m of MODELS) {
       const inp = inputsFor(m);
-      time(`basis_${m}`, reps, () => new v.Solver(inp), { teardown: free, batch: 'auto' });
+      const slow = SLOW.has(m);
+      time(`basis_${m}`, slow ? slowReps : reps, () => new v.Solver(inp), { warm: slow ? 1 : 2, teardown: free, batch: 'auto' });
 
       const s = new v.Solver(inp);
       time(`energy_release_${m}`, Math.max(reps, 25), () => s.energyRelease(20), { warm: 3, batch: 'auto' });
 
       // first field call on a fresh solver (grid build + evaluation), then repeats at other times
       const fresh = [];
-      time(`field_first_128_${m}`, reps, c => c.field(20, 0.03, 'sigma_phiphi', 128, 128),
+      time(`field_first_128_${m}`, slow ? slowReps : reps, c => c.field(20, 0.03, 'sigma_phiphi', 128, 128),
         { warm: 1, setup: () => { const f = new v.Solver(inp); fresh.push(f); return f; } });
       let k = 0;
       time(`field_repeat_128_${m}`, reps, () => s.field(20, 0.04 + 0.001 * (k++ % 50), 'sigma_phiphi', 128, 128),
         { warm: 2, batch: 'auto', setup: () => { if (k === 0) s.field(20, 0.03, 'sigma_phiphi', 128, 128); } });
       // derived: grid build ≈ first − repeat, on the same fresh solvers (each: first, then a repeat)
       const build = [];
-      for (const f of fresh.slice(-reps)) {
+      for (const f of fresh.slice(-(slow ? slowReps : reps))) {
         const t0 = performance.now(); f.field(20, 0.035, 'sigma_phiphi', 128, 128); const rep = performance.now() - t0;
         build.push(rep);
       }
@@ -166,6 +171,7 @@ async function benchApi(page, { reps, slowReps }) {
       free(s);
 
       // threshold path: 30 detachment sizes × 9 amplitudes, on this (main) thread
+      if (slow) continue;
       const amps = Float64Array.from({ length: 9 }, (_, i) => 10 + 5 * i);
       const ds = Array.from({ length: 30 }, (_, i) => 0.036 + 0.4 * i / 29);
       time(`threshold_path_${m}`, slowReps, () => { let n = 0; for (const d of ds) { v.thresholdRow(inp, d, amps); n++; } return n; }, { warm: 1 });
@@ -191,10 +197,20 @@ async function benchApi(page, { reps, slowReps }) {
       }
       free(s);
     }
+    // FE cost and memory against the mesh size; wasm memory only grows, so its size after each basis
+    // is the peak of everything so far (the finest mesh last).
+    growth.fe_mesh = [];
+    for (const h of [0.12, 0.09, 0.06, 0.045, 0.03]) {
+      const inp = inputsFor('fe', { mesh_size: h });
+      try {
+        time(`fe_mesh_${h}`, h < 0.05 ? Math.min(slowReps, 3) : slowReps, () => new v.Solver(inp), { warm: 0, teardown: free });
+        growth.fe_mesh.push({ h, memory_bytes: memoryBytes() });
+      } catch (e) { growth.fe_mesh.push({ h, error: e.message }); }
+    }
     const round = x => Math.round(x * 1e4) / 1e4;
     for (const k of Object.keys(samples)) samples[k] = samples[k].map(round);
     const median_ms = Object.fromEntries(Object.entries(samples).map(([k, xs]) => [k, round(med(xs))]));
-    return { initMs, median_ms, samples_ms: samples, batches, crossOriginIsolated: self.crossOriginIsolated, growth, userAgent: navigator.userAgent, hardwareConcurrency: navigator.hardwareConcurrency };
+    return { initMs, peakMemoryBytes: memoryBytes(), median_ms, samples_ms: samples, batches, crossOriginIsolated: self.crossOriginIsolated, growth, userAgent: navigator.userAgent, hardwareConcurrency: navigator.hardwareConcurrency };
   }, { reps, slowReps });
 }
 
@@ -343,6 +359,7 @@ try {
       uptime: sh('uptime'),
       wasm_bytes: existsSync(wasmFile) ? statSync(wasmFile).size : null,
       wasm_init_ms: api.initMs,
+      wasm_peak_memory_bytes: api.peakMemoryBytes,
       cross_origin_isolated: api.crossOriginIsolated,
       batches: api.batches,
       reps: REPS, slow_reps: SLOW_REPS,
