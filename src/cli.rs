@@ -117,7 +117,11 @@ impl ModelInputs {
 #[derive(Subcommand)]
 enum Command {
     /// Every input (name, flag, unit, range, default, help), model and field quantity, as JSON
-    Catalog,
+    Catalog {
+        /// Accepted like every command's `--json` (the catalog is always JSON).
+        #[arg(long)]
+        json: bool,
+    },
     /// The saccade profile (Eqs. 2.7–2.10)
     Saccade {
         #[arg(long, allow_hyphen_values = true, help = input("amplitude_deg").label)]
@@ -226,9 +230,16 @@ fn to_json<T: serde::Serialize>(value: &T) -> String {
     serde_json::to_string(value).expect("reports serialise")
 }
 
+/// The answer's caveats (`solver::caveats`) on stderr, so that `--json` output stays clean.
+fn warn(inputs: &Inputs, amplitude_deg: f64) {
+    for caveat in crate::solver::caveats(inputs, amplitude_deg) {
+        eprintln!("warning: {caveat}");
+    }
+}
+
 fn run(cli: Cli) -> Result<String> {
     match cli.command {
-        Command::Catalog => Ok(to_json(&crate::catalog::catalog())),
+        Command::Catalog { .. } => Ok(to_json(&crate::catalog::catalog())),
         Command::Saccade { amplitude, peak_velocity, json } => {
             let mut inputs = Inputs::default();
             inputs.apply("amplitude_deg", &amplitude)?;
@@ -263,6 +274,7 @@ fn run(cli: Cli) -> Result<String> {
         Command::Err { detachment, amplitude, model, json } => {
             let inputs = model.inputs(&detachment, &amplitude)?;
             let solver = Solver::new(&inputs)?;
+            warn(&inputs, inputs.amplitude_deg);
             let report = EnergyReleaseReport::new(&solver, inputs.amplitude_deg)?;
             Ok(if json {
                 to_json(&report)
@@ -300,6 +312,7 @@ fn run(cli: Cli) -> Result<String> {
         Command::Fields { detachment, amplitude, time_ms, quantity, nr, nphi, model, json, csv } => {
             let inputs = model.inputs(&detachment, &amplitude)?;
             let solver = Solver::new(&inputs)?;
+            warn(&inputs, inputs.amplitude_deg);
             if !time_ms.is_finite() || time_ms < 0.0 {
                 return Err(VitreousError::invalid("time_ms", "must be a time ≥ 0"));
             }

@@ -10,7 +10,7 @@ use crate::modal::{Dominant, ModalBasis, Mode};
 use crate::params::{Material, ModelKind};
 use crate::roots::{Tolerance, brent};
 use crate::separable::SeparableShapes;
-use crate::special::{ValueAndSlope, bessel_j, bessel_jy};
+use crate::special::{ValueAndSlope, bessel_j_scaled, bessel_jy};
 use crate::trial::{Component, Radial, Trial, damping, detached_bessel};
 
 /// ξn = sqrt(1 + 2(1 − ν1)/(1 − 2ν1) n²), the order of the attached region's Bessel function (Eq. 3.17).
@@ -23,9 +23,11 @@ pub fn wave_numbers(material: &Material, omega: f64) -> (f64, f64) {
     (omega * (material.rho1 / material.g1).sqrt(), omega * (material.rho2 / material.g2).sqrt())
 }
 
-/// Pieces of the frequency equation at one ω.
+/// Pieces of the frequency equation at one ω; `j` is J_ξ(α1 Rd) e^{−L} with its slope, L its log
+/// scale (trial.rs), so F keeps its sign where J_ξ(α1 Rd) underflows.
 struct Interface {
     j: ValueAndSlope,
+    log_scale: f64,
     w: f64,
     dw: f64,
     alpha1: f64,
@@ -40,7 +42,8 @@ fn interface(eye: &Eye, material: &Material, order: f64, omega: f64) -> Result<I
     let at_r0 = bessel_jy(1.0, alpha2 * eye.max_radius)?;
     let (j1_r0, y1_r0) = (at_r0.j.value, at_r0.y.value);
     let w = detached_bessel(alpha2, j1_r0, y1_r0, rd)?;
-    Ok(Interface { j: bessel_j(order, alpha1 * rd)?, w: w.value, dw: w.slope, alpha1, alpha2, j1_r0, y1_r0 })
+    let j = bessel_j_scaled(order, alpha1 * rd)?;
+    Ok(Interface { j: j.in_units_of(j.log_scale), log_scale: j.log_scale, w: w.value, dw: w.slope, alpha1, alpha2, j1_r0, y1_r0 })
 }
 
 /// Frequency function of Eq. (3.20) in pole-free form (MODEL.md §5), scaled to [−1, 1]: the shear balance
@@ -73,7 +76,7 @@ pub fn radial_function(eye: &Eye, material: &Material, n: usize, omega: f64) -> 
     } else {
         material.g1 * (i.alpha1 * i.j.slope - i.j.value / rd) / (material.g2 * shear_w * i.alpha2)
     };
-    Ok(Radial::Bessel { order, alpha1: i.alpha1, alpha2: i.alpha2, a1: 1.0, a2, j1_r0: i.j1_r0, y1_r0: i.y1_r0 })
+    Ok(Radial::Bessel { order, alpha1: i.alpha1, alpha2: i.alpha2, a1: 1.0, a2, j1_r0: i.j1_r0, y1_r0: i.y1_r0, log_scale: i.log_scale })
 }
 
 /// Number of sign changes of the radial function on (0, R0): j − 1 for the j-th root (Sturm).

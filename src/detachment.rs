@@ -367,5 +367,6 @@ pub fn energy_release_curve(
     }
     let (t_refined, g_refined) = if f1 > f2 { (x1, f1) } else { (x2, f2) };
     let (time_of_max, g_max) = if g_refined >= g[best] { (t_refined, g_refined) } else { (time[best], g[best]) };
+    crate::error::ensure_finite("the energy release rate G(t)", g.iter().copied().chain([g_max]))?;
     Ok(EnergyReleaseCurve { time, g, g_max, time_of_max })
 }

@@ -46,5 +46,14 @@ impl VitreousError {
     }
 }
 
+/// A result that is not finite is an error, never a number: `what` names the result (and, by
+/// the caller's context, the inputs that led there).
+pub fn ensure_finite(what: &str, values: impl IntoIterator<Item = f64>) -> Result<()> {
+    match values.into_iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        Some((k, v)) => Err(VitreousError::NonConvergence(format!("{what} is not finite (value {k}: {v}); these inputs are outside what the model computes reliably"))),
+        None => Ok(()),
+    }
+}
+
 /// Result with [`VitreousError`].
 pub type Result<T> = std::result::Result<T, VitreousError>;

@@ -204,6 +204,7 @@ impl FieldGrid {
             };
             displacement[k] = (d.u.value, d.v.value);
         });
+        crate::error::ensure_finite(quantity.label(), values.iter().copied().chain(displacement.iter().flat_map(|&(u, v)| [u, v])))?;
         Ok(FieldValues { values, displacement })
     }
 }

@@ -191,7 +191,8 @@ pub struct QuadratureOrder {
 }
 
 impl Default for QuadratureOrder {
-    /// Converged to ≤ 1e-12 for the seed's basis (see tests/quadrature.rs and docs/VALIDATION.md).
+    /// Converged for the seed's basis: doubling both changes K and M by < 1e-10 and P by < 1e-8
+    /// relative (tests/full.rs, `quadrature_has_converged`).
     fn default() -> Self {
         Self { radial: 32, angular: 32 }
     }

@@ -4,7 +4,7 @@ use std::sync::Arc;
 
 use serde::Serialize;
 
-use crate::error::Result;
+use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, Region};
 use crate::oscillator::{CubicPulse, Oscillator, State, Transition};
 use crate::params::{Material, ModelKind};
@@ -106,6 +106,30 @@ pub struct ModalBasis {
     /// Dimension of the zero-energy kernel removed from the modes (finite elements with a
     /// shear-only detached region; 0 otherwise).
     pub kernel_dimension: usize,
+}
+
+impl ModalBasis {
+    /// The basis's self-check: every mode has a finite ω > 0, a finite ζ ≥ 0 and finite
+    /// participation, stiffness shares and coefficients. A mode that fails makes the basis an
+    /// error (a NaN mode would otherwise silently zero the whole response).
+    pub fn checked(self) -> Result<Self> {
+        for (k, m) in self.modes.iter().enumerate() {
+            let numbers = [m.omega, m.zeta, m.participation, m.stiffness_attached, m.stiffness_detached, m.rayleigh_quotient];
+            if !(m.omega > 0.0 && m.zeta >= 0.0 && numbers.iter().chain(&m.coefficients).all(|x| x.is_finite())) {
+                return Err(VitreousError::NonConvergence(format!(
+                    "the {} basis fails its self-check: mode {} (n = {}, j = {}) has ω = {:e}, ζ = {:e}, participation {:e}; try fewer basis functions or a ν further from 0.5",
+                    self.model.name(),
+                    k + 1,
+                    m.dominant.n,
+                    m.dominant.j,
+                    m.omega,
+                    m.zeta,
+                    m.participation
+                )));
+            }
+        }
+        Ok(self)
+    }
 }
 
 /// Displacement (u, v) of a shape and its derivatives at one point, with the corrections that

@@ -354,6 +354,62 @@ pub fn validate_amplitude(amplitude_deg: f64) -> Result<f64> {
 }
 
 impl Inputs {
+    /// Inputs from a JSON object, the form the wasm boundary receives (serde's `deny_unknown_fields`
+    /// does not reach through serde-wasm-bindgen, and its type errors name no key). Missing keys
+    /// take their defaults; a non-object, an unknown key (with the nearest known one) or a value
+    /// of the wrong type is an error naming the key.
+    pub fn from_json(value: serde_json::Value) -> Result<Self> {
+        use serde_json::Value;
+        let defaults = serde_json::to_value(Self::default()).map_err(|e| VitreousError::invalid("inputs", e.to_string()))?;
+        let kind = |v: &Value| match v {
+            Value::Null => "null",
+            Value::Bool(_) => "a boolean",
+            Value::Number(_) => "a number",
+            Value::String(_) => "a string",
+            Value::Array(_) => "an array",
+            Value::Object(_) => "an object",
+        };
+        let Value::Object(given) = &value else {
+            return Err(VitreousError::invalid("inputs", format!("expected an object of inputs (as defaultInputs() returns), got {}", kind(&value))));
+        };
+        let known = |within: &Value| -> Vec<String> { within.as_object().map(|o| o.keys().cloned().collect()).unwrap_or_default() };
+        // A key's catalog name (static, for the error's field) from its path.
+        let field = |path: &str| crate::catalog::inputs().iter().map(|s| s.key).find(|k| *k == path).unwrap_or("inputs");
+        let mut merged = defaults.clone();
+        for (key, item) in given {
+            let Some(default) = defaults.get(key) else {
+                let names = known(&defaults);
+                let names: Vec<&str> = names.iter().map(String::as_str).collect();
+                return Err(VitreousError::invalid("inputs", format!("unknown input '{}'{}", crate::catalog::clip(key), crate::catalog::suggestion(key, &names))));
+            };
+            if let (Value::Object(nested), Value::Object(_)) = (item, default) {
+                for (inner, inner_item) in nested {
+                    let path = format!("{key}.{inner}");
+                    if default.get(inner).is_none() {
+                        let names = known(default);
+                        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+                        return Err(VitreousError::invalid("inputs", format!("unknown input '{}'{}", crate::catalog::clip(&path), crate::catalog::suggestion(inner, &names))));
+                    }
+                    merged[key.as_str()][inner.as_str()] = inner_item.clone();
+                    Self::deserialize_one(&merged, field(&path), inner_item, &kind)?;
+                }
+            } else {
+                merged[key.as_str()] = item.clone();
+                Self::deserialize_one(&merged, field(key), item, &kind)?;
+            }
+        }
+        serde_json::from_value(merged).map_err(|e| VitreousError::invalid("inputs", e.to_string()))
+    }
+
+    /// Deserialises `merged` after one key changed, naming that key on failure.
+    fn deserialize_one(merged: &serde_json::Value, field: &'static str, item: &serde_json::Value, kind: &dyn Fn(&serde_json::Value) -> &'static str) -> Result<()> {
+        serde_json::from_value::<Self>(merged.clone()).map(|_| ()).map_err(|e| {
+            // serde's own text ("invalid type: string \"x\", expected f64") without its position.
+            let detail = e.to_string();
+            VitreousError::invalid(field, format!("{} is not accepted here ({})", kind(item), detail.split(" at line").next().unwrap_or(&detail)))
+        })
+    }
+
     /// Sets the input `key` (a catalog key, dotted for nested ones) from text as a user typed it:
     /// a number for number and count inputs ("auto" or "" leaves an optional one out), a name for
     /// a choice. The value is checked by [`Inputs::problem`], not here.

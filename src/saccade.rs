@@ -100,11 +100,37 @@ fn peak_velocity_shape(tau_p: f64, peak: f64) -> Result<Shape> {
     Ok([solution[0], solution[1], solution[2], solution[3]])
 }
 
+/// The largest amplitude whose minimum-jerk profile under the laws (2.7)–(2.8) moves one way:
+/// 67.41999° by bisection (tests/saccade.rs checks it), rounded down. The validator accepts no
+/// more, so every accepted amplitude computes.
+pub const LARGEST_AMPLITUDE_DEG: f64 = 67.4;
+
 impl Saccade {
     /// The saccade of amplitude `amplitude_deg`; `peak_velocity_deg_s` = None picks minimum jerk.
     /// Errors when the amplitude is out of range or the profile's velocity changes sign.
     pub fn new(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>) -> Result<Self> {
         let amplitude_deg = validate_amplitude(amplitude_deg)?;
+        let saccade = Self::profile(amplitude_deg, peak_velocity_deg_s)?;
+        let Some((t, velocity)) = saccade.first_reversal() else { return Ok(saccade) };
+        Err(match peak_velocity_deg_s {
+            Some(peak) => {
+                let range = match Self::admissible_peaks(amplitude_deg) {
+                    Some((low, high)) => format!("peak velocities from {low:.0} to {high:.0} °/s give a profile that runs one way at A = {amplitude_deg}°"),
+                    None => format!("no peak velocity gives a profile that runs one way at A = {amplitude_deg}°"),
+                };
+                VitreousError::invalid(
+                    "peak_velocity_deg_s",
+                    format!("at {peak} °/s the eye would run backwards ({velocity:.3} °/s at t = {t:.4} s); {range} (omit it for the minimum-jerk profile)"),
+                )
+            }
+            None => VitreousError::InadmissibleSaccade(format!(
+                "the eye would run backwards ({velocity:.3} °/s at t = {t:.4} s); the time-to-peak law (2.8) admits no monotone minimum-jerk profile at A = {amplitude_deg}°; the law is fitted on 10°–50°"
+            )),
+        })
+    }
+
+    /// The quintic of Eqs. (2.9)–(2.10) for a valid amplitude, monotone or not.
+    fn profile(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>) -> Result<Self> {
         let ts = duration_s(amplitude_deg);
         let tau_p = peak_fraction(amplitude_deg);
         if !(tau_p > 0.0 && tau_p < 1.0) {
@@ -120,30 +146,36 @@ impl Saccade {
         for (j, k) in (2..=5).enumerate() {
             coefficients[k] = amplitude_deg * shape[j] / ts.powi(k as i32);
         }
-        let saccade = Self { amplitude_deg, duration_s: ts, peak_time_s: tau_p * ts, coefficients };
-        saccade.check_monotone(peak_velocity_deg_s.is_some())?;
-        Ok(saccade)
+        Ok(Self { amplitude_deg, duration_s: ts, peak_time_s: tau_p * ts, coefficients })
     }
 
-    /// Rejects a profile whose velocity changes sign on [0, ts]; `given_peak` says whether the user chose Ωp.
-    fn check_monotone(&self, given_peak: bool) -> Result<()> {
+    /// The first sampled (t, velocity) where the profile runs backwards, if any (4000 samples on [0, ts]).
+    fn first_reversal(&self) -> Option<(f64, f64)> {
         let samples = 4000;
         let scale = self.amplitude_deg / self.duration_s;
-        for i in 1..samples {
-            let t = self.duration_s * i as f64 / samples as f64;
-            let velocity = self.velocity_deg_s(t);
-            if velocity < -1e-12 * scale {
-                let hint = if given_peak {
-                    "choose a peak velocity closer to the minimum-jerk value (omit it to get that profile)".to_string()
-                } else {
-                    format!("the time-to-peak law (2.8) admits no monotone minimum-jerk profile at A = {}°; the law is fitted on 10°–50°", self.amplitude_deg)
-                };
-                return Err(VitreousError::InadmissibleSaccade(format!(
-                    "the eye would run backwards ({velocity:.3} °/s at t = {t:.4} s); {hint}"
-                )));
+        (1..samples)
+            .map(|i| self.duration_s * i as f64 / samples as f64)
+            .map(|t| (t, self.velocity_deg_s(t)))
+            .find(|&(_, velocity)| velocity < -1e-12 * scale)
+    }
+
+    /// The peak velocities (°/s, within the accepted 1–5000) whose profile runs one way at this
+    /// amplitude, by bisection from the minimum-jerk profile's peak to either side (for messages).
+    fn admissible_peaks(amplitude_deg: f64) -> Option<(f64, f64)> {
+        let centre = Self::profile(amplitude_deg, None).ok().filter(|s| s.first_reversal().is_none())?.peak_velocity_deg_s();
+        let monotone = |peak: f64| Self::profile(amplitude_deg, Some(peak)).is_ok_and(|s| s.first_reversal().is_none());
+        let edge = |inside: f64, outside: f64| {
+            if monotone(outside) {
+                return outside;
             }
-        }
-        Ok(())
+            let (mut good, mut bad) = (inside, outside);
+            for _ in 0..40 {
+                let mid = 0.5 * (good + bad);
+                if monotone(mid) { good = mid } else { bad = mid }
+            }
+            good
+        };
+        Some((edge(centre, 1.0), edge(centre, 5000.0)))
     }
 
     fn derivative(&self, t_s: f64, order: usize) -> f64 {

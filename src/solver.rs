@@ -45,6 +45,8 @@ pub struct Solver {
 /// closed-form modes need the shear-only law), and returns the nondimensional problem.
 pub fn check(inputs: &Inputs) -> Result<Problem> {
     let problem = inputs.problem()?;
+    // The peak velocity's admissible range depends on the amplitude: the saccade must exist.
+    Saccade::new(inputs.amplitude_deg, inputs.peak_velocity_deg_s)?;
     let law = problem.material.detached_law;
     if !problem.model.supports_law(law) {
         let can: Vec<&str> = ModelKind::ALL.iter().filter(|m| m.supports_law(law)).map(|m| m.name()).collect();
@@ -60,6 +62,23 @@ pub fn check(inputs: &Inputs) -> Result<Problem> {
             format!("the {} model cannot leave the detached wall free: its trial functions vanish on the whole retina; models that can: {}", problem.model, can.join(", ")),
         ));
     }
+    let (least, most) = crate::fe::mesh::LENS_DISTANCE_RANGE;
+    // (with a rounding margin, so that the ends the message names in mm are accepted)
+    if problem.model.uses_mesh() && !(least - 1e-9..=most + 1e-9).contains(&problem.lens_distance) {
+        let mm = |x: f64| crate::catalog::number_text(x * inputs.eye_radius_mm);
+        return Err(VitreousError::invalid(
+            "lens_distance_mm",
+            format!(
+                "the {} model needs a lens distance from {} to {} mm here ({} % to {} % of the eye radius; got {} mm): its mesh of rings about the lens degenerates outside; use a lens distance in that range or a model without a mesh",
+                problem.model,
+                mm(least),
+                mm(most),
+                least * 100.0,
+                most * 100.0,
+                mm(problem.lens_distance)
+            ),
+        ));
+    }
     Ok(problem)
 }
 
@@ -67,11 +86,35 @@ pub fn check(inputs: &Inputs) -> Result<Problem> {
 pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
     let eye = Eye::new(problem.lens_distance, problem.detachment, problem.metric)?.with_load(problem.load);
     let order = QuadratureOrder::default();
-    match problem.model {
+    let basis = match problem.model {
         ModelKind::Constrained => constrained_basis(&eye, &problem.material, problem.basis.v_n, problem.basis.v_j, order),
         ModelKind::Full | ModelKind::Vonly => ritz_basis(&eye, &problem.material, problem.basis, problem.model, order),
         ModelKind::Fe | ModelKind::FeVonly => crate::fe::model::fe_basis(problem, &eye),
+    }?;
+    basis.checked()
+}
+
+/// What a user should know about an answer that computes but is not to be trusted as it stands:
+/// an amplitude outside the range the saccade law is fitted on, or the seed's point release rate
+/// on a finite-element mesh (where it does not converge). The CLI prints these to stderr, the wasm
+/// API to the browser console; an empty list when there is nothing to say.
+pub fn caveats(inputs: &Inputs, amplitude_deg: f64) -> Vec<String> {
+    let mut out = Vec::new();
+    if let Some([low, high]) = crate::catalog::input("amplitude_deg").fitted {
+        if amplitude_deg < low || amplitude_deg > high {
+            out.push(format!(
+                "A = {}° lies outside the {low}°–{high}° the saccade law (2.7)–(2.8) is fitted on: the result extrapolates the law",
+                crate::catalog::number_text(amplitude_deg)
+            ));
+        }
     }
+    if inputs.model.uses_mesh() && inputs.release_rate == crate::params::ReleaseRate::Point {
+        out.push(format!(
+            "the point release rate (the seed's formula) does not converge on the {} model's mesh (it grows as the mesh is refined; docs/VALIDATION.md §12): use the domain release rate",
+            inputs.model
+        ));
+    }
+    out
 }
 
 impl Solver {

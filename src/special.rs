@@ -31,16 +31,25 @@ pub struct Cylinder {
     pub y: ValueAndSlope,
 }
 
+/// ln 1e-250 plus the series' e⁸ margin (see [`bessel_j_scaled`]): below, J_ν is taken from its series.
+const UNDERFLOW_LOG: f64 = -567.6;
+
 /// Largest argument for Steed's method. Its error grows with x (against mpmath, tests/fixtures/
 /// bessel.json: ≤ 2.3e-12 relative up to x = 100, 1.3e-11 up to 200, 1.1e-10 at 300), and puruspe
 /// panics when its first continued fraction (≈ x terms) needs more than 10 000.
 pub const STEED_LIMIT: f64 = 100.0;
 
+/// The largest order evaluated: the models use ν ≤ 360 (ξ16 at ν1 = 0.499), and puruspe's
+/// continued fractions panic for orders of 1e6 at small x.
+pub const LARGEST_ORDER: f64 = 500.0;
+/// The largest argument evaluated (the models' α r stay below 1e4; AMOS loses all digits near 1e15).
+pub const LARGEST_ARGUMENT: f64 = 1e8;
+
 /// J_ν(x), Y_ν(x) and their slopes. A non-finite J or Y (Y_ν overflows for x ≪ ν) is left to the
 /// caller: [`bessel_j`] and [`bessel_y`] check the one they return.
 fn cylinder(order: f64, x: f64) -> Result<Cylinder> {
-    if !(x > 0.0 && x.is_finite() && order >= 0.0 && order.is_finite()) {
-        return Err(special_error(order, x, "needs a finite order ≥ 0 and a finite argument > 0"));
+    if !(x > 0.0 && x <= LARGEST_ARGUMENT && (0.0..=LARGEST_ORDER).contains(&order)) {
+        return Err(special_error(order, x, &format!("needs an order from 0 to {LARGEST_ORDER} and an argument in (0, {LARGEST_ARGUMENT:e}]")));
     }
     if order == 0.0 {
         let (j0, j1, y0, y1) = (libm::j0(x), libm::j1(x), libm::y0(x), libm::y1(x));
@@ -53,6 +62,15 @@ fn cylinder(order: f64, x: f64) -> Result<Cylinder> {
             j: ValueAndSlope { value: j1, slope: j0 - j1 / x },
             y: ValueAndSlope { value: y1, slope: y0 - y1 / x },
         });
+    }
+    // Where J_ν is below 1e-250 (and at x < 1e-3), puruspe's continued fractions return NaN or
+    // panic (measured: ν = 358 up to x = 33, ν = 111.9 up to 0.1, ν = 2.5 below 2e-32); the
+    // power series gives J there, and Y (beyond 1e250 in size) is reported as an overflow.
+    let series_reach = x * x <= 16.0 * (order + 1.0);
+    if x < 1e-3 || (series_reach && order * (0.5 * x).ln() - libm::lgamma(order + 1.0) < UNDERFLOW_LOG) {
+        let scaled = bessel_j_series(order, x)?;
+        let j = scaled.in_units_of(0.0);
+        return Ok(Cylinder { j, y: ValueAndSlope { value: f64::NEG_INFINITY, slope: f64::INFINITY } });
     }
     if x <= STEED_LIMIT {
         let (j, y, jp, yp) = puruspe::besseljy(order, x);
@@ -95,6 +113,73 @@ pub fn bessel_jy(order: f64, x: f64) -> Result<Cylinder> {
     let c = cylinder(order, x)?;
     Ok(Cylinder { j: finite(order, x, c.j)?, y: finite(order, x, c.y)? })
 }
+
+/// J_ν(x) = (value, slope) · e^`log_scale`: a form that neither underflows nor loses the slope
+/// where J_ν itself is below the smallest double (x ≪ ν: J_ξ at ξ = 112, x = 1.8e-5 is 1e-566).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scaled {
+    pub value: f64,
+    pub slope: f64,
+    pub log_scale: f64,
+}
+
+impl Scaled {
+    /// The value and slope times e^{log_scale of self − `log_scale`}: the function in units of
+    /// e^`log_scale`, which underflows only where it is negligible against that unit.
+    pub fn in_units_of(&self, log_scale: f64) -> ValueAndSlope {
+        let factor = (self.log_scale - log_scale).exp();
+        ValueAndSlope { value: self.value * factor, slope: self.slope * factor }
+    }
+}
+
+/// Below this |J_ν| a mode built on J_ν would underflow in its energies (squares, below 1e-300),
+/// so [`bessel_j_scaled`] takes its scale out.
+const SCALED_FLOOR: f64 = 1e-100;
+
+/// J_ν(x) and its slope in scaled form, x > 0, ν ≥ 0. Direct ([`bessel_j`], log scale 0) where
+/// |J_ν| ≥ [`SCALED_FLOOR`] (J_ν that small only for x < ν, where it has no zeros). Below, for
+/// x² ≤ 16(ν + 1), the power series (DLMF 10.2.2)
+/// ```text
+/// J_ν(x) = (x/2)^ν / Γ(ν + 1) · Σ_k (−x²/4)^k / (k! (ν + 1)_k)
+/// ```
+/// with the prefactor kept as its logarithm ν ln(x/2) − ln Γ(ν + 1) (its terms' absolute sum
+/// exceeds the sum by about e^{x²/(2(ν+1))} ≤ e⁸ at most, so 12 digits remain); beyond, the
+/// direct value (≥ 1e-200 there for the orders used, ν ≤ 360: J_ν(4√ν) ≈ 1e-197 at ν = 360) with
+/// its logarithm as the scale.
+pub fn bessel_j_scaled(order: f64, x: f64) -> Result<Scaled> {
+    let series_reach = x * x <= 16.0 * (order + 1.0);
+    match bessel_j(order, x) {
+        Ok(j) if j.value.abs() >= SCALED_FLOOR => Ok(Scaled { value: j.value, slope: j.slope, log_scale: 0.0 }),
+        Ok(j) if !series_reach && j.value != 0.0 => {
+            let size = j.value.abs();
+            Ok(Scaled { value: j.value / size, slope: j.slope / size, log_scale: size.ln() })
+        }
+        direct if !series_reach => direct.and_then(|_| Err(special_error(order, x, "underflow outside the power series' reach"))),
+        _ => bessel_j_series(order, x),
+    }
+}
+
+/// The power series of [`bessel_j_scaled`].
+fn bessel_j_series(order: f64, x: f64) -> Result<Scaled> {
+    let q = -0.25 * x * x;
+    let (mut term, mut sum, mut derivative) = (1.0_f64, 1.0_f64, 0.0_f64);
+    for k in 1..=SERIES_TERMS {
+        let kf = k as f64;
+        term *= q / (kf * (order + kf));
+        sum += term;
+        // d/dx of the k-th term is 2k/x times it.
+        derivative += 2.0 * kf / x * term;
+        if term.abs() <= 1e-17 * sum.abs() {
+            let log_scale = order * (0.5 * x).ln() - libm::lgamma(order + 1.0);
+            // J′ = (ν/x) J + (x/2)^ν/Γ(ν+1) Σ′.
+            return Ok(Scaled { value: sum, slope: order / x * sum + derivative, log_scale });
+        }
+    }
+    Err(special_error(order, x, "the power series did not converge"))
+}
+
+/// Terms after which the series of [`bessel_j_scaled`] gives up (it needs ≈ 3x at most).
+const SERIES_TERMS: usize = 400;
 
 /// Longest Taylor step of Bessel's equation, relative to the distance |x0| to its singular point 0.
 const TAYLOR_REACH: f64 = 0.125;

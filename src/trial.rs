@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::error::Result;
 use crate::geometry::{AngleScale, Eye, Region};
 use crate::params::{DetachedLaw, Material};
-use crate::special::{Cylinder, ValueAndSlope, bessel_j, bessel_jy, march_cylinder};
+use crate::special::{Cylinder, ValueAndSlope, bessel_j_scaled, bessel_jy, march_cylinder};
 
 /// Displacement component a trial function describes.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -51,8 +51,10 @@ impl Angular {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Radial {
     /// The constrained mode's radial function (Eqs. 3.16, 3.19 as read in MODEL.md §5):
-    /// a1 J_ξ(α1 r) in S1 and a2 W(r) in S2, W(r) = J1(α2 r) Y1(α2 R0) − Y1(α2 r) J1(α2 R0).
-    Bessel { order: f64, alpha1: f64, alpha2: f64, a1: f64, a2: f64, j1_r0: f64, y1_r0: f64 },
+    /// a1 J_ξ(α1 r) e^{−L} in S1 and a2 W(r) in S2, W(r) = J1(α2 r) Y1(α2 R0) − Y1(α2 r) J1(α2 R0).
+    /// L is the log scale of J_ξ(α1 Rd) ([`bessel_j_scaled`]; 0 unless J_ξ there is below 1e-250):
+    /// the mode stays of order one where J_ξ itself underflows (ξ ≳ 100 as ν1 → 0.5).
+    Bessel { order: f64, alpha1: f64, alpha2: f64, a1: f64, a2: f64, j1_r0: f64, y1_r0: f64, log_scale: f64 },
     /// sin(jπ r/Rd) in S1 and sin(jπ (r − R0)/(R0 − Rd)) in S2, one coefficient for both (Eqs. 4.26–4.27).
     Sine { j: usize },
 }
@@ -78,9 +80,10 @@ impl Radial {
     /// along them, see [`march_cylinder`]) on the side `region` of C4.
     pub fn eval_along(&self, eye: &Eye, radii: &[f64], region: Region) -> Result<Vec<RadialValue>> {
         match *self {
-            Radial::Bessel { order, alpha1, alpha2, a1, a2, j1_r0, y1_r0 } => match region {
+            Radial::Bessel { order, alpha1, alpha2, a1, a2, j1_r0, y1_r0, log_scale } => match region {
                 Region::Attached => {
-                    let j = march_cylinder(order, None, radii.iter().map(|r| alpha1 * r), |x| bessel_j(order, x))?;
+                    // J_ξ e^{−L} solves Bessel's equation too, so it is marched like J_ξ.
+                    let j = march_cylinder(order, None, radii.iter().map(|r| alpha1 * r), |x| Ok(bessel_j_scaled(order, x)?.in_units_of(log_scale)))?;
                     Ok(j.iter().map(|c| RadialValue { value: a1 * c.value, slope: a1 * alpha1 * c.slope }).collect())
                 }
                 Region::Detached => {
@@ -103,9 +106,9 @@ impl Radial {
     /// R and R′ at r on the side `region` of C4 (both sides matter only at r = Rd).
     pub fn eval(&self, eye: &Eye, r: f64, region: Region) -> Result<RadialValue> {
         match *self {
-            Radial::Bessel { order, alpha1, alpha2, a1, a2, j1_r0, y1_r0 } => match region {
+            Radial::Bessel { order, alpha1, alpha2, a1, a2, j1_r0, y1_r0, log_scale } => match region {
                 Region::Attached => {
-                    let j = bessel_j(order, alpha1 * r)?;
+                    let j = bessel_j_scaled(order, alpha1 * r)?.in_units_of(log_scale);
                     Ok(RadialValue { value: a1 * j.value, slope: a1 * alpha1 * j.slope })
                 }
                 Region::Detached => {

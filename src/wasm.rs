@@ -43,8 +43,40 @@ fn js_error(e: VitreousError) -> JsValue {
     error.into()
 }
 
+/// Inputs from a plain JS object ([`Inputs::from_json`]): an array, a Date, a Map or any other
+/// non-plain object is refused, and a non-finite number is refused under its key (JSON cannot
+/// hold NaN, so it would otherwise arrive as null, which means "absent" for optional inputs).
 fn parse_inputs(value: JsValue) -> Result<Inputs, JsValue> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| js_error(VitreousError::invalid("inputs", e.to_string())))
+    inputs_from_js(value).map_err(js_error)
+}
+
+fn inputs_from_js(value: JsValue) -> Result<Inputs, VitreousError> {
+    let plain = |v: &JsValue| {
+        v.is_object() && !Array::is_array(v) && {
+            let prototype = Object::get_prototype_of(v);
+            prototype.is_null() || Object::is(&prototype, &Object::get_prototype_of(&Object::new()))
+        }
+    };
+    if !plain(&value) {
+        let what = if Array::is_array(&value) { "an array".to_string() } else if value.is_object() { "an object that is not a plain {…} object".to_string() } else { describe(&value) };
+        return Err(VitreousError::invalid("inputs", format!("expected a plain object of inputs (as defaultInputs() returns), got {what}")));
+    }
+    let object: &Object = value.unchecked_ref();
+    for (key, item) in Object::entries(object).iter().map(|e| { let e: Array = e.unchecked_into(); (e.get(0).as_string().unwrap_or_default(), e.get(1)) }) {
+        let nested: Vec<(String, JsValue)> = if plain(&item) {
+            Object::entries(item.unchecked_ref()).iter().map(|e| { let e: Array = e.unchecked_into(); (format!("{key}.{}", e.get(0).as_string().unwrap_or_default()), e.get(1)) }).collect()
+        } else {
+            vec![(key.clone(), item)]
+        };
+        for (path, item) in nested {
+            if let Some(x) = item.as_f64().filter(|x| !x.is_finite()) {
+                let field = crate::catalog::inputs().iter().map(|s| s.key).find(|k| *k == path).unwrap_or("inputs");
+                return Err(VitreousError::invalid(field, format!("must be a finite number (got {x}) — '{}'", crate::catalog::clip(&path))));
+            }
+        }
+    }
+    let json: serde_json::Value = serde_wasm_bindgen::from_value(value).map_err(|e| VitreousError::invalid("inputs", e.to_string()))?;
+    Inputs::from_json(json)
 }
 
 /// Replaces every `Uint8Array` in `value` (objects and arrays, recursively) by a `Float64Array`
@@ -70,24 +102,26 @@ fn typed_arrays(value: &JsValue) {
     }
 }
 
-/// A report as a plain JS object with typed arrays.
-fn to_js<T: Serialize>(value: &T) -> JsValue {
+/// A report as a plain JS object with typed arrays (a report that cannot be serialised is an
+/// error, never a silent null).
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
     let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true).serialize_missing_as_null(true);
-    let out = with_typed_arrays(|| value.serialize(&serializer)).unwrap_or(JsValue::NULL);
+    let out = with_typed_arrays(|| value.serialize(&serializer))
+        .map_err(|e| js_error(VitreousError::NonConvergence(format!("a report could not be passed to JavaScript: {e}"))))?;
     typed_arrays(&out);
-    out
+    Ok(out)
 }
 
 /// Everything the page builds its controls from: inputs (name, unit, range, default, help),
 /// models and field quantities (see `catalog.rs`).
 #[wasm_bindgen(js_name = catalog, unchecked_return_type = "Catalog")]
-pub fn js_catalog() -> JsValue {
+pub fn js_catalog() -> Result<JsValue, JsValue> {
     to_js(&catalog())
 }
 
 /// The inputs' defaults (the seed's values).
 #[wasm_bindgen(js_name = defaultInputs, unchecked_return_type = "Inputs")]
-pub fn default_inputs() -> JsValue {
+pub fn default_inputs() -> Result<JsValue, JsValue> {
     to_js(&Inputs::default())
 }
 
@@ -95,10 +129,7 @@ pub fn default_inputs() -> JsValue {
 #[wasm_bindgen(js_name = checkInputs, unchecked_return_type = "InputProblem[]")]
 pub fn check_inputs(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Array {
     let out = Array::new();
-    let error = match serde_wasm_bindgen::from_value::<Inputs>(inputs) {
-        Err(e) => Some(("inputs".to_string(), format!("inputs: {e}"))),
-        Ok(i) => solver::check(&i).err().map(|e| (e.field().unwrap_or("inputs").to_string(), e.to_string())),
-    };
+    let error = inputs_from_js(inputs).and_then(|i| solver::check(&i).map(|_| ())).err().map(|e| (e.field().unwrap_or("inputs").to_string(), e.to_string()));
     if let Some((field, message)) = error {
         let entry = Object::new();
         let _ = Reflect::set(&entry, &"field".into(), &field.into());
@@ -112,13 +143,19 @@ pub fn check_inputs(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsV
 #[wasm_bindgen(js_name = detachmentRange, unchecked_return_type = "DetachmentRange")]
 pub fn js_detachment_range(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<JsValue, JsValue> {
     let inputs = parse_inputs(inputs)?;
+    // The geometry's own inputs must be valid for the range to mean anything (else NaN bounds).
+    if let Err(e) = solver::check(&crate::params::Inputs { detachment: 0.01, ..inputs.clone() }) {
+        if matches!(e.field(), Some("eye_radius_mm" | "lens_distance_mm")) {
+            return Err(js_error(e));
+        }
+    }
     let (min, max) = detachment_range(inputs.lens_distance_mm / inputs.eye_radius_mm);
     #[derive(Serialize)]
     struct Range {
         min: f64,
         max: f64,
     }
-    Ok(to_js(&Range { min, max }))
+    to_js(&Range { min, max })
 }
 
 /// One problem with its cached modal basis; amplitude and time can change without recomputing it.
@@ -146,50 +183,56 @@ impl WasmSolver {
 
     /// Outline, interface and points a, b in mm (x along the axis towards the posterior pole).
     #[wasm_bindgen(unchecked_return_type = "GeometryReport")]
-    pub fn geometry(&self) -> JsValue {
+    pub fn geometry(&self) -> Result<JsValue, JsValue> {
         to_js(&GeometryReport::new(&self.inner.basis.eye, self.inner.inputs.eye_radius_mm))
     }
 
     /// The modes, ascending in ω.
     #[wasm_bindgen(unchecked_return_type = "ModeTable")]
-    pub fn modes(&self) -> JsValue {
+    pub fn modes(&self) -> Result<JsValue, JsValue> {
         to_js(&ModeTable::new(&self.inner))
     }
 
     /// The saccade profile sampled over twice its duration.
     #[wasm_bindgen(unchecked_return_type = "SaccadeReport")]
     pub fn saccade(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
-        Ok(to_js(&SaccadeReport::new(&self.inner.saccade(amplitude_deg).map_err(js_error)?)))
+        to_js(&SaccadeReport::new(&self.inner.saccade(amplitude_deg).map_err(js_error)?))
     }
 
     /// Modal coordinates η(t), mode-major.
     #[wasm_bindgen(unchecked_return_type = "ResponseReport")]
     pub fn response(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
         let response = self.inner.response(amplitude_deg).map_err(js_error)?;
-        Ok(to_js(&ResponseReport::new(&self.inner, &response)))
+        to_js(&ResponseReport::new(&self.inner, &response))
     }
 
     /// G(t), its maximum and the critical level 4γ.
     #[wasm_bindgen(js_name = energyRelease, unchecked_return_type = "EnergyReleaseReport")]
     pub fn energy_release(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
-        Ok(to_js(&EnergyReleaseReport::new(&self.inner, amplitude_deg).map_err(js_error)?))
+        let report = EnergyReleaseReport::new(&self.inner, amplitude_deg).map_err(js_error)?;
+        // web-sys's job: the answer's caveats (the same text the CLI prints to stderr) in the console.
+        for caveat in solver::caveats(&self.inner.inputs, amplitude_deg) {
+            web_sys::console::warn_1(&caveat.into());
+        }
+        to_js(&report)
     }
 
     fn grid(&self, nr: usize, nphi: usize) -> Result<std::cell::Ref<'_, CachedGrid>, JsValue> {
         let stale = self.grid.borrow().as_ref().is_none_or(|c| c.grid.radial_nodes != nr || c.grid.angular_nodes != nphi);
         if stale {
             let grid = FieldGrid::new(&self.inner.basis, nr, nphi).map_err(js_error)?;
-            let positions = to_js(&GridPositions::new(&grid, self.inner.inputs.eye_radius_mm));
+            let positions = to_js(&GridPositions::new(&grid, self.inner.inputs.eye_radius_mm))?;
             let get = |key: &str| Reflect::get(&positions, &key.into()).unwrap_or(JsValue::NULL);
             *self.grid.borrow_mut() = Some(CachedGrid { x_mm: get("x_mm"), y_mm: get("y_mm"), grid });
         }
         Ok(std::cell::Ref::map(self.grid.borrow(), |c| c.as_ref().expect("grid just built")))
     }
 
-    fn frame(&self, snapshot: Snapshot, quantity: &str, nr: usize, nphi: usize) -> Result<JsValue, JsValue> {
-        let quantity = Quantity::parse(quantity).map_err(js_error)?;
-        let cached = self.grid(nr, nphi)?;
-        let frame = to_js(&field_frame(&self.inner, &cached.grid, snapshot, quantity).map_err(js_error)?);
+    fn frame(&self, snapshot: Snapshot, quantity: JsValue, nr: f64, nphi: f64) -> Result<JsValue, JsValue> {
+        let quantity = quantity.as_string().ok_or_else(|| js_error(VitreousError::invalid("quantity", format!("must be a quantity name such as \"v\" (got {})", describe(&quantity)))))?;
+        let quantity = Quantity::parse(&quantity).map_err(js_error)?;
+        let cached = self.grid(whole_number("nr", nr)?, whole_number("nphi", nphi)?)?;
+        let frame = to_js(&field_frame(&self.inner, &cached.grid, snapshot, quantity).map_err(js_error)?)?;
         let _ = Reflect::set(&frame, &"x_mm".into(), &cached.x_mm);
         let _ = Reflect::set(&frame, &"y_mm".into(), &cached.y_mm);
         Ok(frame)
@@ -197,14 +240,32 @@ impl WasmSolver {
 
     /// A field at time `time_s` of the saccade of amplitude `amplitude_deg`.
     #[wasm_bindgen(unchecked_return_type = "FieldFrameWithPositions")]
-    pub fn field(&self, amplitude_deg: f64, time_s: f64, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: &str, nr: usize, nphi: usize) -> Result<JsValue, JsValue> {
+    pub fn field(&self, amplitude_deg: f64, time_s: f64, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: JsValue, nr: f64, nphi: f64) -> Result<JsValue, JsValue> {
         self.frame(Snapshot::Response { amplitude_deg, time_s }, quantity, nr, nphi)
     }
 
     /// Mode `mode_index`'s shape (η = 1), normalised to a largest magnitude of 1.
     #[wasm_bindgen(js_name = modeField, unchecked_return_type = "FieldFrameWithPositions")]
-    pub fn mode_field(&self, mode_index: usize, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: &str, nr: usize, nphi: usize) -> Result<JsValue, JsValue> {
-        self.frame(Snapshot::Mode { index: mode_index }, quantity, nr, nphi)
+    pub fn mode_field(&self, mode_index: f64, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: JsValue, nr: f64, nphi: f64) -> Result<JsValue, JsValue> {
+        self.frame(Snapshot::Mode { index: whole_number("mode_index", mode_index)? }, quantity, nr, nphi)
+    }
+}
+
+/// A JS number that must be a whole number ≥ 0 (counts, indices): JS would otherwise truncate
+/// 2.5 and wrap −1 to 4294967295 on the way into a usize.
+fn whole_number(field: &'static str, value: f64) -> Result<usize, JsValue> {
+    if value.is_finite() && value >= 0.0 && value.fract() == 0.0 && value <= 1e9 {
+        Ok(value as usize)
+    } else {
+        Err(js_error(VitreousError::invalid(field, format!("must be a whole number ≥ 0 (got {})", crate::catalog::number_text(value)))))
+    }
+}
+
+/// A short description of a JS value for messages.
+fn describe(value: &JsValue) -> String {
+    match value.as_f64() {
+        Some(x) => format!("the number {}", crate::catalog::number_text(x)),
+        None => value.js_typeof().as_string().unwrap_or_default(),
     }
 }
 
@@ -214,7 +275,7 @@ pub fn js_threshold_row(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs:
     let inputs = parse_inputs(inputs)?;
     let problem = inputs.problem().map_err(js_error)?;
     let row = threshold_row(&inputs, detachment, &amplitudes_deg).map_err(js_error)?;
-    Ok(to_js(&ThresholdRowReport::new(&row, &amplitudes_deg, &problem.scales)))
+    to_js(&ThresholdRowReport::new(&row, &amplitudes_deg, &problem.scales))
 }
 
 /// "unstable" / "stable" / "none" along a threshold path (NaN = no critical amplitude).
@@ -228,5 +289,5 @@ pub fn js_threshold_stability(detachments: Vec<f64>, critical_amplitude_deg: Vec
 #[wasm_bindgen(unchecked_return_type = "Progression")]
 pub fn progression(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<JsValue, JsValue> {
     let inputs = parse_inputs(inputs)?;
-    Ok(to_js(&solver::progression(&inputs, DEFAULT_PROGRESSION_STEP).map_err(js_error)?))
+    to_js(&solver::progression(&inputs, DEFAULT_PROGRESSION_STEP).map_err(js_error)?)
 }

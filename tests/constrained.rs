@@ -160,3 +160,35 @@ fn marched_radial_functions_match_direct_evaluation_on_the_quadrature_nodes() {
         }
     }
 }
+
+#[test]
+fn modes_stay_right_as_nu1_nears_one_half() {
+    // At ν1 → 0.5 the attached order ξn = sqrt(1 + 2(1 − ν1)/(1 − 2ν1) n²) passes 100 and J_ξ
+    // underflows on S1; the modes are built on J_ξ in scaled form (special.rs). The case
+    // (G2 = 1 Pa, ν = 0.4985, basis 7) had mode 7 with NaN damping and participation, and the
+    // response silently became zero. Independent check: the mode's numbers are smooth in ν1 across
+    // the values where J_ξ(α1 Rd) is of normal size (ν1 ≤ 0.494, direct evaluation) and where it
+    // is below 1e-100 (≥ 0.498, scaled form).
+    use vitreous::solver::Solver;
+    let mode7 = |nu: f64| {
+        let inputs = Inputs { poisson: nu, detached_shear_modulus_pa: 1.0, basis: BasisSize { v_n: 7, v_j: 1, u_n: 6, u_j: 4 }, ..Default::default() };
+        let solver = Solver::new(&inputs).unwrap_or_else(|e| panic!("ν = {nu}: {e}"));
+        let m = solver.basis.modes.iter().find(|m| m.dominant.n == 7).expect("mode n = 7").clone();
+        let g = solver.energy_release(20.0).unwrap().g_max;
+        assert!(g.is_finite() && g > 0.0, "ν = {nu}: G_max = {g}");
+        (m.zeta, m.participation)
+    };
+    let nus = [0.490, 0.492, 0.494, 0.498, 0.4985, 0.499];
+    let values: Vec<(f64, f64)> = nus.iter().map(|&nu| mode7(nu)).collect();
+    // Quadratic through the first three, extrapolated: off by 3e-4–1e-3 (its own error, growing
+    // with the distance); a NaN, a zero or a wrong scale fails by far.
+    for (k, &nu) in nus.iter().enumerate().skip(3) {
+        for (name, pick) in [("ζ", 0usize), ("P", 1)] {
+            let y = |i: usize| if pick == 0 { values[i].0 } else { values[i].1 };
+            let lagrange = (0..3)
+                .map(|i| y(i) * (0..3).filter(|&j| j != i).map(|j| (nu - nus[j]) / (nus[i] - nus[j])).product::<f64>())
+                .sum::<f64>();
+            assert!((y(k) - lagrange).abs() <= 2e-3 * lagrange.abs(), "{name} of mode 7 at ν = {nu}: {} vs extrapolated {lagrange}", y(k));
+        }
+    }
+}

@@ -74,7 +74,7 @@ fn full_model_frequencies_never_exceed_the_v_only_model() {
 
 #[test]
 fn quadrature_has_converged() {
-    // Doubling both rules changes K, M and P by less than 1e-10 relative to their norms.
+    // Doubling both rules changes K and M by less than 1e-10 and P by less than 1e-8 relative to their norms.
     let (eye, m) = setup(0.236);
     let mut trials = ritz_trials(&eye, &m, BasisSize::default(), false).unwrap();
     let base = assemble(&eye, &m, &trials, QuadratureOrder::default(), Coupling::All).unwrap();

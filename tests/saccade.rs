@@ -61,11 +61,35 @@ fn velocity_never_negative_over_the_seeds_range() {
 fn backwards_running_profiles_are_rejected_with_a_reason() {
     let err = Saccade::new(20.0, Some(2000.0)).unwrap_err();
     assert!(err.to_string().contains("backwards"), "{err}");
+    assert_eq!(err.field(), Some("peak_velocity_deg_s"), "{err}");
+    // The message states the admissible peak velocities; they hold at their ends.
+    let text = err.to_string();
+    let high: f64 = text.split(" to ").nth(1).and_then(|t| t.split(' ').next()).and_then(|t| t.parse().ok()).expect("an upper peak velocity in the message");
+    assert!(Saccade::new(20.0, Some(high - 1.0)).is_ok(), "{high} − 1 °/s runs one way");
+    assert!(Saccade::new(20.0, Some(high + 1.0)).is_err(), "{high} + 1 °/s runs backwards");
     assert!(Saccade::new(0.2, None).is_err());
-    // Beyond ~67° the fitted laws (2.7)-(2.8) give no monotone minimum-jerk member: an error, not a crash.
+    // Beyond 67.4° the fitted laws (2.7)-(2.8) give no monotone minimum-jerk member: refused by
+    // the validator, naming the amplitude and its largest value.
     for a in [67.5, 70.0, 90.0] {
         let err = Saccade::new(a, None).unwrap_err();
-        assert!(err.to_string().contains("no monotone"), "{err}");
+        assert_eq!(err.field(), Some("amplitude_deg"), "{err}");
+        assert!(err.to_string().contains("67.4"), "{err}");
     }
     assert!(Saccade::new(f64::NAN, None).is_err());
+}
+
+#[test]
+fn the_largest_accepted_amplitude_is_where_the_law_stops_moving_one_way() {
+    // The constant is 67.41999° (bisection on the profile's monotonicity, before the validator
+    // refused larger amplitudes) rounded down: the profile at it runs one way, sampled here.
+    use vitreous::saccade::LARGEST_AMPLITUDE_DEG;
+    let monotone = |a: f64| {
+        let s = Saccade::new(a, None).unwrap();
+        (1..4000).all(|i| s.velocity_deg_s(s.duration_s * i as f64 / 4000.0) >= 0.0)
+    };
+    assert!(monotone(LARGEST_AMPLITUDE_DEG), "the largest accepted amplitude runs one way");
+    // Just above the constant the validator refuses, naming the amplitude and its limit.
+    let refused = Saccade::new(LARGEST_AMPLITUDE_DEG + 0.01, None).expect_err("above the limit");
+    assert_eq!(refused.field(), Some("amplitude_deg"), "{refused}");
+    assert!(refused.to_string().contains("67.4"), "{refused}");
 }

@@ -47,3 +47,35 @@ fn bad_arguments_are_errors_not_panics() {
     assert!(bessel_j(1.0, f64::NAN).is_err());
     assert!(bessel_y(-1.0, 2.0).is_err());
 }
+
+#[test]
+fn scaled_bessel_j_matches_mpmath_where_j_underflows() {
+    // bessel_scaled.json (gen_bessel_scaled.py): ln|J_ν(x)| down to −2.5e5, at the orders of the
+    // constrained model's modes near ν1 = 0.5 (ξ up to 358) and arguments down to 1e-300.
+    use vitreous::special::bessel_j_scaled;
+    let data = fixture("bessel_scaled.json");
+    let cases = data["cases"].as_array().unwrap();
+    assert!(cases.len() > 100, "{} cases", cases.len());
+    for case in cases {
+        let (nu, x) = (case["nu"].as_f64().unwrap(), case["x"].as_f64().unwrap());
+        let s = bessel_j_scaled(nu, x).unwrap_or_else(|e| panic!("J_{nu}({x}): {e}"));
+        let ln_abs = s.log_scale + s.value.abs().ln();
+        let expected = case["ln_abs_j"].as_f64().unwrap();
+        assert!((ln_abs - expected).abs() <= 1e-10 * expected.abs().max(1.0), "ln|J_{nu}({x})| = {ln_abs}, mpmath {expected}");
+        assert_eq!(s.value.signum(), case["sign"].as_f64().unwrap(), "sign of J_{nu}({x})");
+        let (got, want) = (s.slope / s.value, case["log_derivative"].as_f64().unwrap());
+        assert!((got - want).abs() <= 1e-10 * want.abs(), "J′/J of order {nu} at {x}: {got}, mpmath {want}");
+    }
+}
+
+#[test]
+fn extreme_orders_and_arguments_give_errors_not_panics_or_hangs() {
+    use vitreous::special::{bessel_j_scaled, bessel_jy};
+    for (nu, x) in [(5.5, 1e-308), (5.5, f64::MIN_POSITIVE), (1e300, 1.0), (1e6, 1e-3), (0.5, 1e300), (30.0, f64::MAX)] {
+        for result in [bessel_j(nu, x).map(|j| j.value), bessel_jy(nu, x).map(|c| c.j.value), bessel_j_scaled(nu, x).map(|s| s.value)] {
+            if let Ok(v) = result {
+                assert!(v.is_finite(), "J_{nu}({x}) = {v}");
+            }
+        }
+    }
+}

@@ -61,21 +61,21 @@ fn both_models_match_native() {
 
 #[wasm_bindgen_test]
 fn js_boundary_builds_a_solver_and_reports_bad_fields() {
-    let inputs = vitreous::wasm::default_inputs();
+    let inputs = vitreous::wasm::default_inputs().unwrap();
     let solver = vitreous::wasm::WasmSolver::new(inputs.clone()).unwrap();
-    let modes = solver.modes();
+    let modes = solver.modes().unwrap();
     let count = js_sys::Reflect::get(&modes, &"count".into()).unwrap().as_f64().unwrap();
     assert_eq!(count, 18.0);
-    let field = solver.field(20.0, 0.03, "sigma_phiphi", 17, 13).unwrap();
+    let field = solver.field(20.0, 0.03, JsValue::from("sigma_phiphi"), 17.0, 13.0).unwrap();
     let values: js_sys::Float64Array = js_sys::Reflect::get(&field, &"values".into()).unwrap().into();
     assert_eq!(values.length(), 17 * 13);
     // Node positions are shared by the fields of one grid, and follow a new grid size.
     let get = |o: &JsValue, k: &str| js_sys::Reflect::get(o, &k.into()).unwrap();
-    let later = solver.field(20.0, 0.05, "v", 17, 13).unwrap();
+    let later = solver.field(20.0, 0.05, JsValue::from("v"), 17.0, 13.0).unwrap();
     assert!(js_sys::Object::is(&get(&field, "x_mm"), &get(&later, "x_mm")), "same x_mm array for the same grid");
-    let mode = solver.mode_field(0, "v", 17, 13).unwrap();
+    let mode = solver.mode_field(0.0, JsValue::from("v"), 17.0, 13.0).unwrap();
     assert!(js_sys::Object::is(&get(&field, "y_mm"), &get(&mode, "y_mm")), "same y_mm array for a mode shape on that grid");
-    let finer = solver.field(20.0, 0.05, "v", 21, 13).unwrap();
+    let finer = solver.field(20.0, 0.05, JsValue::from("v"), 21.0, 13.0).unwrap();
     let x: js_sys::Float64Array = get(&finer, "x_mm").into();
     assert_eq!(x.length(), 21 * 13, "a new grid size brings new positions");
     let first: js_sys::Float64Array = get(&field, "x_mm").into();
@@ -124,7 +124,7 @@ fn wasm_reports_equal_the_cli_field_by_field() {
         // the Lanczos tolerance's rounding, not to the last bit.
         let tol = if inputs["model"].as_str().is_some_and(|m| m.starts_with("fe")) { 1e-7 } else { 1e-9 };
         let solver = WasmSolver::new(js(inputs)).unwrap();
-        check(format!("{inputs} modes"), &case["modes"], &solver.modes(), tol);
+        check(format!("{inputs} modes"), &case["modes"], &solver.modes().unwrap(), tol);
         check(format!("{inputs} err"), &case["err"], &solver.energy_release(20.0).unwrap(), tol);
         // The CLI prints every quantity of one frame under `fields`; the wasm frame is one quantity.
         let mut frame = case["fields"].clone();
@@ -134,9 +134,79 @@ fn wasm_reports_equal_the_cli_field_by_field() {
             frame.remove(context);
         }
         frame.extend(quantity.as_object().unwrap().clone());
-        check(format!("{inputs} field"), &Value::Object(frame.clone()), &solver.field(20.0, 0.03, "sigma_rphi", 9, 7).unwrap(), tol);
+        check(format!("{inputs} field"), &Value::Object(frame.clone()), &solver.field(20.0, 0.03, JsValue::from("sigma_rphi"), 9.0, 7.0).unwrap(), tol);
         let row = js_threshold_row(js(inputs), 0.236, vec![15.0, 20.0, 25.0]).unwrap();
         check(format!("{inputs} threshold row"), &case["threshold"]["rows"][0], &row, tol);
     }
     assert!(failures.is_empty(), "wasm and CLI reports differ:\n{}", failures.join("\n"));
+}
+
+#[wasm_bindgen_test]
+fn every_export_refuses_hostile_values_with_an_error_naming_the_key() {
+    use vitreous::wasm::{WasmSolver, check_inputs, js_detachment_range, js_threshold_row, js_threshold_stability, progression};
+    let object = |pairs: &[(&str, JsValue)]| {
+        let o = Object::new();
+        for (k, v) in pairs {
+            Reflect::set(&o, &(*k).into(), v).unwrap();
+        }
+        JsValue::from(o)
+    };
+    let field_of = |e: &JsValue| Reflect::get(e, &"field".into()).ok().and_then(|f| f.as_string());
+    let message_of = |e: &JsValue| Reflect::get(e, &"message".into()).ok().and_then(|f| f.as_string()).unwrap_or_default();
+    // Misspelled and unknown keys: refused, with the nearest known key suggested.
+    let misspelled = WasmSolver::new(object(&[("detachmnet", 0.5.into())])).err().expect("unknown key refused");
+    assert!(message_of(&misspelled).contains("did you mean 'detachment'"), "{}", message_of(&misspelled));
+    let poison = WasmSolver::new(object(&[("poison", 0.3.into())])).err().expect("unknown key refused");
+    assert!(message_of(&poison).contains("'poisson'"), "{}", message_of(&poison));
+    let nested = WasmSolver::new(object(&[("basis", object(&[("v_m", 3.into())]))])).err().expect("unknown nested key refused");
+    assert!(message_of(&nested).contains("basis.v_m"), "{}", message_of(&nested));
+    // checkInputs sees the same problems.
+    let problems = check_inputs(object(&[("detachmnet", 0.5.into())]));
+    assert_eq!(problems.length(), 1, "checkInputs reports the unknown key");
+    // Not a plain object: arrays, dates, maps, numbers, strings, null.
+    for hostile in [JsValue::from(Array::new()), JsValue::from(js_sys::Date::new_0()), JsValue::from(js_sys::Map::new()), 5.into(), "x".into(), JsValue::NULL, JsValue::UNDEFINED] {
+        let e = WasmSolver::new(hostile).err().expect("non-object refused");
+        assert_eq!(field_of(&e).as_deref(), Some("inputs"), "{}", message_of(&e));
+    }
+    // Wrong types and non-finite numbers, named by key (NaN would otherwise pass as null = absent).
+    for (key, value) in [
+        ("poisson", JsValue::from("0.3")),
+        ("detachment", JsValue::from(f64::NAN)),
+        ("peak_velocity_deg_s", JsValue::from(f64::NAN)),
+        ("amplitude_deg", JsValue::from(f64::INFINITY)),
+        ("model", JsValue::from(3)),
+        ("fe_modes", JsValue::from(2.5)),
+        ("fe_modes", JsValue::from(-1)),
+    ] {
+        let e = WasmSolver::new(object(&[(key, value.clone())])).err().unwrap_or_else(|| panic!("{key} = {value:?} refused"));
+        assert_eq!(field_of(&e).as_deref(), Some(key), "{key}: {}", message_of(&e));
+    }
+    let nested_type = WasmSolver::new(object(&[("basis", object(&[("v_n", "six".into())]))])).err().expect("refused");
+    assert_eq!(field_of(&nested_type).as_deref(), Some("basis.v_n"), "{}", message_of(&nested_type));
+    // The solver's methods: a number as the quantity, fractional, negative and huge counts.
+    let solver = WasmSolver::new(object(&[])).unwrap();
+    for (what, result, key) in [
+        ("quantity 5", solver.field(20.0, 0.05, JsValue::from(5), 9.0, 9.0), "quantity"),
+        ("quantity null", solver.field(20.0, 0.05, JsValue::NULL, 9.0, 9.0), "quantity"),
+        ("quantity name", solver.field(20.0, 0.05, JsValue::from("sigma"), 9.0, 9.0), "quantity"),
+        ("nr 2.5", solver.field(20.0, 0.05, JsValue::from("v"), 2.5, 9.0), "nr"),
+        ("nr −1", solver.field(20.0, 0.05, JsValue::from("v"), -1.0, 9.0), "nr"),
+        ("nphi NaN", solver.field(20.0, 0.05, JsValue::from("v"), 9.0, f64::NAN), "nphi"),
+        ("mode −1", solver.mode_field(-1.0, JsValue::from("v"), 9.0, 9.0), "mode_index"),
+        ("amplitude NaN", solver.energy_release(f64::NAN), "amplitude_deg"),
+        ("amplitude 80", solver.energy_release(80.0), "amplitude_deg"),
+    ] {
+        let e = result.err().unwrap_or_else(|| panic!("{what} refused"));
+        assert!(e.is_instance_of::<js_sys::Error>(), "{what}: an Error");
+        assert_eq!(field_of(&e).as_deref(), Some(key), "{what}: {}", message_of(&e));
+    }
+    assert!(solver.mode_field(1e6, JsValue::from("v"), 9.0, 9.0).is_err(), "a mode index past the last mode is refused");
+    assert!(solver.field(20.0, 0.05, JsValue::from("v"), 1e9, 1e9).is_err(), "a huge grid is refused");
+    // Free functions: lengths, lists and geometry.
+    assert!(js_threshold_stability(vec![0.1, 0.2, 0.3], vec![20.0]).is_err(), "unequal lists are an error, not a trap");
+    assert!(js_threshold_row(object(&[]), 0.236, vec![20.0; 100_000]).is_err(), "a list past its cap is refused");
+    assert!(js_threshold_row(object(&[]), f64::NAN, vec![20.0]).is_err(), "a NaN detachment is refused");
+    let range = js_detachment_range(object(&[("eye_radius_mm", (-1.0).into())])).err().expect("a negative eye radius is refused");
+    assert_eq!(field_of(&range).as_deref(), Some("eye_radius_mm"));
+    assert!(progression(object(&[("poison", 0.3.into())])).is_err());
 }
