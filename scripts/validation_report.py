@@ -1312,7 +1312,11 @@ def extension_width_rule():
         return None
     m1 = re.search(r"const EXTENSION_CELLS: f64 = ([\d.]+);", src)
     m2 = re.search(r"\(EXTENSION_CELLS \* problem\.fe\.mesh_size\)\.min\(([\d.]+)\)", src)
-    return (float(m1.group(1)), float(m2.group(1))) if m1 and m2 else None
+    if m1 and m2:
+        return (float(m1.group(1)), float(m2.group(1)))
+    # a width fixed in R̄ (not in cells): min(cap, δ), written `cap_f64.min(eye.detachment())`
+    m3 = re.search(r"fn extension_width\(eye: &Eye\) -> f64 \{\s*([\d.]+)_f64\.min\(eye\.detachment\(\)\)", src)
+    return (math.inf, float(m3.group(1))) if m3 else None
 
 
 def relch(a, b):
@@ -1707,8 +1711,10 @@ def section_mesh(ctx):
         width = (lambda h: min(rule[0] * h, rule[1], D_REF)) if rule else (lambda h: None)
         md.append("### Domain G against the virtual extension's width\n")
         md.append("The domain integral weights the fields by θ, a hat function of r that is 1 on C4 and 0 at a "
-                  + ("width w = min({c:g}·h, {cap:g}, δ) beyond it (read from src/fe/model.rs: `EXTENSION_CELLS`)"
-                     .format(c=rule[0], cap=rule[1]) if rule else "width beyond it (its rule was not found in src/fe/model.rs)")
+                  + (("width w = min({c:g}·h, {cap:g}, δ) beyond it (read from src/fe/model.rs: `EXTENSION_CELLS`)"
+                      .format(c=rule[0], cap=rule[1]) if math.isfinite(rule[0]) else
+                      "fixed width w = min({cap:g}, δ) beyond it, the same on every mesh (read from src/fe/model.rs: `extension_width`)"
+                      .format(cap=rule[1])) if rule else "width beyond it (its rule was not found in src/fe/model.rs)")
                   + ". For the exact field G does not depend on θ; so G should move with h alone, at the rate of the "
                   "meshes where w is fixed.\n")
         md.append(table(["h", "w"] + [f"{m}/{l}" for m, l in cases],

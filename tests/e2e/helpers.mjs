@@ -98,3 +98,7 @@ export async function waitUpdate(page, previousCount) {
   // let the frame with the new drawing land
   await page.evaluate(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
+
+/** Waits until the headline is an answer and no model's answer is pending (the converged models build in workers). */
+export const settled = page => page.waitForFunction(() => !/^Computing/.test(window.vitreousTest.headline())
+  && window.vitreousTest.answers().every(a => a.status !== 'pending'), null, { timeout: 60000 });

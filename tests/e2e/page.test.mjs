@@ -1,7 +1,7 @@
 // End-to-end tests of the page (www/) against the real WebAssembly solver in www/pkg.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, shot, canvasStats, setValue, waitUpdate, perfCount } from './helpers.mjs';
+import { launch, openPage, shot, canvasStats, setValue, waitUpdate, perfCount, settled } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -192,6 +192,7 @@ test('switching the model changes the field', async () => {
 
 test('the time scrubber plays through and after the saccade', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&t=0');
+  await settled(page); // the result card's converged models are built first, in their workers
   const solvers0 = await page.evaluate(() => window.vitreousTest.stats.solversCreated);
   const t0 = await page.$eval('#time', e => Number(e.value));
   await page.selectOption('#speed', '1');

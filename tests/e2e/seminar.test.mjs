@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import path from 'node:path';
-import { launch, openPage, shot, setValue, waitUpdate, perfCount, watch, whenReady, SHOTS } from './helpers.mjs';
+import { launch, openPage, shot, setValue, waitUpdate, perfCount, watch, whenReady, settled, SHOTS } from './helpers.mjs';
 import { FIGURES, figureQuery } from '../../www/js/gallery-data.js';
 
 const DIST = process.env.E2E_DIST || path.resolve('dist');
@@ -21,10 +21,12 @@ wasm.initSync({ module: readFileSync('www/pkg/vitreous_bg.wasm') });
 
 test('the headline answer at the presets, for each model', async () => {
   const { page, problems } = await openPage(browser, 'n=5');
-  const models = wasm.catalog().models.map(m => m.name);
+  const infos = wasm.catalog().models;
+  const models = infos.map(m => m.name);
   for (const delta of [0.036, 0.236, 0.436]) {
     for (const A of [10, 30, 50]) {
-      const expect = Object.fromEntries(models.map(m => { const s = new wasm.Solver({ ...wasm.defaultInputs(), model: m, detachment: delta }); const g = s.energyRelease(A).propagates; s.free(); return [m, g]; }));
+      // the converged models answer with the energy-derivative release rate (the point formula diverges on a mesh)
+      const expect = Object.fromEntries(infos.map(m => { const s = new wasm.Solver({ ...wasm.defaultInputs(), model: m.name, detachment: delta, ...(m.converged ? { release_rate: 'domain' } : {}) }); const g = s.energyRelease(A).propagates; s.free(); return [m.name, g]; }));
       const n = await perfCount(page);
       await page.evaluate(q => window.vitreousTest.apply(q), `model=constrained&A=${A}&delta=${delta}&n=5`);
       await waitUpdate(page, n);
@@ -33,7 +35,9 @@ test('the headline answer at the presets, for each model', async () => {
       assert.deepEqual(got, expect, `answers at δ = ${delta}, A = ${A}°`);
       const head = await page.evaluate(() => window.vitreousTest.headline());
       const vals = Object.values(expect);
-      if (vals.every(Boolean)) assert.match(head, /^Grows/, head);
+      const lead = infos.find(m => m.converged);
+      if (lead) assert.match(head, expect[lead.name] ? /^Grows/ : /^Does not grow/, `the converged model leads: ${head}`);
+      else if (vals.every(Boolean)) assert.match(head, /^Grows/, head);
       else if (vals.every(x => !x)) assert.match(head, /^Does not grow/, head);
       else assert.match(head, /^Uncertain: the models disagree/, head);
       console.log(`# δ = ${delta}, A = ${A}°: ${JSON.stringify(expect)} → “${head.slice(0, 40)}…”`);
@@ -41,9 +45,11 @@ test('the headline answer at the presets, for each model', async () => {
   }
   // the issue's case: one answer with its evidence, not two bare contradicting verdicts
   await page.evaluate(() => window.vitreousTest.apply('model=constrained,full&A=30&delta=0.236&n=5'));
-  await page.waitForFunction(() => /disagree/.test(window.vitreousTest.headline()), null, { timeout: 20000 });
+  // with a converged model in the build the headline is its answer, the seed's models below it
+  await page.waitForFunction(() => /^(Grows|Does not grow)/.test(window.vitreousTest.headline()), null, { timeout: 60000 });
+  assert.match(await page.evaluate(() => window.vitreousTest.headline()), /converged/);
   assert.match(await page.$eval('#summary', e => e.textContent), /why it differs/);
-  assert.match(await page.$eval('#summary', e => e.textContent), /Uncertainty: not yet measured/);
+  assert.match(await page.$eval('#summary', e => e.textContent), /Uncertainty against the converged model/);
   noProblems(problems, 'headline');
   await page.close();
 });
@@ -102,7 +108,8 @@ test('the single-file build opened via file:// computes a verdict', async () => 
   const problems = watch(page);
   await page.goto('file://' + file);
   await whenReady(page);
-  assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grows|disagree/i);
+  await settled(page);
+  assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grow|disagree/i);
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
   console.log(`# standalone: ${(statSync(file).size / 1024).toFixed(0)} KiB`);
   noProblems(problems, 'standalone');
@@ -145,7 +152,8 @@ test('an offline reload works with the service worker', async () => {
     server.closeAllConnections && server.closeAllConnections();
     await page.reload();
     await whenReady(page);
-    assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grows|disagree/i, 'the verdict, with the server gone');
+    await settled(page);
+    assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grow|disagree/i, 'the verdict, with the server gone');
     await page.close();
   } finally {
     server.close();
@@ -158,6 +166,8 @@ test('phone and tablet: the verdict and the eye above the fold; viewport screens
     const b = await launch({ viewport: { width: w, height: h } });
     try {
       const { page, problems } = await openPage(b, 'n=5&A=30');
+      // the converged models' answer arrives from a worker; its progress line then goes
+      await settled(page);
       await page.waitForTimeout(500);
       const r = await page.evaluate(() => ({ head: document.getElementById('headline').getBoundingClientRect().bottom, eye: document.querySelector('#eye-views .eye-plot').getBoundingClientRect() }));
       if (name !== 'desktop' && name !== 'laptop') {
@@ -178,6 +188,7 @@ test('present mode at 1280×720: one figure, controls hidden, keyboard, step and
   const b = await launch({ viewport: { width: 1280, height: 720 } });
   try {
     const { page, problems } = await openPage(b, 'model=constrained,full&A=30&delta=0.236&n=5&present=1&fig=eye&big=1');
+    await settled(page);
     await page.waitForTimeout(500);
     assert.equal(await page.$eval('#controls', e => getComputedStyle(e).display), 'none', 'controls hidden');
     const card = await page.$eval('#card-eye', e => e.getBoundingClientRect().bottom);
@@ -241,7 +252,8 @@ test('a bad link shows the error at the top and the defaults, never a blank page
     const { page, problems } = await openPage(browser, q + '&n=5');
     const banner = await page.$eval('#banner', e => (e.hidden ? '' : e.textContent));
     assert.match(banner, new RegExp(`${key}=`), `?${q.slice(0, 30)}: the banner names ${key}`);
-    assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grows|disagree/i, `?${q.slice(0, 30)}: a result with the defaults`);
+    await settled(page);
+    assert.match(await page.evaluate(() => window.vitreousTest.headline()), /grow|disagree/i, `?${q.slice(0, 30)}: a result with the defaults`);
     assert.equal(await page.$eval('#stale-note', e => e.hidden), true, 'no "last valid result" note');
     if (key === 'nu') await shot(page, '60-bad-link-nu');
     noProblems(problems, q.slice(0, 30));

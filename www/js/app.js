@@ -48,9 +48,9 @@ export class App {
       onStage: (model, stage) => this.onStage(model, stage),
     });
     this.sweeps = new Sweeps({
-      module, range: inp => v.detachmentRange(inp), stats: this.stats,
+      module, range: inp => v.detachmentRange(inp), stats: this.stats, inputsFor: (m, inp) => this.inputsFor(m, inp),
       onRows: () => this.drawSweepsSoon(),
-      onDone: () => { this.perf.sweepMs = this.sweeps.ms; drawSweepCharts(this); this.renderCard(); },
+      onDone: () => { this.perf.sweepMs = this.sweeps.ms; drawSweepCharts(this); this.renderCard(); this.refitPresentSoon(); },
       onProgression: () => { this.progressionText(); this.charts.threshold.redrawOverlay(); this.renderCard(); },
     });
     /** what is on screen */
@@ -120,7 +120,7 @@ export class App {
   }
 
   // ---------------------------------------------------------------- helpers
-  inputsFor(m, base = this.state.inputs) { return { ...clone(base), model: /** @type {any} */ (m) }; }
+  inputsFor(m, base = this.state.inputs) { return this.cat.inputsFor(m, base); }
   subtitle() {
     const i = this.cur.inputs;
     return `${this.cur.models.map(m => this.cat.modelLabel(m)).join(' & ')}; A = ${fmt(i.amplitude_deg, 4)}°, δ = ${fmt(i.detachment, 4)} (${(i.detachment * i.eye_radius_mm).toFixed(2)} mm); R̄ = ${i.eye_radius_mm} mm, d̄₀ = ${i.lens_distance_mm} mm, Ḡ₁ = ${i.shear_modulus_pa} Pa, Ḡ₂ = ${i.detached_shear_modulus_pa} Pa, ρ̄ = ${i.density_kg_m3} kg/m³, ν = ${i.poisson}, μ = ${i.damping}, γ = ${i.bond_energy_j_m2} J/m²`;
@@ -320,7 +320,7 @@ export class App {
     this.sweeps.schedule(this.cur.inputs, models, this.state.view.sweepN, this.state.view.freqSym !== 'all');
     this.writeUrl();
     // a caption that grew (e.g. the negative-G sentence) moves the figure down: fit it again
-    if (this.state.view.present && level >= LEVEL.AMPLITUDE && this.fitPresent()) for (const c of Object.values(this.charts)) c.resize();
+    if (this.state.view.present && level >= LEVEL.AMPLITUDE && this.fitPresent()) { for (const c of Object.values(this.charts)) c.resize(); this.refitPresentSoon(); }
     const dt = performance.now() - t0;
     const rec = { level, ms: dt, marks, msWithDraw: undefined };
     // uPlot draws in a microtask after setData: this one runs after those, before the frame is painted
@@ -357,18 +357,20 @@ export class App {
       const a = this.answers.get(m);
       if (a && a.key === key) continue;
       const shown = this.cur.shown.find(s => s.model === m);
-      const mInp = { ...clone(inp), model: /** @type {any} */ (m) };
+      const mInp = this.inputsFor(m, inp);
       let problem = null;
       try { const e = this.v.checkInputs(mInp); if (e.length) problem = e[0].message; } catch (e) { problem = e.message; }
       if (problem) { this.answers.set(m, { model: m, status: 'error', error: problem, acr: '', runaway: null, key }); continue; }
       if (shown) { this.answers.set(m, this.answerOf(m, shown.backend.modes, shown.res, key)); continue; }
       try {
         const b = this.compute.basis(mInp, false);
-        if (b instanceof Promise) {
+        // A worker's basis answers asynchronously even once built (its results are messages).
+        const results = b instanceof Promise ? null : b.results(A);
+        if (b instanceof Promise || results instanceof Promise) {
           this.answers.set(m, { model: m, status: 'pending', stage: 'queued', acr: '', runaway: null, key });
-          b.then(async back => { if (this.answersKey !== key) return; this.answers.set(m, this.answerOf(m, back.modes, await back.results(A), key)); this.renderCard(); })
+          Promise.resolve(b).then(async back => { if (this.answersKey !== key) return; this.answers.set(m, this.answerOf(m, back.modes, await back.results(A), key)); this.renderCard(); })
             .catch(e => { if (this.answersKey !== key) return; this.answers.set(m, { model: m, status: 'error', error: e.cancelled ? 'cancelled' : e.message, acr: '', runaway: null, key }); this.renderCard(); });
-        } else this.answers.set(m, this.answerOf(m, b.modes, /** @type {Results} */ (b.results(A)), key));
+        } else this.answers.set(m, this.answerOf(m, b.modes, /** @type {Results} */ (results), key));
       } catch (e) { this.answers.set(m, { model: m, status: 'error', error: e.message, acr: '', runaway: null, key }); }
     }
     this.renderCard();
@@ -823,7 +825,15 @@ export class App {
     const fig = this.state.view.fig || 'eye';
     for (const c of CARDS) $('card-' + c).classList.toggle('current', on && c === fig);
     this.fitPresent();
-    if (this.cur.ok) { this.schedule(LEVEL.AMPLITUDE); drawSweepCharts(this); for (const c of Object.values(this.charts)) c.resize(); }
+    if (this.cur.ok) {
+      this.schedule(LEVEL.AMPLITUDE); drawSweepCharts(this); for (const c of Object.values(this.charts)) c.resize();
+      this.refitPresentSoon();
+    }
+  }
+  /** In present mode, after a draw: the legend's real size at the present font refits the figure. */
+  refitPresentSoon() {
+    if (!this.state.view.present) return;
+    requestAnimationFrame(() => { if (this.fitPresent()) for (const c of Object.values(this.charts)) c.resize(); });
   }
   /** In present mode, the figure's height: what the bar, the card's heading and caption and the read-out leave. */
   fitPresent() {
@@ -835,6 +845,13 @@ export class App {
       const top = plot ? plot.getBoundingClientRect().top - card.getBoundingClientRect().top : 120;
       const bar = $('present-bar').offsetHeight || 56;
       theme.presentHeight = Math.max(220, window.innerHeight - bar - top - (fig === 'eye' ? 110 : 90));
+      // A chart's legend sits outside its canvas and wraps onto more rows with more series and
+      // the present mode's larger font: measured around the drawn chart, it leaves the canvas the rest.
+      const chart = plot && fig !== 'eye' ? Object.values(this.charts).find(c => card.contains(c.el) && c.u) : null;
+      if (chart) {
+        const box = plot.getBoundingClientRect();
+        theme.presentHeight = Math.max(220, Math.min(theme.presentHeight, window.innerHeight - 8 - box.top - (box.height - chart.u.height)));
+      }
       const h = $('card-' + fig).querySelector('h2');
       $('pb-title').textContent = `${CARDS.indexOf(fig) + 1} / ${CARDS.length}: ${h ? h.textContent : fig}${this.state.view.gallery ? ` (Figure ${this.state.view.gallery})` : ''}`;
     } else theme.presentHeight = null;

@@ -73,6 +73,16 @@ export class Catalog {
   modelLabel(name) { const m = this.model(name); return m ? m.label : name; }
   /** The converged model(s), best first (the ones the result card leads with). */
   converged() { return this.models.filter(m => m.converged === true); }
+  /**
+   * The inputs model `name` computes with: `base` with that model, and for a converged model the
+   * energy-derivative release rate (the seed's point formula does not converge on a mesh:
+   * docs/VALIDATION.md §12), whatever the release-rate input says (it is the seed models' choice).
+   * @param {string} name @param {Inputs} base @returns {Inputs}
+   */
+  inputsFor(name, base) {
+    const m = this.model(name);
+    return { ...JSON.parse(JSON.stringify(base)), model: /** @type {any} */ (name), ...(m && m.converged ? { release_rate: /** @type {any} */ ('domain') } : {}) };
+  }
   /** @param {string} name */
   assumptions(name) { const m = this.model(name); return (m && m.assumptions) || (SEED_MODEL_NOTES[name] || {}).assumptions || (m ? m.help : ''); }
   /** @param {string} name */

@@ -136,5 +136,5 @@ export function renderResultCard(el, o) {
     </section>`;
   });
   el.innerHTML = `<p class="headline ${leadClass}" id="headline"><span class="lead">${lead}</span> <span class="sub">— ${sub}</span></p>
-    ${o.fitWarning ? `<p class="warn">${o.fitWarning}</p>` : ''}${gammaFree}<details class="evidence"${window.matchMedia('(max-width: 600px)').matches ? '' : ' open'}><summary>The question, and each model’s answer with its evidence</summary>${caption}<div class="answers">${rows.join('')}</div></details>`;
+    ${o.fitWarning ? `<p class="warn">${o.fitWarning}</p>` : ''}${gammaFree}<details class="evidence"${window.matchMedia('(max-width: 1000px)').matches ? '' : ' open'}><summary>The question, and each model’s answer with its evidence</summary>${caption}<div class="answers">${rows.join('')}</div></details>`;
 }

@@ -43,7 +43,7 @@ export function acrMarker(row, crit) {
 
 export class Sweeps {
   /**
-   * @param {{module: WebAssembly.Module, range: (inputs: Inputs) => {min: number, max: number}, onRows: () => void, onDone: () => void, onProgression: () => void, stats: {sweepsStarted: number}}} o
+   * @param {{module: WebAssembly.Module, range: (inputs: Inputs) => {min: number, max: number}, inputsFor: (model: string, inputs: Inputs) => Inputs, onRows: () => void, onDone: () => void, onProgression: () => void, stats: {sweepsStarted: number}}} o
    */
   constructor(o) {
     this.o = o;
@@ -121,7 +121,7 @@ export class Sweeps {
     // a model with a matching precomputed table: its rows now (interpolated onto this δ grid's nearest rows)
     const live = models.filter(m => {
       const t = this.tables[m];
-      if (!t || JSON.stringify(sweepBase(t.inputs)) !== JSON.stringify(sweepBase(inputs))) return true;
+      if (!t || JSON.stringify(sweepBase(t.inputs)) !== JSON.stringify(sweepBase(this.o.inputsFor(m, inputs)))) return true;
       this.rows[m] = ds.map(d => { let best = t.rows[0]; for (const r of t.rows) if (Math.abs(r.detachment - d) < Math.abs(best.detachment - d)) best = r; return best; });
       this.stability[m] = ds.map(d => { let bi = 0; t.rows.forEach((r, i) => { if (Math.abs(r.detachment - d) < Math.abs(t.rows[bi].detachment - d)) bi = i; }); return t.stability[bi] || 'none'; });
       return false;
@@ -165,7 +165,7 @@ export class Sweeps {
     };
     w.onerror = e => { $('sweep-status').textContent = 'Sweep worker failed: ' + (e.message || 'could not load'); this.running = false; /** @type {HTMLButtonElement} */ ($('sweep-cancel')).disabled = true; };
     /** @type {import('./messages.js').SweepRequest} */
-    const req = { type: 'sweep', id, module: this.o.module, jobs: live.map(m => ({ model: m, inputs: { ...clone(inputs), model: /** @type {any} */ (m) } })), detachments: ds, amplitudes: SWEEP_AMPLITUDES, symmetry };
+    const req = { type: 'sweep', id, module: this.o.module, jobs: live.map(m => ({ model: m, inputs: this.o.inputsFor(m, inputs) })), detachments: ds, amplitudes: SWEEP_AMPLITUDES, symmetry };
     w.postMessage(req);
   }
 
@@ -246,7 +246,7 @@ export class Sweeps {
     };
     p.worker.onerror = e => { p.busy = false; $('progression-text').textContent = 'Progression worker failed: ' + (e.message || 'could not load'); };
     /** @type {import('./messages.js').ProgressionRequest} */
-    const req = { type: 'progression', id, module: this.o.module, jobs: models.map(m => ({ model: m, inputs: { ...inputs, model: /** @type {any} */ (m) } })), amplitudes: SWEEP_AMPLITUDES };
+    const req = { type: 'progression', id, module: this.o.module, jobs: models.map(m => ({ model: m, inputs: this.o.inputsFor(m, inputs) })), amplitudes: SWEEP_AMPLITUDES };
     p.worker.postMessage(req);
   }
 }
