@@ -81,7 +81,7 @@ fn threshold(c: &mut Criterion) {
     // The converged models' tables are precomputed (scripts/converged_tables.py): not timed here.
     for &model in ModelKind::ALL.iter().filter(|m| !m.uses_mesh()) {
         let i = inputs(model);
-        g.bench_function(model.name(), |b| b.iter(|| deltas.iter().map(|&d| threshold_row(&i, d, &amplitudes).unwrap()).count()));
+        g.bench_function(model.name(), |b| b.iter(|| deltas.iter().for_each(|&d| drop(threshold_row(&i, d, &amplitudes).unwrap()))));
     }
     g.finish();
 }

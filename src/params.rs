@@ -34,9 +34,10 @@ crate::choices! {
 }
 
 impl ModelKind {
-    /// Whether the trial-function counts (v_n, v_j, u_n, u_j) apply.
+    /// Whether the trial-function counts apply: v_n, v_j, u_n, u_j for the Ritz models, v_n and v_j
+    /// (the orders n and roots j of its separable modes) for the constrained model.
     pub fn uses_basis(self) -> bool {
-        matches!(self, Self::Full | Self::Vonly)
+        matches!(self, Self::Constrained | Self::Full | Self::Vonly)
     }
 
     /// Whether the mesh inputs (mesh size, number of modes) apply.

@@ -100,13 +100,13 @@ pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
 /// API to the browser console; an empty list when there is nothing to say.
 pub fn caveats(inputs: &Inputs, amplitude_deg: f64) -> Vec<String> {
     let mut out = Vec::new();
-    if let Some([low, high]) = crate::catalog::input("amplitude_deg").fitted {
-        if amplitude_deg < low || amplitude_deg > high {
-            out.push(format!(
-                "A = {}° lies outside the {low}°–{high}° the saccade law (2.7)–(2.8) is fitted on: the result extrapolates the law",
-                crate::catalog::number_text(amplitude_deg)
-            ));
-        }
+    if let Some([low, high]) = crate::catalog::input("amplitude_deg").fitted
+        && (amplitude_deg < low || amplitude_deg > high)
+    {
+        out.push(format!(
+            "A = {}° lies outside the {low}°–{high}° the saccade law (2.7)–(2.8) is fitted on: the result extrapolates the law",
+            crate::catalog::number_text(amplitude_deg)
+        ));
     }
     if inputs.model.uses_mesh() && inputs.release_rate == crate::params::ReleaseRate::Point {
         out.push(format!(

@@ -201,7 +201,7 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
             before = b;
         }
         let size = alpha.len();
-        let check = size >= count + 8 && (size % 4 == 0 || size == limit || b == 0.0);
+        let check = size >= count + 8 && (size.is_multiple_of(4) || size == limit || b == 0.0);
         if check || size == limit {
             let tri = DMatrix::from_fn(size, size, |r, c| if r == c { alpha[r] } else if r + 1 == c || c + 1 == r { beta[r.min(c)] } else { 0.0 });
             let eigen = SymmetricEigen::new(tri);
