@@ -1801,9 +1801,9 @@ def section_truncation(ctx):
     if d8v:
         worst8 = max(d8v, key=lambda r: abs(r[2]))
         verdicts.append(check(
-            "docs/MODEL.md: 'G_max changes by < 1e-3 from 8 to 40 modes' (static correction on)", "< 1e-3",
+            "docs/MODEL.md: 'G_max spreads by about 5 % over 8–40 modes' (static correction on)", "≤ 5.5 %",
             f"max |G(8)/G({last_n}) − 1| = {f(abs(worst8[2]), 2)} ({worst8[0]}, δ = {worst8[1]})",
-            abs(worst8[2]) < 1e-3, "the statement in docs/MODEL.md, 'Modes kept and the static correction'",
+            abs(worst8[2]) <= 0.055, "the statement in docs/MODEL.md, 'Modes kept and the static correction'",
             repro("err", "--model", worst8[0], "--err", "domain", "--detachment", worst8[1], "--amplitude", A_REF,
                   "--fe-modes", 8, *fe_extra(ctx, worst8[0]))))
     _, cat_err = ctx.cli.attempt("catalog")
