@@ -372,15 +372,19 @@ impl Mesh {
     /// distance (below [`BOUNDARY_GAP`] of the cell), not in reference coordinates: the thin cells where the
     /// wall is nearly tangent to the rings put a wall point 3e-6 outside at −1.6e-3 in ξ.
     pub fn locate(&self, x: [f64; 2], region: Region) -> Option<(usize, [f64; 2])> {
-        let mut best: Option<(f64, usize, [f64; 2])> = None;
-        for &t in self.locator.candidates(x) {
-            if self.triangles[t].region != region {
-                continue;
-            }
-            let Some(xi) = element::inverse_map(&self.geometry(t), x, f64::INFINITY) else { continue };
-            if (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0) <= 0.0 {
+        let candidates: Vec<usize> = self.locator.candidates(x).iter().copied().filter(|&t| self.triangles[t].region == region).collect();
+        // Inside a cell: the common case, settled by the inverse map alone.
+        for &t in &candidates {
+            if let Some(xi) = element::inverse_map(&self.geometry(t), x, f64::INFINITY)
+                && (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0) <= 0.0
+            {
                 return Some((t, xi));
             }
+        }
+        // Just outside the P2 boundary: the nearest edge point of the nearest cell (the costly
+        // search runs only for such points).
+        let mut best: Option<(f64, usize, [f64; 2])> = None;
+        for &t in &candidates {
             let (distance, nearest) = self.nearest_on_edges(t, x);
             let g = self.geometry(t);
             let diameter = g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max);
