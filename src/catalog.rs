@@ -588,6 +588,12 @@ pub fn inputs() -> &'static [InputSpec] {
     &INPUTS
 }
 
+/// The catalog's own key for the input at `path` ("basis.v_n"), or "inputs" where `path` names
+/// none: errors carry a static key, and a path typed by a user is not one.
+pub fn key_of(path: &str) -> &'static str {
+    INPUTS.iter().map(|s| s.key).find(|k| *k == path).unwrap_or("inputs")
+}
+
 /// The spec of input `key` (a key the code names itself: unknown keys are a programming error).
 pub fn input(key: &str) -> &'static InputSpec {
     INPUTS.iter().find(|s| s.key == key).unwrap_or_else(|| panic!("no input spec '{key}'"))

@@ -374,8 +374,6 @@ impl Inputs {
             return Err(VitreousError::invalid("inputs", format!("expected an object of inputs (as defaultInputs() returns), got {}", kind(&value))));
         };
         let known = |within: &Value| -> Vec<String> { within.as_object().map(|o| o.keys().cloned().collect()).unwrap_or_default() };
-        // A key's catalog name (static, for the error's field) from its path.
-        let field = |path: &str| crate::catalog::inputs().iter().map(|s| s.key).find(|k| *k == path).unwrap_or("inputs");
         let mut merged = defaults.clone();
         for (key, item) in given {
             let Some(default) = defaults.get(key) else {
@@ -392,11 +390,11 @@ impl Inputs {
                         return Err(VitreousError::invalid("inputs", format!("unknown input '{}'{}", crate::catalog::clip(&path), crate::catalog::suggestion(inner, &names))));
                     }
                     merged[key.as_str()][inner.as_str()] = inner_item.clone();
-                    Self::deserialize_one(&merged, field(&path), inner_item, &kind)?;
+                    Self::deserialize_one(&merged, crate::catalog::key_of(&path), inner_item, &kind)?;
                 }
             } else {
                 merged[key.as_str()] = item.clone();
-                Self::deserialize_one(&merged, field(key), item, &kind)?;
+                Self::deserialize_one(&merged, crate::catalog::key_of(key), item, &kind)?;
             }
         }
         serde_json::from_value(merged).map_err(|e| VitreousError::invalid("inputs", e.to_string()))

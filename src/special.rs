@@ -66,8 +66,7 @@ fn cylinder(order: f64, x: f64) -> Result<Cylinder> {
     // Where J_ν is below 1e-250 (and at x < 1e-3), puruspe's continued fractions return NaN or
     // panic (measured: ν = 358 up to x = 33, ν = 111.9 up to 0.1, ν = 2.5 below 2e-32); the
     // power series gives J there, and Y (beyond 1e250 in size) is reported as an overflow.
-    let series_reach = x * x <= 16.0 * (order + 1.0);
-    if x < 1e-3 || (series_reach && order * (0.5 * x).ln() - libm::lgamma(order + 1.0) < UNDERFLOW_LOG) {
+    if in_series_region(order, x) {
         let scaled = bessel_j_series(order, x)?;
         let j = scaled.in_units_of(0.0);
         return Ok(Cylinder { j, y: ValueAndSlope { value: f64::NEG_INFINITY, slope: f64::INFINITY } });
@@ -147,6 +146,10 @@ const SCALED_FLOOR: f64 = 1e-100;
 /// direct value (≥ 1e-200 there for the orders used, ν ≤ 360: J_ν(4√ν) ≈ 1e-197 at ν = 360) with
 /// its logarithm as the scale.
 pub fn bessel_j_scaled(order: f64, x: f64) -> Result<Scaled> {
+    // Where `cylinder` takes J from the series, take the series itself (not its unscaled value).
+    if order != 0.0 && order != 1.0 && x > 0.0 && x <= LARGEST_ARGUMENT && order <= LARGEST_ORDER && in_series_region(order, x) {
+        return bessel_j_series(order, x);
+    }
     let series_reach = x * x <= 16.0 * (order + 1.0);
     match bessel_j(order, x) {
         Ok(j) if j.value.abs() >= SCALED_FLOOR => Ok(Scaled { value: j.value, slope: j.slope, log_scale: 0.0 }),
@@ -157,6 +160,12 @@ pub fn bessel_j_scaled(order: f64, x: f64) -> Result<Scaled> {
         direct if !series_reach => direct.and_then(|_| Err(special_error(order, x, "underflow outside the power series' reach"))),
         _ => bessel_j_series(order, x),
     }
+}
+
+/// Where J_ν (ν ∉ {0, 1}) is taken from its power series: x < 1e-3, or within the series' reach
+/// x² ≤ 16(ν + 1) where the prefactor puts J_ν below 1e-250 (puruspe fails there: see `cylinder`).
+fn in_series_region(order: f64, x: f64) -> bool {
+    x < 1e-3 || (x * x <= 16.0 * (order + 1.0) && order * (0.5 * x).ln() - libm::lgamma(order + 1.0) < UNDERFLOW_LOG)
 }
 
 /// The power series of [`bessel_j_scaled`].

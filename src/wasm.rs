@@ -70,8 +70,7 @@ fn inputs_from_js(value: JsValue) -> Result<Inputs, VitreousError> {
         };
         for (path, item) in nested {
             if let Some(x) = item.as_f64().filter(|x| !x.is_finite()) {
-                let field = crate::catalog::inputs().iter().map(|s| s.key).find(|k| *k == path).unwrap_or("inputs");
-                return Err(VitreousError::invalid(field, format!("must be a finite number (got {x}) — '{}'", crate::catalog::clip(&path))));
+                return Err(VitreousError::invalid(crate::catalog::key_of(&path), format!("must be a finite number (got {x}) — '{}'", crate::catalog::clip(&path))));
             }
         }
     }
