@@ -14,7 +14,7 @@ use faer::sparse::{SparseColMat, Triplet};
 use nalgebra::{DMatrix, Matrix3};
 
 use crate::error::{Result, VitreousError};
-use crate::fe::element::{self, DofKind, polar_kinematics};
+use crate::fe::element::{self, DofKind, PolarFrame, polar_kinematics};
 use crate::fe::mesh::Mesh;
 use crate::geometry::Region;
 use crate::params::{DetachedLaw, DetachedWall, Material};
@@ -125,13 +125,13 @@ pub(crate) fn kinematics(mesh: &Mesh, t: usize, representation: Representation) 
         .into_iter()
         .map(|(xi, eta, w)| {
             let p = element::map(&geometry, xi, eta).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
-            let r = p.x[0].hypot(p.x[1]);
+            let frame = PolarFrame::at(p.x);
             let mut uv = Vec::with_capacity(6 * kinds.len());
             let mut strain = Vec::with_capacity(6 * kinds.len());
             for a in 0..6 {
                 for &kind in kinds {
-                    let (u, v) = polar_kinematics(kind, p.x, p.values[a], p.gradients[a]);
-                    strain.push(strains(r, &u, &v));
+                    let (u, v) = polar_kinematics(kind, &frame, p.values[a], p.gradients[a]);
+                    strain.push(strains(frame.r, &u, &v));
                     uv.push((u, v));
                 }
             }
@@ -189,33 +189,126 @@ fn moduli(material: &Material, region: Region) -> (f64, f64) {
     }
 }
 
+/// The lower triangle of the couplings between free dofs that share a triangle, in compressed
+/// columns (rows sorted): K1, K2 and M are all stored on it, so their sums are sums of values.
+struct Pattern {
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+}
+
+impl Pattern {
+    /// The pattern of `n` dofs coupled by the elements' free-dof lists: every element's rows of
+    /// each column into one flat array (counted first), then each column sorted and deduplicated.
+    fn new(n: usize, elements: &[Vec<usize>]) -> Self {
+        let mut start = vec![0usize; n + 1];
+        for dofs in elements {
+            for &col in dofs {
+                start[col + 1] += dofs.iter().filter(|&&row| row >= col).count();
+            }
+        }
+        for j in 0..n {
+            start[j + 1] += start[j];
+        }
+        let mut rows = vec![0usize; start[n]];
+        let mut next = start.clone();
+        for dofs in elements {
+            for &col in dofs {
+                for &row in dofs.iter().filter(|&&row| row >= col) {
+                    rows[next[col]] = row;
+                    next[col] += 1;
+                }
+            }
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        col_ptr.push(0);
+        let mut row_idx = Vec::with_capacity(rows.len() / 3);
+        for j in 0..n {
+            let column = &mut rows[start[j]..start[j + 1]];
+            column.sort_unstable();
+            let mut last = None;
+            for &row in column.iter() {
+                if last != Some(row) {
+                    row_idx.push(row);
+                    last = Some(row);
+                }
+            }
+            col_ptr.push(row_idx.len());
+        }
+        Self { col_ptr, row_idx }
+    }
+
+    /// The position of entry (row, col), row ≥ col, in the value array.
+    fn slot(&self, row: usize, col: usize) -> usize {
+        let start = self.col_ptr[col];
+        start + self.row_idx[start..self.col_ptr[col + 1]].binary_search(&row).expect("every element coupling is in the pattern")
+    }
+
+    fn matrix(&self, values: Vec<f64>) -> SparseColMat<usize, f64> {
+        let n = self.col_ptr.len() - 1;
+        let symbolic = faer::sparse::SymbolicSparseColMat::new_checked(n, n, self.col_ptr.clone(), None, self.row_idx.clone());
+        SparseColMat::new(symbolic, values)
+    }
+}
+
+/// Σ factor · matrix of sparse matrices of one size: a sum of values where they share one pattern
+/// (the assembled K1, K2, M), else merged from triplets.
+pub fn linear_combination(parts: &[(&SparseColMat<usize, f64>, f64)]) -> Result<SparseColMat<usize, f64>> {
+    let first = parts[0].0;
+    let shared = parts.iter().all(|(m, _)| m.symbolic().col_ptr() == first.symbolic().col_ptr() && m.symbolic().row_idx() == first.symbolic().row_idx());
+    if shared {
+        let mut values = vec![0.0; first.val().len()];
+        for (m, factor) in parts {
+            for (v, x) in values.iter_mut().zip(m.val()) {
+                *v += factor * x;
+            }
+        }
+        return Ok(SparseColMat::new(first.symbolic().to_owned().map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))?, values));
+    }
+    let mut entries = Vec::with_capacity(parts.iter().map(|(m, _)| m.compute_nnz()).sum());
+    for (m, factor) in parts {
+        let (col_ptr, row_idx, values) = (m.symbolic().col_ptr(), m.symbolic().row_idx(), m.val());
+        for j in 0..m.ncols() {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                entries.push(Triplet::new(row_idx[k], j, factor * values[k]));
+            }
+        }
+    }
+    SparseColMat::try_new_from_triplets(first.nrows(), first.ncols(), &entries).map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))
+}
+
 /// K1, K2, M and P of one family on `mesh`.
 pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System> {
     let per_node = dofs.per_node();
-    let mut k_entries: [Vec<Triplet<usize, usize, f64>>; 2] = [Vec::new(), Vec::new()];
-    let mut m_entries = Vec::new();
+    let nl = 6 * per_node;
+    let locals: Vec<Vec<Option<usize>>> =
+        mesh.triangles.iter().map(|tri| tri.nodes.iter().flat_map(|&n| (0..per_node).map(move |c| n * per_node + c)).map(|k| dofs.index[k]).collect()).collect();
+    let free: Vec<Vec<usize>> = locals.iter().map(|local| local.iter().flatten().copied().collect()).collect();
+    let pattern = Pattern::new(dofs.count, &free);
+    let mut k_values = [vec![0.0; pattern.row_idx.len()], vec![0.0; pattern.row_idx.len()]];
+    let mut m_values = vec![0.0; pattern.row_idx.len()];
     let mut p = vec![0.0; dofs.count];
     let mut projected_shear_triangles = 0;
-    for (t, tri) in mesh.triangles.iter().enumerate() {
+    let mut ke = DMatrix::<f64>::zeros(nl, nl);
+    let mut me = DMatrix::<f64>::zeros(nl, nl);
+    for (t, (tri, local)) in mesh.triangles.iter().zip(&locals).enumerate() {
         let points = kinematics(mesh, t, dofs.representation)?;
-        let local: Vec<Option<usize>> = tri.nodes.iter().flat_map(|&n| (0..per_node).map(move |c| n * per_node + c)).map(|k| dofs.index[k]).collect();
-        let nl = local.len();
         let (g, lambda) = moduli(material, tri.region);
         let rho = if tri.region == Region::Attached { material.rho1 } else { material.rho2 };
         let shear_only = tri.region == Region::Detached && material.detached_law == DetachedLaw::Shear;
-        let mut ke = DMatrix::<f64>::zeros(nl, nl);
-        let mut me = DMatrix::<f64>::zeros(nl, nl);
+        ke.fill(0.0);
+        me.fill(0.0);
         for q in &points {
             let (g_r, g_phi) = mesh.eye.load_at(q.x[0].hypot(q.x[1]), q.x[1].atan2(q.x[0]));
             for a in 0..nl {
                 let Some(ia) = local[a] else { continue };
                 let (ua, va) = q.uv[a];
                 p[ia] += q.weight * rho * (g_r * ua.value + g_phi * va.value);
+                let ea = q.strain[a];
                 for b in 0..=a {
                     let (ub, vb) = q.uv[b];
                     me[(a, b)] += q.weight * rho * (ua.value * ub.value + va.value * vb.value);
                     if !shear_only {
-                        let (ea, eb) = (q.strain[a], q.strain[b]);
+                        let eb = q.strain[b];
                         ke[(a, b)] += q.weight * (2.0 * g * (ea[0] * eb[0] + ea[1] * eb[1]) + g * ea[2] * eb[2]);
                     }
                 }
@@ -230,39 +323,21 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
             (trace, lambda)
         };
         if modulus != 0.0 {
-            let term = projected.transpose() * &mass_p * &projected * modulus;
-            for a in 0..nl {
-                for b in 0..=a {
-                    ke[(a, b)] += term[(a, b)];
-                }
-            }
+            ke += projected.transpose() * &mass_p * &projected * modulus;
         }
-        let slot = usize::from(tri.region == Region::Detached);
+        let stiffness = &mut k_values[usize::from(tri.region == Region::Detached)];
         for a in 0..nl {
             let Some(ia) = local[a] else { continue };
             for b in 0..=a {
                 let Some(ib) = local[b] else { continue };
-                let (row, col) = (ia.max(ib), ia.min(ib));
-                if ke[(a, b)] != 0.0 {
-                    k_entries[slot].push(Triplet::new(row, col, ke[(a, b)]));
-                }
-                if me[(a, b)] != 0.0 {
-                    m_entries.push(Triplet::new(row, col, me[(a, b)]));
-                }
+                let slot = pattern.slot(ia.max(ib), ia.min(ib));
+                stiffness[slot] += ke[(a, b)];
+                m_values[slot] += me[(a, b)];
             }
         }
     }
-    let n = dofs.count;
-    let build = |entries: &[Triplet<usize, usize, f64>]| {
-        SparseColMat::try_new_from_triplets(n, n, entries).map_err(|e| VitreousError::NonConvergence(format!("sparse assembly: {e:?}")))
-    };
-    Ok(System {
-        stiffness: [build(&k_entries[0])?, build(&k_entries[1])?],
-        mass: build(&m_entries)?,
-        load: p,
-        dofs,
-        projected_shear_triangles,
-    })
+    let [k1, k2] = k_values;
+    Ok(System { stiffness: [pattern.matrix(k1), pattern.matrix(k2)], mass: pattern.matrix(m_values), load: p, dofs, projected_shear_triangles })
 }
 
 /// A symmetric sparse matrix for repeated products y = A x: both triangles in compressed columns,
@@ -275,20 +350,18 @@ pub struct Symmetric {
 }
 
 impl Symmetric {
-    /// The sum of symmetric matrices given by their lower triangles.
-    pub fn from_lower_parts(parts: &[&SparseColMat<usize, f64>]) -> Self {
-        let n = parts[0].ncols();
+    /// From the lower triangle.
+    pub fn from_lower(lower: &SparseColMat<usize, f64>) -> Self {
+        let n = lower.ncols();
+        let a = lower.as_ref();
         // Count the entries of every column of the full matrix, then fill.
         let mut count = vec![0usize; n + 1];
-        for part in parts {
-            let a = part.as_ref();
-            let (col_ptr, row_idx) = (a.symbolic().col_ptr(), a.symbolic().row_idx());
-            for j in 0..n {
-                for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
-                    count[j + 1] += 1;
-                    if i != j {
-                        count[i + 1] += 1;
-                    }
+        let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
+        for j in 0..n {
+            for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+                count[j + 1] += 1;
+                if i != j {
+                    count[i + 1] += 1;
                 }
             }
         }
@@ -298,29 +371,20 @@ impl Symmetric {
         let total = count[n];
         let (mut row_idx_out, mut values_out) = (vec![0usize; total], vec![0.0; total]);
         let mut next = count.clone();
-        for part in parts {
-            let a = part.as_ref();
-            let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
-            for j in 0..n {
-                for k in col_ptr[j]..col_ptr[j + 1] {
-                    let i = row_idx[k];
-                    row_idx_out[next[j]] = i;
-                    values_out[next[j]] = values[k];
-                    next[j] += 1;
-                    if i != j {
-                        row_idx_out[next[i]] = j;
-                        values_out[next[i]] = values[k];
-                        next[i] += 1;
-                    }
+        for j in 0..n {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                let i = row_idx[k];
+                row_idx_out[next[j]] = i;
+                values_out[next[j]] = values[k];
+                next[j] += 1;
+                if i != j {
+                    row_idx_out[next[i]] = j;
+                    values_out[next[i]] = values[k];
+                    next[i] += 1;
                 }
             }
         }
         Self { col_ptr: count, row_idx: row_idx_out, values: values_out }
-    }
-
-    /// From the lower triangle.
-    pub fn from_lower(lower: &SparseColMat<usize, f64>) -> Self {
-        Self::from_lower_parts(&[lower])
     }
 
     /// A x.
@@ -332,6 +396,17 @@ impl Symmetric {
             })
             .collect()
     }
+}
+
+/// xᵀ A x for a symmetric A stored as its lower triangle (one pass over it, no conversion).
+pub fn quadratic_form(lower: &SparseColMat<usize, f64>, x: &[f64]) -> f64 {
+    let (col_ptr, row_idx, values) = (lower.symbolic().col_ptr(), lower.symbolic().row_idx(), lower.val());
+    (0..lower.ncols())
+        .map(|j| {
+            let below: f64 = (col_ptr[j]..col_ptr[j + 1]).map(|k| if row_idx[k] == j { 0.5 } else { 1.0 } * values[k] * x[row_idx[k]]).sum();
+            2.0 * x[j] * below
+        })
+        .sum()
 }
 
 /// y = A x for a symmetric matrix stored as its lower triangle (one product; for many, [`Symmetric`]).

@@ -19,7 +19,7 @@ use faer::{MatMut, Side};
 use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::error::{Result, VitreousError};
-use crate::fe::assembly::Symmetric;
+use crate::fe::assembly::{Symmetric, linear_combination, quadratic_form};
 
 /// Eigenvalues (ascending) and M-orthonormal eigenvectors, and the static correction if asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -50,21 +50,6 @@ fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
     for (yi, xi) in y.iter_mut().zip(x) {
         *yi += a * xi;
     }
-}
-
-/// Σ parts + sM from lower triangles, in one assembly.
-fn shifted(parts: &[&SparseColMat<usize, f64>], mass: &SparseColMat<usize, f64>, shift: f64) -> Result<SparseColMat<usize, f64>> {
-    let mut entries = Vec::with_capacity(parts.iter().map(|p| p.compute_nnz()).sum::<usize>() + mass.compute_nnz());
-    for (matrix, factor) in parts.iter().map(|p| (*p, 1.0)).chain(std::iter::once((mass, shift))) {
-        let a = matrix.as_ref();
-        let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
-        for j in 0..a.ncols() {
-            for k in col_ptr[j]..col_ptr[j + 1] {
-                entries.push(faer::sparse::Triplet::new(row_idx[k], j, factor * values[k]));
-            }
-        }
-    }
-    SparseColMat::try_new_from_triplets(mass.nrows(), mass.ncols(), &entries).map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))
 }
 
 /// The `count` lowest eigenpairs of K = Σ `stiffness` (lower triangles). `shift` is s > 0 (see the module docs); `null_space` selects
@@ -136,7 +121,7 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
     if count == 0 || count > n {
         return Err(VitreousError::invalid("fe_modes", format!("must be from 1 to {n} for this mesh (got {count})")));
     }
-    let factor: Llt<usize, f64> = shifted(stiffness, mass, shift)?
+    let factor: Llt<usize, f64> = linear_combination(&stiffness.iter().map(|k| (*k, 1.0)).chain([(mass, shift)]).collect::<Vec<_>>())?
         .sp_cholesky(Side::Lower)
         .map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
     let solve = |rhs: &[f64]| -> Vec<f64> {
@@ -181,12 +166,18 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
     loop {
         let j = basis.len() - 1;
         let mut w = operator(&m_basis[j]);
-        alpha.push(dot(&m_basis[j], &w));
-        // Full reorthogonalisation; a second pass only where the first cancelled much of w
-        // (Kahan–Parlett: "twice is enough"). M w is updated alongside w (it is linear), so a
-        // step costs one product with M.
+        let a = dot(&m_basis[j], &w);
+        alpha.push(a);
+        // The three-term recurrence, then full reorthogonalisation against the whole basis, a
+        // second pass only where the first cancelled much of what the recurrence left
+        // (Daniel–Gragg–Kaufman–Stewart, as in ARPACK: "twice is enough"). M w is updated
+        // alongside w (it is linear), so a step costs one product with M.
+        axpy(&mut w, -a, &basis[j]);
+        if j > 0 {
+            axpy(&mut w, -beta[j - 1], &basis[j - 1]);
+        }
         let mut mw = m_times(&w);
-        let mut before = dot(&w, &mw).sqrt();
+        let mut before = dot(&w, &mw).max(0.0).sqrt();
         let mut b = before;
         for _ in 0..2 {
             for (v, mv) in basis.iter().zip(&m_basis) {
@@ -201,7 +192,7 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
             before = b;
         }
         let size = alpha.len();
-        let check = size >= count + 8 && (size.is_multiple_of(4) || size == limit || b == 0.0);
+        let check = size >= count + 2 && (size <= 64 || size.is_multiple_of(4) || size == limit || b == 0.0);
         if check || size == limit {
             let tri = DMatrix::from_fn(size, size, |r, c| if r == c { alpha[r] } else if r + 1 == c || c + 1 == r { beta[r.min(c)] } else { 0.0 });
             let eigen = SymmetricEigen::new(tri);
@@ -215,8 +206,8 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
                         "the finite-element eigensolver did not converge {count} modes within {limit} Lanczos vectors; ask for fewer modes"
                     )));
                 }
-                let stiffness = Symmetric::from_lower_parts(stiffness);
-                let mut pairs = ritz_pairs(&stiffness, &mass_operator, &basis, &eigen, wanted, shift, null_space)?;
+                let energy = |x: &[f64]| stiffness.iter().map(|k| quadratic_form(k, x)).sum::<f64>();
+                let mut pairs = ritz_pairs(&energy, mass, &basis, &eigen, wanted, shift, null_space)?;
                 if let Some(p) = load {
                     let mut residual = p.to_vec();
                     for phi in &pairs.vectors {
@@ -230,7 +221,7 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
                     let norm = m_norm(&r);
                     if norm > 0.0 && norm.is_finite() {
                         r.iter_mut().for_each(|x| *x /= norm);
-                        pairs.static_correction = Some((dot(&r, &stiffness.apply(&r)), r));
+                        pairs.static_correction = Some((energy(&r), r));
                     }
                 }
                 return Ok(pairs);
@@ -252,22 +243,22 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
 /// λ/(λ + s)² for T′ — or the pair is not an eigenpair of the pencil (a null-space vector that
 /// leaked into the Krylov space would have λ ≈ 0 and fail this).
 fn ritz_pairs(
-    stiffness: &Symmetric,
-    mass: &Symmetric,
+    energy: &dyn Fn(&[f64]) -> f64,
+    mass: &SparseColMat<usize, f64>,
     basis: &[Vec<f64>],
     eigen: &SymmetricEigen<f64, nalgebra::Dyn>,
     wanted: &[usize],
     shift: f64,
     null_space: bool,
 ) -> Result<Eigenpairs> {
-    let n = basis[0].len();
+    // X = V S as one dense product (the basis is read once, not once per Ritz vector).
+    let v = DMatrix::from_fn(basis[0].len(), basis.len(), |row, k| basis[k][row]);
+    let s = DMatrix::from_fn(basis.len(), wanted.len(), |k, i| eigen.eigenvectors[(k, wanted[i])]);
+    let ritz = v * s;
     let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(wanted.len());
-    for &i in wanted {
-        let mut x = vec![0.0; n];
-        for (k, v) in basis.iter().enumerate() {
-            axpy(&mut x, eigen.eigenvectors[(k, i)], v);
-        }
-        let (xkx, xmx) = (dot(&x, &stiffness.apply(&x)), dot(&x, &mass.apply(&x)));
+    for (column, &i) in ritz.column_iter().zip(wanted) {
+        let mut x: Vec<f64> = column.iter().copied().collect();
+        let (xkx, xmx) = (energy(&x), quadratic_form(mass, &x));
         let lambda = xkx / xmx;
         let scale = 1.0 / xmx.sqrt();
         x.iter_mut().for_each(|v| *v *= scale);

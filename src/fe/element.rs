@@ -151,15 +151,30 @@ pub enum DofKind {
     Circumferential,
 }
 
+/// The polar frame at a physical point: r and the unit vectors e_r, e_φ (computed once per point,
+/// shared by every dof there).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PolarFrame {
+    pub r: f64,
+    pub e_r: [f64; 2],
+    pub e_phi: [f64; 2],
+}
+
+impl PolarFrame {
+    pub fn at(x: [f64; 2]) -> Self {
+        let r = x[0].hypot(x[1]);
+        Self { r, e_r: [x[0] / r, x[1] / r], e_phi: [-x[1] / r, x[0] / r] }
+    }
+}
+
 /// (u, v) with their r- and φ-derivatives (at fixed r, φ respectively) of the shape function with
-/// value `n` and gradient `grad` times the unit dof `kind`, at physical point x:
+/// value `n` and gradient `grad` times the unit dof `kind`, in the polar `frame` of the point:
 /// with ê the Cartesian unit vector of the component, d = N ê, u = d·e_r, v = d·e_φ,
 /// u_r = (ê·e_r)(∇N·e_r), u_φ = r(ê·e_r)(∇N·e_φ) + N(ê·e_φ), v_r = (ê·e_φ)(∇N·e_r),
 /// v_φ = r(ê·e_φ)(∇N·e_φ) − N(ê·e_r); for the circumferential dof v = N, v_r = ∇N·e_r, v_φ = r∇N·e_φ.
 /// (No second derivatives: λ is not defined for finite-element shapes.)
-pub fn polar_kinematics(kind: DofKind, x: [f64; 2], n: f64, grad: [f64; 2]) -> (TrialValue, TrialValue) {
-    let r = x[0].hypot(x[1]);
-    let (e_r, e_phi) = ([x[0] / r, x[1] / r], [-x[1] / r, x[0] / r]);
+pub fn polar_kinematics(kind: DofKind, frame: &PolarFrame, n: f64, grad: [f64; 2]) -> (TrialValue, TrialValue) {
+    let PolarFrame { r, e_r, e_phi } = *frame;
     let dn_r = grad[0] * e_r[0] + grad[1] * e_r[1];
     let dn_phi = grad[0] * e_phi[0] + grad[1] * e_phi[1];
     match kind {
@@ -241,7 +256,7 @@ mod tests {
             let n = nval(x);
             (n * phi.cos(), -n * phi.sin())
         };
-        let (u, v) = polar_kinematics(DofKind::Cartesian(0), at(r, phi), nval(at(r, phi)), grad);
+        let (u, v) = polar_kinematics(DofKind::Cartesian(0), &PolarFrame::at(at(r, phi)), nval(at(r, phi)), grad);
         let h = 1e-6;
         let fd_r = |k: usize| {
             let (p, m) = (uv(r + h, phi), uv(r - h, phi));

@@ -2,10 +2,8 @@
 
 use std::sync::Arc;
 
-use faer::sparse::{SparseColMat, Triplet};
-
 use crate::error::{Result, VitreousError};
-use crate::fe::assembly::{DofMap, Family, Representation, Symmetric, System, assemble};
+use crate::fe::assembly::{DofMap, Family, Representation, System, assemble, linear_combination, quadratic_form};
 use crate::fe::eigen::lowest_modes;
 use crate::fe::mesh::{Mesh, MeshCounts};
 use crate::fe::space::FeSpace;
@@ -25,19 +23,6 @@ const SHIFT_FRACTION: f64 = 0.3;
 /// instead changes the domain G by 0.3 %, and its drift with the mesh is the same.
 fn extension_width(eye: &Eye) -> f64 {
     0.1_f64.min(eye.detachment())
-}
-
-fn sum(a: &SparseColMat<usize, f64>, b: &SparseColMat<usize, f64>) -> Result<SparseColMat<usize, f64>> {
-    let mut entries = Vec::with_capacity(a.compute_nnz() + b.compute_nnz());
-    for m in [a, b] {
-        let r = m.as_ref();
-        for j in 0..r.ncols() {
-            for k in r.symbolic().col_ptr()[j]..r.symbolic().col_ptr()[j + 1] {
-                entries.push(Triplet::new(r.symbolic().row_idx()[k], j, r.val()[k]));
-            }
-        }
-    }
-    SparseColMat::try_new_from_triplets(a.nrows(), a.ncols(), &entries).map_err(|e| VitreousError::NonConvergence(format!("sparse sum: {e:?}")))
 }
 
 /// The dimension of the zero-energy kernel of the shear-only detached region in one family:
@@ -104,12 +89,10 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
     // x/√2 there and its mirror image, so P = 2 Pᵀ(x/√2) and k̃ = xᵀKx.
     let mut modes = Vec::new();
     for (system, pairs, offset) in &solved {
-        let (stiffness_1, stiffness_2) = (Symmetric::from_lower(&system.stiffness[0]), Symmetric::from_lower(&system.stiffness[1]));
         let correction = pairs.static_correction.iter().map(|(l, x)| (l, x, true));
         for (lambda, x, static_correction) in pairs.values.iter().zip(&pairs.vectors).map(|(l, x)| (l, x, false)).chain(correction) {
             let omega = lambda.sqrt();
-            let k1: f64 = x.iter().zip(stiffness_1.apply(x)).map(|(a, b)| a * b).sum();
-            let k2: f64 = x.iter().zip(stiffness_2.apply(x)).map(|(a, b)| a * b).sum();
+            let [k1, k2] = [0, 1].map(|s| quadratic_form(&system.stiffness[s], x));
             let largest = x.iter().copied().fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
             let sign = if largest < 0.0 { -1.0 } else { 1.0 };
             let scale = sign / std::f64::consts::SQRT_2;
@@ -167,7 +150,7 @@ pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceler
     let mesh = Arc::new(Mesh::new(eye, counts)?);
     let dofs = DofMap::new(&mesh, representation, Family::Excited, problem.detached_wall);
     let system = assemble(&mesh, &problem.material, dofs.clone())?;
-    let stiffness = sum(&system.stiffness[0], &system.stiffness[1])?;
+    let stiffness = linear_combination(&[(&system.stiffness[0], 1.0), (&system.stiffness[1], 1.0)])?;
     let factor = stiffness
         .sp_cholesky(faer::Side::Lower)
         .map_err(|e| VitreousError::NonConvergence(format!("the static problem is singular ({e:?}): a shear-only detached region has no static equilibrium under this load")))?;

@@ -8,7 +8,7 @@ use nalgebra::DMatrix;
 
 use crate::error::{Result, VitreousError};
 use crate::fe::assembly::{DofMap, Family, Representation, kinematics, projections};
-use crate::fe::element::{self, polar_kinematics};
+use crate::fe::element::{self, PolarFrame, polar_kinematics};
 use crate::fe::mesh::Mesh;
 use crate::geometry::Eye;
 use crate::modal::{Displacement, EvaluationPlan, ExtensionPoint, Location, ShapeSpace};
@@ -64,13 +64,13 @@ impl FeSpace {
         let per_node = kinds.len();
         let nodes = self.mesh.triangles[sited.triangle].nodes;
         let barycentric = [1.0 - sited.xi[0] - sited.xi[1], sited.xi[0], sited.xi[1]];
-        let r = point.x[0].hypot(point.x[1]);
+        let frame = PolarFrame::at(point.x);
         // Per local dof: (u, v) and its projected trace and shear, minus the pointwise ones.
         let local: Vec<(TrialValue, TrialValue, [f64; 2])> = (0..6 * per_node)
             .map(|l| {
                 let (a, comp) = (l / per_node, l % per_node);
-                let (u, v) = polar_kinematics(kinds[comp], point.x, point.values[a], point.gradients[a]);
-                let e = strains(r, &u, &v);
+                let (u, v) = polar_kinematics(kinds[comp], &frame, point.values[a], point.gradients[a]);
+                let e = strains(frame.r, &u, &v);
                 let projected = [0, 1].map(|slot| (0..3).map(|p| projection[slot][(p, l)] * barycentric[p]).sum::<f64>());
                 (u, v, [projected[0] - (e[0] + e[1]), projected[1] - e[2]])
             })
