@@ -1817,7 +1817,9 @@ def section_truncation(ctx):
 
 # ================================================================= section 15: variants
 VARIANTS = (("baseline", ()), ("free wall", ("--detached-wall", "free")), ("rotation load", ("--load", "rotation")),
-            ("free wall + rotation", ("--detached-wall", "free", "--load", "rotation")))
+            ("free wall + rotation", ("--detached-wall", "free", "--load", "rotation")),
+            ("rotation + centripetal", ("--load", "rotation-centripetal")))
+LOAD_NAMES = ("rotation", "rotation-centripetal")
 
 
 def section_variants(ctx):
@@ -1826,11 +1828,13 @@ def section_variants(ctx):
     md = [f"## 15. Variants: clamped or free detached wall, printed or rotation load (A = {A_REF}°)\n",
           "`--detached-wall free` lets the detached region slide along the retina (the seed's stated condition "
           "3.7′–3.8′); `--load rotation` is the rigid-rotation inertial load about the eye centre instead of the "
-          "printed (2.13). ω1 is the lowest symmetric mode; 'Δ' is the change against the same model's baseline "
+          "printed (2.13); `--load rotation-centripetal` adds the centripetal load ρψ̇²(P − C), which moves the other "
+          "symmetry family (finite-element models only; the Coriolis force, of the same order, is not kept: "
+          "docs/MODEL.md). ω1 is the lowest symmetric mode; 'Δ' is the change against the same model's baseline "
           "(clamped, printed) at the same δ. The seed models' own release rate is the point formula; it is shown "
           "beside the domain G for them.\n"]
     verdicts = []
-    rows, refused, changes, omega_load = [], [], {}, []
+    rows, refused, changes, omega_load, g_of = [], [], {}, [], {}
     for model in ("constrained", "vonly", "full") + FE_MODELS:
         base = {}
         for name, extra in VARIANTS:
@@ -1843,12 +1847,13 @@ def section_variants(ctx):
                 w1 = lowest(ms["modes"])
                 gd = g_domain(ctx, model, d, *extra, *fe_extra(ctx, model))
                 gp = err(ctx, model, d, A_REF, "--err", "point", *extra)["G_max"] if model in SEED_MODELS else None
+                g_of[(model, name, d)] = gd
                 if name == "baseline":
                     base[d] = (w1, gd, gp)
                 b = base[d]
                 changes.setdefault((model, name), []).append((d, relch(gd, b[1]), relch(gp, b[2])))
                 if "rotation" in name:
-                    omega_load.append(abs(relch(w1, lowest(modes(ctx, model, d, *[x for x in extra if x not in ("--load", "rotation")],
+                    omega_load.append(abs(relch(w1, lowest(modes(ctx, model, d, *[x for x in extra if x != "--load" and x not in LOAD_NAMES],
                                                                  *fe_extra(ctx, model)))) or 0.0))
                 dl = (lambda x, y: "—") if name == "baseline" else (lambda x, y: pct(relch(x, y)))
                 rows.append([model, name, d, w1, dl(w1, b[0]), gd, dl(gd, b[1]), gp, dl(gp, b[2])])
@@ -1883,6 +1888,13 @@ def section_variants(ctx):
               f"fe-vonly by {span_text(fv_free)}; the rotation load changes fe by {span_text(fe_rot)}, fe-vonly by "
               f"{span_text(fv_rot)}, and the seed models by {span_text(sd_rot)} (domain G) and {span_text(sp_rot)} "
               f"(their point G). The load changes no frequency (largest |Δω1| {f(max(omega_load, default=0), 2)}).\n")
+    centripetal = [(m, d, relch(g_of[(m, "rotation + centripetal", d)], g_of[(m, "rotation load", d)]))
+                   for m in FE_MODELS for d in g.var_deltas if (m, "rotation + centripetal", d) in g_of and (m, "rotation load", d) in g_of]
+    if centripetal:
+        md.append("**The centripetal term** (rotation + centripetal against rotation alone, domain G_max): "
+                  + "; ".join(f"{m} at δ = {d}: {pct(c)}" for m, d, c in centripetal)
+                  + ". The Coriolis force is of the same order and not kept (docs/MODEL.md), so these changes measure the "
+                  "centripetal term, not the complete second-order effect.\n")
     clean = [r for r in refused if r[2].status == 2 and "models that can" in str(r[2])]
     verdicts.append(check(
         "Variants a model cannot represent are refused with exit 2 and a message naming the models that can",

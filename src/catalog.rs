@@ -578,7 +578,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         kind: InputKind::Choice { options: FeFamilies::options() },
         rule: "",
         reason: "",
-        help: "The other family is never excited by a saccade; compute it to see its modes.",
+        help: "The other family is not moved by the Euler load of a saccade; compute it to see its modes (the centripetal term of the rotation-centripetal load moves it, and it is then always computed).",
         fitted: None,
     },
 ]);

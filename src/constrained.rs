@@ -188,6 +188,7 @@ pub fn constrained_basis(eye: &Eye, material: &Material, n_max: usize, j_max: us
                 omega,
                 zeta: c / (2.0 * omega),
                 participation: matrices.load[k],
+                centripetal_participation: 0.0,
                 stiffness_attached: k1,
                 stiffness_detached: k2,
                 rayleigh_quotient: e1 + e2,

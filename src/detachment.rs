@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Region, gauss_legendre};
-use crate::modal::{Displacement, Location, ModalBasis, total_stress};
+use crate::modal::{Displacement, Location, ModalBasis, driven_modes, total_stress};
 use crate::oscillator::State;
 use crate::saccade::FrameMotion;
 use crate::trial::{TrialValue, damping, density, stress};
@@ -180,9 +180,10 @@ fn strain_change(d: &Displacement, r: f64, e_r: [f64; 2], e_phi: [f64; 2], theta
 /// With the detachment growing by da at a and b, dRd = −τ da (τ = e_t·(−e_r) = d0 sin φa, Eq.
 /// 2.36), so G = −dΠ/da = τ dΠ/dRd, and for the moving modes (η, η̇, η̈):
 /// ```text
-/// G(t) = τ [ Σ_mn (η_m + μ η̇_m) η_n A_mn  +  ü_o Σ_n η_n L_n  −  Σ_mn η̈_m η_n I_mn ]
+/// G(t) = τ [ Σ_mn (η_m + μ η̇_m) η_n A_mn  +  ü_o Σ_n η_n L_n  −  w Σ_n η_n L′_n  −  Σ_mn η̈_m η_n I_mn ]
 /// A_mn = sym ∫ [ ½ σ_m:ε_n div θ + σ_m:dε_n ] dA          (strain energy and viscous work, per region)
 /// L_n  = ∫ ρ [ (g·q_n) div θ + (D_θ g)·q_n ] dA            (the frame's load −ρ ü_o g, transported)
+/// L′_n = the same with g_c                                  (the centripetal load +ρ w g_c, w = d0ψ̇²)
 /// I_mn = ∫ ρ q_m·(∇q_n θ) dA                                (inertia −ρ q̈, fixed in space)
 /// ```
 /// The kinetic-energy terms of the transversality condition cancel identically: ρ1 = ρ2 and the
@@ -194,6 +195,8 @@ pub struct DomainProbe {
     /// A per region [S1, S2] over the moving modes.
     strain_forms: [DMatrix<f64>; 2],
     load_form: Vec<f64>,
+    /// L′ of the centripetal load (zero without it).
+    centripetal_form: Vec<f64>,
     inertia_form: DMatrix<f64>,
     tangent_projection: f64,
 }
@@ -201,14 +204,15 @@ pub struct DomainProbe {
 impl DomainProbe {
     /// The forms of `basis` over its modes with nonzero participation.
     pub fn new(basis: &ModalBasis) -> Result<Self> {
-        let largest = basis.modes.iter().fold(0.0_f64, |m, mode| m.max(mode.participation.abs()));
-        let moving: Vec<usize> = (0..basis.modes.len()).filter(|&k| basis.modes[k].participation.abs() > 1e-12 * largest).collect();
+        let driven = driven_modes(basis);
+        let moving: Vec<usize> = (0..basis.modes.len()).filter(|&k| driven[k] != (0.0, 0.0)).collect();
         let count = moving.len();
         let vectors: Vec<&[f64]> = moving.iter().map(|&k| basis.modes[k].coefficients.as_slice()).collect();
         let m = &basis.material;
         let eye = &basis.eye;
         let mut strain_forms = [DMatrix::<f64>::zeros(count, count), DMatrix::<f64>::zeros(count, count)];
         let mut load_form = vec![0.0; count];
+        let mut centripetal_form = vec![0.0; count];
         let mut inertia_form = DMatrix::<f64>::zeros(count, count);
         for (point, shapes) in basis.shapes.extension(&vectors)? {
             let at = point.at;
@@ -220,15 +224,18 @@ impl DomainProbe {
             let rho = density(m, at.region);
             let w = point.weight;
             let slot = usize::from(at.region == Region::Detached);
-            // g and its derivative along θ (central differences of the analytic field).
-            let g = eye.load_at(r, phi);
-            let h = 1e-6;
-            let shifted = |sign: f64| {
-                let (x, y) = (r * phi.cos() + sign * h * theta[0], r * phi.sin() + sign * h * theta[1]);
-                eye.load_at(x.hypot(y), y.atan2(x))
+            // g (and g_c) and its derivative along θ (central differences of the analytic field).
+            let along_theta = |field: &dyn Fn(f64, f64) -> (f64, f64)| {
+                let h = 1e-6;
+                let shifted = |sign: f64| {
+                    let (x, y) = (r * phi.cos() + sign * h * theta[0], r * phi.sin() + sign * h * theta[1]);
+                    field(x.hypot(y), y.atan2(x))
+                };
+                let (gp, gm) = (shifted(1.0), shifted(-1.0));
+                (field(r, phi), ((gp.0 - gm.0) / (2.0 * h), (gp.1 - gm.1) / (2.0 * h)))
             };
-            let (gp, gm) = (shifted(1.0), shifted(-1.0));
-            let dg = ((gp.0 - gm.0) / (2.0 * h), (gp.1 - gm.1) / (2.0 * h));
+            let (g, dg) = along_theta(&|r, phi| eye.load_at(r, phi));
+            let centripetal = eye.centripetal_at(r, phi).is_some().then(|| along_theta(&|r, phi| eye.centripetal_at(r, phi).unwrap_or_default()));
             let sigma: Vec<[f64; 3]> = shapes.iter().map(|d| stress(m, at.region, &d.strain(r))).collect();
             let eps: Vec<[f64; 3]> = shapes.iter().map(|d| d.strains(r)).collect();
             let deps: Vec<[f64; 3]> = shapes.iter().map(|d| strain_change(d, r, e_r, e_phi, theta, &grad)).collect();
@@ -242,6 +249,9 @@ impl DomainProbe {
             for a in 0..count {
                 let (ua, va) = (shapes[a].u.value, shapes[a].v.value);
                 load_form[a] += w * rho * ((g.0 * ua + g.1 * va) * div + dg.0 * ua + dg.1 * va);
+                if let Some((gc, dgc)) = centripetal {
+                    centripetal_form[a] += w * rho * ((gc.0 * ua + gc.1 * va) * div + dgc.0 * ua + dgc.1 * va);
+                }
                 for b in 0..count {
                     strain_forms[slot][(a, b)] += w * (0.5 * contract(sigma[a], eps[b]) * div + contract(sigma[a], deps[b]));
                     inertia_form[(a, b)] += w * rho * (ua * transport[b][0] + va * transport[b][1]);
@@ -251,13 +261,13 @@ impl DomainProbe {
         for form in &mut strain_forms {
             *form = (&*form + form.transpose()) * 0.5;
         }
-        Ok(Self { moving, strain_forms, load_form, inertia_form, tangent_projection: eye.wall_tangent_projection() })
+        Ok(Self { moving, strain_forms, load_form, centripetal_form, inertia_form, tangent_projection: eye.wall_tangent_projection() })
     }
 
     /// G(t) for modal states `states` at time t.
     pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame: &FrameMotion, t: f64) -> f64 {
         let m = &basis.material;
-        let acceleration = frame.acceleration_at(t);
+        let (acceleration, centripetal) = (frame.acceleration_at(t), frame.centripetal_at(t));
         let eta: Vec<f64> = self.moving.iter().map(|&k| states[k].displacement).collect();
         let rate: Vec<f64> = self.moving.iter().map(|&k| states[k].velocity).collect();
         let accel: Vec<f64> = self
@@ -266,7 +276,7 @@ impl DomainProbe {
             .zip(eta.iter().zip(&rate))
             .map(|(&k, (&e, &v))| {
                 let mode = &basis.modes[k];
-                -mode.participation * acceleration - 2.0 * mode.zeta * mode.omega * v - mode.omega * mode.omega * e
+                -mode.participation * acceleration + mode.centripetal_participation * centripetal - 2.0 * mode.zeta * mode.omega * v - mode.omega * mode.omega * e
             })
             .collect();
         let mut total = 0.0;
@@ -278,7 +288,7 @@ impl DomainProbe {
             }
         }
         for a in 0..eta.len() {
-            total += acceleration * self.load_form[a] * eta[a];
+            total += (acceleration * self.load_form[a] - centripetal * self.centripetal_form[a]) * eta[a];
             let row: f64 = (0..eta.len()).map(|b| self.inertia_form[(a, b)] * eta[b]).sum();
             total -= accel[a] * row;
         }
@@ -288,7 +298,7 @@ impl DomainProbe {
     /// G of a static displacement with coefficients `c` (one vector over the basis's shape
     /// functions) under a constant frame acceleration `acceleration`: the compliance check.
     pub fn static_release(basis: &ModalBasis, c: &[f64], acceleration: f64) -> Result<f64> {
-        let single = ModalBasis { modes: vec![crate::modal::Mode { participation: 1.0, coefficients: c.to_vec(), ..basis.modes[0].clone() }], ..basis.clone() };
+        let single = ModalBasis { modes: vec![crate::modal::Mode { participation: 1.0, centripetal_participation: 0.0, coefficients: c.to_vec(), ..basis.modes[0].clone() }], ..basis.clone() };
         let probe = Self::new(&single)?;
         Ok(probe.tangent_projection * (probe.strain_forms[0][(0, 0)] + probe.strain_forms[1][(0, 0)] + acceleration * probe.load_form[0]))
     }

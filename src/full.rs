@@ -102,6 +102,7 @@ pub fn ritz_modes(trials: &[Trial], matrices: &Matrices, material: &Material) ->
                 omega,
                 zeta: (material.mu1 * k1 + material.mu2 * k2) / (2.0 * omega),
                 participation: c.dot(&matrices.load),
+                centripetal_participation: 0.0,
                 stiffness_attached: k1,
                 stiffness_detached: k2,
                 rayleigh_quotient: lambda,

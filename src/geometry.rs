@@ -143,11 +143,27 @@ impl Eye {
     pub fn load_at(&self, r: f64, phi: f64) -> (f64, f64) {
         match self.load {
             LoadField::Printed => self.loading_direction(r, phi),
-            LoadField::Rotation => {
+            LoadField::Rotation | LoadField::RotationCentripetal => {
                 let d0 = self.lens_distance;
                 (-d0 * phi.sin() / d0, (r - d0 * phi.cos()) / d0)
             }
         }
+    }
+
+    /// Whether the load keeps the centripetal term (it then moves the other symmetry family).
+    pub fn keeps_centripetal(&self) -> bool {
+        self.load == LoadField::RotationCentripetal
+    }
+
+    /// The direction field g_c of the centripetal load where the eye's load keeps it, polar
+    /// components: (P − C)/d0 = (r − d0 cos φ, d0 sin φ)/d0, so that the body force
+    /// ρ ψ̇² (P − C) = ρ (d0 ψ̇²) g_c. Mirror antisymmetric, g_c(r, −φ) = (g_r, −g_φ)(r, φ): it
+    /// drives only the family with v odd in φ. None for the loads without it.
+    pub fn centripetal_at(&self, r: f64, phi: f64) -> Option<(f64, f64)> {
+        self.keeps_centripetal().then(|| {
+            let d0 = self.lens_distance;
+            ((r - d0 * phi.cos()) / d0, d0 * phi.sin() / d0)
+        })
     }
 
     /// Cartesian position (x along the axis towards the posterior pole, y lateral) of (r, φ).

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, Region};
-use crate::oscillator::{CubicPulse, Oscillator, State, Transition};
+use crate::oscillator::{Oscillator, PULSE_TERMS, PolynomialPulse, State, Transition};
 use crate::params::{Material, ModelKind};
 use crate::saccade::FrameMotion;
 use crate::trial::{Component, Strain, Trial, TrialValue, damping, strains, stress};
@@ -29,6 +29,10 @@ pub struct Mode {
     pub zeta: f64,
     /// P = ∫ρ f·U dA; the modal force is −P ü_o (Eqs. 3.24d, 4.30d).
     pub participation: f64,
+    /// C = ∫ρ g_c·U dA of the centripetal load (`Eye::centripetal_at`); its modal force is
+    /// +C d0ψ̇². Zero unless the load keeps the centripetal term.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub centripetal_participation: f64,
     /// k̃1, the attached region's share of k̃ = ω².
     pub stiffness_attached: f64,
     /// k̃2.
@@ -44,6 +48,10 @@ pub struct Mode {
     /// Not an eigenmode but the static correction of the modes a finite-element basis leaves
     /// out (fe/eigen.rs): one more Ritz vector, orthogonal to the modes.
     pub static_correction: bool,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// Where a shape is evaluated: radius, mapped angle φ* and the side of C4 (both matter only on it).
@@ -114,7 +122,7 @@ impl ModalBasis {
     /// error (a NaN mode would otherwise silently zero the whole response).
     pub fn checked(self) -> Result<Self> {
         for (k, m) in self.modes.iter().enumerate() {
-            let numbers = [m.omega, m.zeta, m.participation, m.stiffness_attached, m.stiffness_detached, m.rayleigh_quotient];
+            let numbers = [m.omega, m.zeta, m.participation, m.centripetal_participation, m.stiffness_attached, m.stiffness_detached, m.rayleigh_quotient];
             if !(m.omega > 0.0 && m.zeta >= 0.0 && numbers.iter().chain(&m.coefficients).all(|x| x.is_finite())) {
                 return Err(VitreousError::NonConvergence(format!(
                     "the {} basis fails its self-check: mode {} (n = {}, j = {}) has ω = {:e}, ζ = {:e}, participation {:e}; try fewer basis functions or a ν further from 0.5",
@@ -196,29 +204,42 @@ impl ModalBasis {
     }
 }
 
+/// Each mode's (P, C), with the participations that are rounding noise only (below 1e-12 of the
+/// largest of their kind: the family a load cannot move, zero by its mirror symmetry) set to 0,
+/// so that downstream sums skip the modes at rest.
+pub fn driven_modes(basis: &ModalBasis) -> Vec<(f64, f64)> {
+    let largest = |of: fn(&Mode) -> f64| basis.modes.iter().fold(0.0_f64, |m, mode| m.max(of(mode).abs()));
+    let (p_max, c_max) = (largest(|m| m.participation), largest(|m| m.centripetal_participation));
+    let kept = |x: f64, max: f64| if x.abs() > 1e-12 * max { x } else { 0.0 };
+    basis.modes.iter().map(|m| (kept(m.participation, p_max), kept(m.centripetal_participation, c_max))).collect()
+}
+
 /// The modal response η(t) of a basis to one saccade.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModalResponse {
     pub frame: FrameMotion,
     oscillators: Vec<Oscillator>,
-    pulses: Vec<CubicPulse>,
+    pulses: Vec<PolynomialPulse>,
     /// Each mode's state at the end of the saccade, from which it decays freely (cached: most
     /// samples of a response lie after the saccade).
     end_states: Vec<State>,
 }
 
 impl ModalResponse {
-    /// η̈ + 2ζω η̇ + ω² η = −P ü_o(t) for every mode (Eq. 3.23 with m̃ = 1).
+    /// η̈ + 2ζω η̇ + ω² η = −P ü_o(t) + C d0ψ̇²(t) for every mode (Eq. 3.23 with m̃ = 1; C ≠ 0
+    /// only under the centripetal load).
     pub fn new(basis: &ModalBasis, frame: FrameMotion) -> Self {
-        // Modes without participation (the antisymmetric family: zero by the load's mirror symmetry,
-        // see assembly.rs) or with rounding noise only are left at rest, so downstream sums can skip them.
-        let largest = basis.modes.iter().fold(0.0_f64, |m, mode| m.max(mode.participation.abs()));
-        let pulses = basis
-            .modes
-            .iter()
-            .map(|m| {
-                let p = if m.participation.abs() > 1e-12 * largest { m.participation } else { 0.0 };
-                CubicPulse { coefficients: frame.acceleration.map(|q| -p * q), duration: frame.duration }
+        let pulses = driven_modes(basis)
+            .into_iter()
+            .map(|(p, c)| {
+                let mut q = [0.0; PULSE_TERMS];
+                for (k, a) in frame.acceleration.iter().enumerate() {
+                    q[k] -= p * a;
+                }
+                for (k, w) in frame.centripetal.iter().enumerate() {
+                    q[k] += c * w;
+                }
+                PolynomialPulse::new(&q, frame.duration)
             })
             .collect();
         let oscillators = basis.oscillators();

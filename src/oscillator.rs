@@ -1,9 +1,10 @@
 //! The damped modal oscillator driven by the saccade (Eqs. 3.23, 3.25, 3.28; 4.29), in closed form
 //! for every damping ratio — no time stepping.
 //!
-//! η̈ + 2ζω η̇ + ω² η = g(t),  η(0) = η̇(0) = 0,  g = q0 + q1 t + q2 t² + q3 t³ on [0, ts], 0 after.
+//! η̈ + 2ζω η̇ + ω² η = g(t),  η(0) = η̇(0) = 0,  g = Σ_{k ≤ 8} q_k t^k on [0, ts], 0 after (degree 3:
+//! the frame's acceleration; degree 8: the centripetal ψ̇² of the rigid-rotation load).
 //!
-//! On [0, ts] the solution is a cubic particular solution plus homogeneous terms; after ts it decays
+//! On [0, ts] the solution is a polynomial particular solution plus homogeneous terms; after ts it decays
 //! freely from its state at ts. The homogeneous part uses the free-response kernels
 //! E·C(τ) = e^{−ζωτ} cosh(√a τ) and E·S(τ) = e^{−ζωτ} sinh(√a τ)/√a with a = ω²(ζ² − 1):
 //!
@@ -44,14 +45,29 @@ impl Transition {
     }
 }
 
-/// Piecewise-cubic forcing: g(t) = Σ q_k t^k for 0 ≤ t ≤ duration, zero afterwards.
+/// Damping ratio from which the forced response is evaluated from its two first-order parts
+/// ([`Oscillator::split`]; roots apart by at least 1.3ω).
+const SPLIT_DAMPING: f64 = 1.2;
+
+/// Number of polynomial coefficients a pulse carries (degree ≤ 8).
+pub const PULSE_TERMS: usize = 9;
+
+/// Piecewise-polynomial forcing: g(t) = Σ q_k t^k for 0 ≤ t ≤ duration, zero afterwards.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CubicPulse {
-    pub coefficients: [f64; 4],
+pub struct PolynomialPulse {
+    pub coefficients: [f64; PULSE_TERMS],
     pub duration: f64,
 }
 
-impl CubicPulse {
+impl PolynomialPulse {
+    /// The pulse Σ q_k t^k (at most [`PULSE_TERMS`] coefficients, lowest degree first).
+    pub fn new(q: &[f64], duration: f64) -> Self {
+        assert!(q.len() <= PULSE_TERMS, "a pulse has degree ≤ {}", PULSE_TERMS - 1);
+        let mut coefficients = [0.0; PULSE_TERMS];
+        coefficients[..q.len()].copy_from_slice(q);
+        Self { coefficients, duration }
+    }
+
     /// Whether the forcing vanishes (the mode stays at rest).
     pub fn is_zero(&self) -> bool {
         self.coefficients.iter().all(|&c| c == 0.0)
@@ -106,26 +122,29 @@ impl Oscillator {
         self.transition(tau).apply(start)
     }
 
-    /// Cubic particular solution p(t) = Σ p_k t^k of p̈ + 2ζω ṗ + ω² p = Σ q_k t^k.
-    fn particular(&self, q: &[f64; 4]) -> [f64; 4] {
+    /// Polynomial particular solution p(t) = Σ p_k t^k of p̈ + 2ζω ṗ + ω² p = Σ q_k t^k, from the
+    /// highest degree down: ω² p_k = q_k − 2ζω (k+1) p_{k+1} − (k+2)(k+1) p_{k+2}.
+    fn particular(&self, q: &[f64; PULSE_TERMS]) -> [f64; PULSE_TERMS] {
         let w2 = self.omega * self.omega;
         let c = 2.0 * self.zeta * self.omega;
-        let p3 = q[3] / w2;
-        let p2 = (q[2] - 3.0 * c * p3) / w2;
-        let p1 = (q[1] - 2.0 * c * p2 - 6.0 * p3) / w2;
-        let p0 = (q[0] - c * p1 - 2.0 * p2) / w2;
-        [p0, p1, p2, p3]
+        let mut p = [0.0; PULSE_TERMS];
+        for k in (0..PULSE_TERMS).rev() {
+            let next = if k + 1 < PULSE_TERMS { (k + 1) as f64 * p[k + 1] } else { 0.0 };
+            let after = if k + 2 < PULSE_TERMS { ((k + 2) * (k + 1)) as f64 * p[k + 2] } else { 0.0 };
+            p[k] = (q[k] - c * next - after) / w2;
+        }
+        p
     }
 
     /// η(t), η̇(t) for the pulse, starting at rest (Eqs. 3.25/3.28 evaluated analytically).
-    pub fn response(&self, pulse: &CubicPulse, t: f64) -> State {
+    pub fn response(&self, pulse: &PolynomialPulse, t: f64) -> State {
         if t <= 0.0 {
             return State::default();
         }
         let p = self.particular(&pulse.coefficients);
         let particular_at = |t: f64| State {
-            displacement: ((p[3] * t + p[2]) * t + p[1]) * t + p[0],
-            velocity: (3.0 * p[3] * t + 2.0 * p[2]) * t + p[1],
+            displacement: p.iter().rev().fold(0.0, |acc, &c| acc * t + c),
+            velocity: p.iter().enumerate().skip(1).rev().fold(0.0, |acc, (k, &c)| acc * t + k as f64 * c),
         };
         let inside = |t: f64| {
             let homogeneous = self.free(State { displacement: -p[0], velocity: -p[1] }, t);
@@ -135,29 +154,83 @@ impl Oscillator {
                 velocity: part.velocity + homogeneous.velocity,
             }
         };
-        if t <= pulse.duration {
-            if (2.0 * self.zeta + 1.0) * self.omega * t <= 4.0 { self.taylor(&pulse.coefficients, t) } else { inside(t) }
-        } else {
-            self.free(inside(pulse.duration), t - pulse.duration)
-        }
+        let forced = |t: f64| {
+            if (2.0 * self.zeta + 1.0) * self.omega * t <= 4.0 {
+                self.taylor(&pulse.coefficients, t)
+            } else if self.zeta >= SPLIT_DAMPING {
+                self.split(&pulse.coefficients, t)
+            } else {
+                inside(t)
+            }
+        };
+        if t <= pulse.duration { forced(t) } else { self.free(forced(pulse.duration), t - pulse.duration) }
+    }
+
+    /// η, η̇ of a well overdamped oscillator from its two first-order parts: with real roots
+    /// λs, λf of λ² + 2ζωλ + ω² and x′ = λx + g, x(0) = 0 for each, η = (xs − xf)/(λs − λf) and
+    /// η̇ = (λs xs − λf xf)/(λs − λf). Each part is evaluated where it is well conditioned: the
+    /// Taylor series at 0 while |λ|t ≤ 8 (terms of at most e^8 times the result), else its
+    /// polynomial particular solution x_p = −Σ g^(k)/λ^(k+1) minus e^{λt} x_p(0). (Together, the
+    /// particular solution of the second-order equation has coefficients of order (2ζ/ω)^k k!, which
+    /// cancel against the slow homogeneous term for a forcing of degree 8.)
+    fn split(&self, q: &[f64; PULSE_TERMS], t: f64) -> State {
+        let (w, z) = (self.omega, self.zeta);
+        let root = w * (z * z - 1.0).sqrt();
+        let slow = -w * w / (z * w + root); // −ζω + √(ζ²−1)ω without cancellation
+        let fast = -z * w - root;
+        let first_order = |lambda: f64| -> f64 {
+            if lambda.abs() * t <= 8.0 {
+                // (k+1) b_{k+1} = λ b_k + q_k, b_0 = 0.
+                let (mut b, mut sum, mut power) = (0.0, 0.0, 1.0);
+                for k in 0..200 {
+                    let forcing = if k < PULSE_TERMS { q[k] } else { 0.0 };
+                    b = (lambda * b + forcing) / (k + 1) as f64;
+                    power *= t;
+                    let term = b * power;
+                    sum += term;
+                    if k >= PULSE_TERMS && term.abs() <= 1e-18 * sum.abs() {
+                        break;
+                    }
+                }
+                sum
+            } else {
+                // x_p(t) = −Σ_k g^(k)(t)/λ^(k+1): the derivatives of g by Horner on its coefficients.
+                let particular = |t: f64| {
+                    let mut d = *q;
+                    let (mut x, mut scale) = (0.0, -1.0 / lambda);
+                    for k in 0..PULSE_TERMS {
+                        x += scale * d[k..].iter().rev().fold(0.0, |acc, &c| acc * t + c);
+                        for j in k + 1..PULSE_TERMS {
+                            d[j] *= (j - k) as f64;
+                        }
+                        scale /= lambda;
+                    }
+                    x
+                };
+                particular(t) - (lambda * t).exp() * particular(0.0)
+            }
+        };
+        let (xs, xf) = (first_order(slow), first_order(fast));
+        let gap = slow - fast;
+        State { displacement: (xs - xf) / gap, velocity: (slow * xs - fast * xf) / gap }
     }
 
     /// η(t), η̇(t) from rest by the Taylor series at t = 0, used while (2ζ + 1)ωt ≤ 4, where the
     /// particular and homogeneous parts nearly cancel: (k+2)(k+1)a_{k+2} = q_k − 2ζω(k+1)a_{k+1} − ω²a_k.
-    fn taylor(&self, q: &[f64; 4], t: f64) -> State {
+    fn taylor(&self, q: &[f64; PULSE_TERMS], t: f64) -> State {
         let (c, w2) = (2.0 * self.zeta * self.omega, self.omega * self.omega);
         let (mut a0, mut a1) = (0.0, 0.0);
         let (mut displacement, mut velocity) = (0.0, 0.0);
         let mut power = 1.0; // t^k
         for k in 0..160 {
-            let forcing = if k < 4 { q[k] } else { 0.0 };
+            let forcing = if k < PULSE_TERMS { q[k] } else { 0.0 };
             let kf = k as f64;
             let a2 = (forcing - c * (kf + 1.0) * a1 - w2 * a0) / ((kf + 2.0) * (kf + 1.0));
             // a_{k+2} t^{k+2} into η, (k+2) a_{k+2} t^{k+1} into η̇.
             let term = a2 * power * t * t;
             displacement += term;
             velocity += (kf + 2.0) * a2 * power * t;
-            if k > 6 && term.abs() <= 1e-18 * displacement.abs() {
+            if k > PULSE_TERMS + 2 && term.abs() <= 1e-18 * displacement.abs() {
                 break;
             }
             a0 = a1;

@@ -100,6 +100,12 @@ impl ModelKind {
     pub fn supports_free_wall(self) -> bool {
         self.uses_mesh()
     }
+
+    /// Whether the model carries the centripetal load (it needs the other symmetry family, which
+    /// only the finite-element models solve with a load of its own).
+    pub fn supports_centripetal_load(self) -> bool {
+        self.uses_mesh()
+    }
 }
 
 crate::choices! {
@@ -129,7 +135,9 @@ crate::choices! {
         Printed = "printed", "as printed (Eq. 2.13)",
             "g = f of (2.13): a unit vector field; every point gets the speed of O (the seed's model).";
         Rotation = "rotation", "rigid rotation about the eye centre",
-            "g = ẑ × (P − C)/d0: the inertial (Euler) load of the eye-fixed frame; the centripetal ψ̇² term is left out (it acts on the other symmetry family).";
+            "g = ẑ × (P − C)/d0: the inertial (Euler) load of the eye-fixed frame; the centripetal ψ̇² term is left out (it acts on the other symmetry family; see rotation-centripetal).";
+        RotationCentripetal = "rotation-centripetal", "rigid rotation + centripetal term (no Coriolis)",
+            "The Euler load plus the centripetal load ρψ̇²(P − C), which moves the other symmetry family (finite-element models only; both families are solved). The Coriolis force, of the same order, is not kept (docs/MODEL.md): a measurement of the centripetal term, not a complete second-order model.";
     }
 }
 
@@ -222,7 +230,7 @@ crate::choices! {
     /// The symmetry families the finite-element models compute.
     pub enum FeFamilies for "fe_families" {
         Excited = "excited", "the excited family only",
-            "v even in φ: the only family a saccade moves (the other has zero participation).";
+            "v even in φ: the only family the Euler load moves (the other has zero participation; under rotation-centripetal both are solved).";
         Both = "both", "both families", "Also the modes with v odd in φ (for the mode table and shapes; twice the cost).";
     }
 }

@@ -220,7 +220,14 @@ impl Saccade {
             acceleration[k - 2] = (k * (k - 1)) as f64 * c;
             velocity[k - 1] = k as f64 * c;
         }
-        FrameMotion { duration: self.duration_s / time_scale_s, acceleration, velocity }
+        // d0 ψ̇² = u̇_o²/d0: the centripetal acceleration's scale (degree 8).
+        let mut centripetal = [0.0; 9];
+        for (i, a) in velocity.iter().enumerate() {
+            for (j, b) in velocity.iter().enumerate() {
+                centripetal[i + j] += a * b / lens_distance;
+            }
+        }
+        FrameMotion { duration: self.duration_s / time_scale_s, acceleration, velocity, centripetal }
     }
 }
 
@@ -233,6 +240,9 @@ pub struct FrameMotion {
     pub acceleration: [f64; 4],
     /// u̇_o(t) = Σ p_k t^k on [0, ts], zero afterwards.
     pub velocity: [f64; 5],
+    /// d0 ψ̇²(t) = u̇_o²/d0 = Σ c_k t^k on [0, ts], zero afterwards: the scale of the centripetal
+    /// acceleration ψ̇²(P − C) = d0 ψ̇² (P − C)/d0 of the rigid-rotation load.
+    pub centripetal: [f64; 9],
 }
 
 fn polynomial(coefficients: &[f64], t: f64) -> f64 {
@@ -248,6 +258,11 @@ impl FrameMotion {
     /// u̇_o(t).
     pub fn velocity_at(&self, t: f64) -> f64 {
         if t < 0.0 || t > self.duration { 0.0 } else { polynomial(&self.velocity, t) }
+    }
+
+    /// d0 ψ̇²(t).
+    pub fn centripetal_at(&self, t: f64) -> f64 {
+        if t < 0.0 || t > self.duration { 0.0 } else { polynomial(&self.centripetal, t) }
     }
 }
 

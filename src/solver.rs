@@ -9,7 +9,7 @@ use crate::error::{Result, VitreousError};
 use crate::full::ritz_basis;
 use crate::geometry::{Eye, QuadratureOrder};
 use crate::modal::{ModalBasis, ModalResponse};
-use crate::params::{DetachedWall, Inputs, ModelKind, Problem, detachment_range};
+use crate::params::{DetachedWall, Inputs, LoadField, ModelKind, Problem, detachment_range};
 use crate::roots::{Tolerance, brent};
 use crate::saccade::Saccade;
 
@@ -60,6 +60,17 @@ pub fn check(inputs: &Inputs) -> Result<Problem> {
         return Err(VitreousError::invalid(
             "detached_wall",
             format!("the {} model cannot leave the detached wall free: its trial functions vanish on the whole retina; models that can: {}", problem.model, can.join(", ")),
+        ));
+    }
+    if problem.load == LoadField::RotationCentripetal && !problem.model.supports_centripetal_load() {
+        let can: Vec<&str> = ModelKind::ALL.iter().filter(|m| m.supports_centripetal_load()).map(|m| m.name()).collect();
+        return Err(VitreousError::invalid(
+            "load",
+            format!(
+                "the {} model does not carry the centripetal load (it moves the other symmetry family, whose load only the finite-element models assemble); use 'rotation' (the Euler load alone) or a model that can: {}",
+                problem.model,
+                can.join(", ")
+            ),
         ));
     }
     let (least, most) = crate::fe::mesh::LENS_DISTANCE_RANGE;

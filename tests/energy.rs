@@ -2,19 +2,23 @@
 
 use vitreous::detachment::EnergyReleaseProbe;
 use vitreous::geometry::gauss_legendre;
-use vitreous::oscillator::{CubicPulse, Oscillator};
-use vitreous::params::{Inputs, ModelKind};
+use vitreous::params::{Inputs, LoadField, ModelKind};
 use vitreous::solver::Solver;
 
 #[test]
 fn work_of_the_inertial_load_equals_kinetic_plus_strain_plus_dissipated() {
     // Per mode (unit modal mass): ∫ g η̇ dt = ½η̇² + ½ω²η² + ∫ 2ζω η̇² dt, integrated by Gauss–Legendre
     // on [0, ts] and on [ts, T] (the load jumps at ts). Every model, the FE ones with their
-    // static-correction vector (an oscillator at its Rayleigh quotient like any mode).
-    for &model in ModelKind::ALL {
-        let solver = Solver::new(&Inputs { model, ..Default::default() }).unwrap();
+    // static-correction vector (an oscillator at its Rayleigh quotient like any mode), and the FE
+    // models under the rigid rotation with its centripetal term, g = −P ü_o + C d0ψ̇², where the
+    // other family moves too (d0ψ̇² evaluated here as u̇_o²/d0, not from the library's product).
+    let centripetal = ModelKind::ALL.iter().filter(|m| m.supports_centripetal_load()).map(|&model| Inputs { model, load: LoadField::RotationCentripetal, ..Default::default() });
+    for inputs in ModelKind::ALL.iter().map(|&model| Inputs { model, ..Default::default() }).chain(centripetal) {
+        let model = inputs.model;
+        let solver = Solver::new(&inputs).unwrap();
         let response = solver.response(20.0).unwrap();
         let frame = response.frame;
+        let d0 = solver.basis.eye.lens_distance;
         let t_end = 3.0 * frame.duration;
         // Composite rule on panels of 0.005 (the stiffest mode decays over ~1/300 after ts).
         let panels = (t_end / 0.005).ceil() as usize;
@@ -22,19 +26,22 @@ fn work_of_the_inertial_load_equals_kinetic_plus_strain_plus_dissipated() {
         let mut edges = edges;
         edges.sort_by(f64::total_cmp);
         let rules: Vec<(f64, f64)> = edges.windows(2).filter(|w| w[1] > w[0]).flat_map(|w| gauss_legendre(12, w[0], w[1])).collect();
-        for (m, mode) in solver.basis.modes.iter().enumerate().filter(|(_, md)| md.symmetric) {
-            let osc = Oscillator { omega: mode.omega, zeta: mode.zeta };
-            let pulse = CubicPulse { coefficients: frame.acceleration.map(|q| -mode.participation * q), duration: frame.duration };
+        let mut moved = 0;
+        for (m, mode) in solver.basis.modes.iter().enumerate().filter(|(_, md)| md.symmetric || md.centripetal_participation != 0.0) {
+            moved += usize::from(!mode.symmetric);
             let (mut work, mut dissipated) = (0.0, 0.0);
             for &(t, w) in &rules {
-                let s = osc.response(&pulse, t);
-                let g = if t <= frame.duration { -mode.participation * frame.acceleration_at(t) } else { 0.0 };
+                let s = response.states(t)[m];
+                let g = if t <= frame.duration { -mode.participation * frame.acceleration_at(t) + mode.centripetal_participation * frame.velocity_at(t).powi(2) / d0 } else { 0.0 };
                 work += w * g * s.velocity;
                 dissipated += w * 2.0 * mode.zeta * mode.omega * s.velocity * s.velocity;
             }
             let end = response.states(t_end)[m];
             let stored = 0.5 * end.velocity.powi(2) + 0.5 * (mode.omega * end.displacement).powi(2);
-            assert!((work - stored - dissipated).abs() <= 1e-8 * work.abs(), "{model:?} mode {:?}: work {work:e}, stored {stored:e}, dissipated {dissipated:e}", mode.dominant);
+            assert!((work - stored - dissipated).abs() <= 1e-8 * work.abs(), "{model:?} ({:?}) mode {:?}: work {work:e}, stored {stored:e}, dissipated {dissipated:e}", inputs.load, mode.dominant);
+        }
+        if inputs.load == LoadField::RotationCentripetal {
+            assert!(moved >= 4, "{model:?}: the centripetal load moves {moved} modes of the other family");
         }
     }
 }

@@ -237,32 +237,33 @@ fn the_domain_release_rate_is_the_energy_derivative_of_static_solutions() {
 #[test]
 fn the_critical_amplitude_against_the_mesh() {
     // With the default bond energy the converged model never reaches 4γ in 10°–50° (docs/VALIDATION.md),
-    // so γ is set where A_cr(h = 0.06) = 30°. G_max grows slowly with A (a longer saccade has a
-    // smaller acceleration), so 0.5° in A_cr asks for about 1 % in G_max. Measured (δ = 0.236, θ of
-    // fixed width 0.1): free wall 30.00° → 30.41° → 30.59° (h = 0.06, 0.03, 0.022), clamped wall
-    // 30.00° → 30.62° → 30.90°. Neither is converged: the steps shrink more slowly than any power
-    // of h (the drift of the shear-only S2's domain G, docs/VALIDATION.md), so A_cr at the default
-    // mesh is uncertain by about 1° (free) to 1.5° (clamped). The bounds below are what is
-    // achieved, not the 0.5° the issue asks for.
+    // so γ is set where A_cr(h = 0.06) = 30°. G_max is flat in A near 30° (G_max ∝ A^0.26: a longer
+    // saccade has a smaller acceleration), so A_cr moves by about 4× G_max's relative error: 0.5°
+    // asks for 0.4 % in G_max. Measured (δ = 0.236, θ of fixed width 0.1; h = 0.06, 0.03, 0.022):
+    //   isotropic S2, clamped wall 30.00° → 29.59° → 29.48°;  free wall 30.00° → 30.41° → 30.61°
+    //   shear-only S2 (the seed's), clamped 30.00° → 30.62° → 30.90°;  free 30.00° → 30.41° → 30.59°
+    // So A_cr is mesh-independent to 0.5° from h = 0.03 on (the last step is 0.11°–0.28°), but at
+    // the default mesh it lies 0.5°–0.9° from the finest: G_max creeps by 0.1–0.3 % per refinement
+    // for every law (also with 40 modes, and with six geometric layers towards a instead of three),
+    // so the default mesh's A_cr is uncertain by about 1° (the page's uncertainty table shows it).
+    // The bounds below are what is achieved.
     use vitreous::params::ReleaseRate;
     use vitreous::report::EnergyReleaseReport;
     use vitreous::solver::threshold_row;
     let amplitudes = [10.0, 20.0, 30.0, 40.0, 50.0];
-    for wall in [DetachedWall::Clamped, DetachedWall::Free] {
-        let base = Inputs { release_rate: ReleaseRate::Domain, ..inputs(ModelKind::Fe, 0.236, wall, DetachedLaw::Shear, 0.06) };
-        let base = Inputs { fe_families: FeFamilies::Excited, ..base };
-        let g30 = EnergyReleaseReport::new(&Solver::new(&base).unwrap(), 30.0).unwrap().g_max_j_m2;
-        let calibrated = Inputs { bond_energy_j_m2: g30 / 4.0, ..base };
-        let critical = |h: f64| threshold_row(&Inputs { mesh_size: h, ..calibrated.clone() }, 0.236, &amplitudes).unwrap().critical_amplitude_deg.expect("A_cr in 10°–50°");
-        let [coarse, fine, finest] = [0.06, 0.03, 0.022].map(critical);
-        eprintln!("{wall:?}: A_cr {coarse:.3}° (h = 0.06), {fine:.3}° (0.03), {finest:.3}° (0.022)");
-        assert!((coarse - 30.0).abs() < 1e-6, "{wall:?}: calibration gives {coarse}");
-        let (first, second) = match wall {
-            DetachedWall::Free => (0.5, 0.25),
-            DetachedWall::Clamped => (1.0, 0.5),
-        };
-        assert!((coarse - fine).abs() <= first, "{wall:?}: A_cr {coarse:.3}° at h = 0.06, {fine:.3}° at h = 0.03");
-        assert!((fine - finest).abs() <= second, "{wall:?}: A_cr {fine:.3}° at h = 0.03, {finest:.3}° at h = 0.022");
+    for law in [DetachedLaw::Isotropic, DetachedLaw::Shear] {
+        for wall in [DetachedWall::Clamped, DetachedWall::Free] {
+            let base = Inputs { release_rate: ReleaseRate::Domain, ..inputs(ModelKind::Fe, 0.236, wall, law, 0.06) };
+            let base = Inputs { fe_families: FeFamilies::Excited, ..base };
+            let g30 = EnergyReleaseReport::new(&Solver::new(&base).unwrap(), 30.0).unwrap().g_max_j_m2;
+            let calibrated = Inputs { bond_energy_j_m2: g30 / 4.0, ..base };
+            let critical = |h: f64| threshold_row(&Inputs { mesh_size: h, ..calibrated.clone() }, 0.236, &amplitudes).unwrap().critical_amplitude_deg.expect("A_cr in 10°–50°");
+            let [coarse, fine, finest] = [0.06, 0.03, 0.022].map(critical);
+            eprintln!("{law:?}, {wall:?}: A_cr {coarse:.3}° (h = 0.06), {fine:.3}° (0.03), {finest:.3}° (0.022)");
+            assert!((coarse - 30.0).abs() < 1e-6, "{law:?}, {wall:?}: calibration gives {coarse}");
+            assert!((fine - finest).abs() <= 0.3, "{law:?}, {wall:?}: A_cr {fine:.3}° at h = 0.03, {finest:.3}° at h = 0.022");
+            assert!((coarse - finest).abs() <= 1.0, "{law:?}, {wall:?}: A_cr {coarse:.3}° at h = 0.06, {finest:.3}° at h = 0.022");
+        }
     }
 }
 

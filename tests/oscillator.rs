@@ -1,10 +1,11 @@
 //! The closed-form modal oscillator against an independent high-accuracy solution
-//! (tests/fixtures/oscillator.json: mpmath convolution, cross-checked with DOP853), and its
+//! (tests/fixtures/oscillator.json: mpmath convolution, cross-checked with DOP853; forcing of
+//! degree 3, the frame's acceleration, and 8, the centripetal term), and its
 //! continuity across critical damping.
 
 mod common;
 use common::{fixture, numbers};
-use vitreous::oscillator::{CubicPulse, Oscillator};
+use vitreous::oscillator::{Oscillator, PolynomialPulse};
 
 #[test]
 fn closed_form_matches_the_reference_for_every_damping_regime() {
@@ -14,7 +15,7 @@ fn closed_form_matches_the_reference_for_every_damping_regime() {
     for case in data["cases"].as_array().unwrap() {
         let osc = Oscillator { omega: case["omega"].as_f64().unwrap(), zeta: case["zeta"].as_f64().unwrap() };
         let q = numbers(&case["q"]);
-        let pulse = CubicPulse { coefficients: [q[0], q[1], q[2], q[3]], duration: ts };
+        let pulse = PolynomialPulse::new(&q, ts);
         let (times, eta, eta_dot) = (numbers(&case["times"]), numbers(&case["eta"]), numbers(&case["eta_dot"]));
         let scale_eta = eta.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let scale_dot = eta_dot.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
@@ -32,7 +33,7 @@ fn closed_form_matches_the_reference_for_every_damping_regime() {
 
 #[test]
 fn response_is_continuous_across_critical_damping() {
-    let pulse = CubicPulse { coefficients: [0.0, -7.5, 21.0, -14.0], duration: 0.68 };
+    let pulse = PolynomialPulse::new(&[0.0, -7.5, 21.0, -14.0], 0.68);
     let peak = (0..200).map(|k| Oscillator { omega: 6.0, zeta: 1.0 }.response(&pulse, 0.02 * k as f64).displacement.abs()).fold(0.0, f64::max);
     let peak_rate = (0..200).map(|k| Oscillator { omega: 6.0, zeta: 1.0 }.response(&pulse, 0.02 * k as f64).velocity.abs()).fold(0.0, f64::max);
     for t in [0.1, 0.5, 0.68, 1.0, 2.5] {
@@ -50,8 +51,29 @@ fn response_is_continuous_across_critical_damping() {
 }
 
 #[test]
+fn a_degree_eight_pulse_is_continuous_where_the_evaluation_changes_branch() {
+    // ζ = 1.2: from there on the forced response is summed from its two first-order parts
+    // (oscillator.rs, `split`); the value must not jump there. And at (2ζ + 1)ωt = 4, where the
+    // Taylor series hands over.
+    let pulse = PolynomialPulse::new(&[0.0, 0.0, 4.0, -12.0, 15.0, -9.0, 2.5, 0.5, -0.3], 0.68);
+    for omega in [2.5, 6.0, 15.0] {
+        let at = |zeta: f64, t: f64| Oscillator { omega, zeta }.response(&pulse, t);
+        let peak = (0..200).map(|k| at(1.2, 0.01 * k as f64).displacement.abs()).fold(0.0, f64::max);
+        for t in [0.2, 0.5, 0.68, 1.5] {
+            let (below, above) = (at(1.2 - 1e-9, t), at(1.2 + 1e-9, t));
+            assert!((below.displacement - above.displacement).abs() <= 1e-9 * peak, "ω {omega} t {t}: {below:?} vs {above:?}");
+        }
+        let handover = 4.0 / ((2.0 * 1.5 + 1.0) * omega);
+        if handover < 0.68 {
+            let (before, after) = (at(1.5, handover * (1.0 - 1e-12)), at(1.5, handover * (1.0 + 1e-12)));
+            assert!((before.displacement - after.displacement).abs() <= 1e-9 * peak, "ω {omega}: Taylor {before:?} vs split {after:?}");
+        }
+    }
+}
+
+#[test]
 fn rest_before_the_saccade_and_decay_long_after() {
-    let pulse = CubicPulse { coefficients: [1.0, -2.0, 0.5, 0.25], duration: 0.68 };
+    let pulse = PolynomialPulse::new(&[1.0, -2.0, 0.5, 0.25], 0.68);
     for zeta in [0.2, 1.0, 5.0] {
         let o = Oscillator { omega: 6.0, zeta };
         assert_eq!(o.response(&pulse, 0.0).displacement, 0.0);

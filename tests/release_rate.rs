@@ -56,3 +56,51 @@ fn the_domain_form_equals_its_line_form_on_exact_modes() {
         assert_eq!(checked, 6);
     }
 }
+
+#[test]
+fn the_centripetal_family_adds_to_the_release_rate_without_cross_terms() {
+    // Under `rotation-centripetal` the Euler load moves the excited family and the centripetal
+    // load the other; θ is mirror symmetric and the domain integral covers both halves, so the
+    // cross terms between the families (odd in φ) cancel: G(t) = G_Euler(t) + G_centripetal(t),
+    // each from the same basis with the other load's participations set to zero. A domain
+    // integral over one half only, or a load form of the wrong family, breaks the sum.
+    use vitreous::modal::{ModalBasis, ModalResponse, Mode};
+    use vitreous::params::{FeFamilies, LoadField, ReleaseRate};
+    for model in [ModelKind::Fe, ModelKind::FeVonly] {
+        let inputs = Inputs { model, load: LoadField::RotationCentripetal, release_rate: ReleaseRate::Domain, fe_families: FeFamilies::Excited, ..Default::default() };
+        let solver = Solver::new(&inputs).unwrap();
+        let frame = solver.response(20.0).unwrap().frame;
+        let with = |euler: bool, centripetal: bool| {
+            let modes = solver
+                .basis
+                .modes
+                .iter()
+                .map(|m| Mode { participation: if euler { m.participation } else { 0.0 }, centripetal_participation: if centripetal { m.centripetal_participation } else { 0.0 }, ..m.clone() })
+                .collect();
+            let basis = ModalBasis { modes, ..solver.basis.clone() };
+            (DomainProbe::new(&basis).unwrap(), ModalResponse::new(&basis, frame), basis)
+        };
+        let parts = [with(true, true), with(true, false), with(false, true)];
+        assert!(solver.basis.modes.iter().any(|m| !m.symmetric && m.centripetal_participation.abs() > 0.0), "{model:?}: the other family is solved and driven");
+        let (mut scale, mut worst, mut share) = (0.0_f64, 0.0_f64, 0.0_f64);
+        for k in 0..120 {
+            let t = 3.0 * frame.duration * k as f64 / 119.0;
+            let [total, euler, centripetal] = [0, 1, 2].map(|i| {
+                let (probe, response, basis) = &parts[i];
+                probe.evaluate(basis, &response.states(t), &frame, t)
+            });
+            scale = scale.max(total.abs());
+            worst = worst.max((total - euler - centripetal).abs());
+            share = share.max(centripetal.abs());
+        }
+        assert!(worst <= 1e-9 * scale, "{model:?}: G − G_Euler − G_centripetal = {worst:e} of {scale:e}");
+        // fe: the centripetal family's share is not negligible (docs/MODEL.md, 'Why it is not
+        // small'). fe-vonly: with u ≡ 0 the mostly radial centripetal load is taken up by the
+        // constraint force, and only its small circumferential part d0 sin φ moves v.
+        match model {
+            ModelKind::Fe => assert!(share >= 0.05 * scale, "{model:?}: the centripetal part peaks at {share:e} of {scale:e}"),
+            _ => assert!(share <= 0.01 * scale, "{model:?}: the centripetal part peaks at {share:e} of {scale:e}"),
+        }
+        eprintln!("{model:?}: cross terms {:e} of G; centripetal part up to {:.3} of G's peak", worst / scale, share / scale);
+    }
+}

@@ -172,6 +172,8 @@ pub struct System {
     pub mass: SparseColMat<usize, f64>,
     /// P_a = ∫ ρ g·w_a dA over the half section (the modal force is −P ü_o).
     pub load: Vec<f64>,
+    /// C_a = ∫ ρ g_c·w_a dA of the centripetal load where the eye's load keeps it (else zeros).
+    pub centripetal_load: Vec<f64>,
     /// Number of triangles of S2 whose shear strain is projected (for the kernel count).
     pub projected_shear_triangles: usize,
 }
@@ -287,6 +289,7 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
     let mut k_values = [vec![0.0; pattern.row_idx.len()], vec![0.0; pattern.row_idx.len()]];
     let mut m_values = vec![0.0; pattern.row_idx.len()];
     let mut p = vec![0.0; dofs.count];
+    let mut centripetal_load = vec![0.0; dofs.count];
     let mut projected_shear_triangles = 0;
     let mut ke = DMatrix::<f64>::zeros(nl, nl);
     let mut me = DMatrix::<f64>::zeros(nl, nl);
@@ -298,11 +301,16 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
         ke.fill(0.0);
         me.fill(0.0);
         for q in &points {
-            let (g_r, g_phi) = mesh.eye.load_at(q.x[0].hypot(q.x[1]), q.x[1].atan2(q.x[0]));
+            let (r, phi) = (q.x[0].hypot(q.x[1]), q.x[1].atan2(q.x[0]));
+            let (g_r, g_phi) = mesh.eye.load_at(r, phi);
+            let centripetal = mesh.eye.centripetal_at(r, phi);
             for a in 0..nl {
                 let Some(ia) = local[a] else { continue };
                 let (ua, va) = q.uv[a];
                 p[ia] += q.weight * rho * (g_r * ua.value + g_phi * va.value);
+                if let Some((c_r, c_phi)) = centripetal {
+                    centripetal_load[ia] += q.weight * rho * (c_r * ua.value + c_phi * va.value);
+                }
                 let ea = q.strain[a];
                 for b in 0..=a {
                     let (ub, vb) = q.uv[b];
@@ -337,7 +345,7 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
         }
     }
     let [k1, k2] = k_values;
-    Ok(System { stiffness: [pattern.matrix(k1), pattern.matrix(k2)], mass: pattern.matrix(m_values), load: p, dofs, projected_shear_triangles })
+    Ok(System { stiffness: [pattern.matrix(k1), pattern.matrix(k2)], mass: pattern.matrix(m_values), load: p, centripetal_load, dofs, projected_shear_triangles })
 }
 
 /// A symmetric sparse matrix for repeated products y = A x: both triangles in compressed columns,

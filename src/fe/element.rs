@@ -94,24 +94,32 @@ pub fn map(nodes: &[[f64; 2]; 6], xi: f64, eta: f64) -> Option<MappedPoint> {
 /// diverge on a curved sliver (the wall near the lens corner, where the wall is nearly tangent to
 /// the rings), and a point on the wall was then "outside the mesh".
 pub fn inverse_map(nodes: &[[f64; 2]; 6], x: [f64; 2], slack: f64) -> Option<[f64; 2]> {
-    let size = nodes.iter().flat_map(|n| nodes.iter().map(move |m| (n[0] - m[0]).hypot(n[1] - m[1]))).fold(0.0, f64::max);
     let starts = [[1.0 / 3.0, 1.0 / 3.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]];
-    let inside = |xi: &[f64; 2]| (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0);
     let mut best: Option<[f64; 2]> = None;
     for start in starts {
-        let Some(xi) = newton_inverse(nodes, x, start, 1e-13 * size.max(1e-300)) else { continue };
-        if inside(&xi) <= 0.0 {
+        let Some(xi) = newton_inverse(nodes, x, start) else { continue };
+        if outside(&xi) <= 0.0 {
             return Some(xi);
         }
-        if best.is_none_or(|b| inside(&xi) < inside(&b)) {
+        if best.is_none_or(|b| outside(&xi) < outside(&b)) {
             best = Some(xi);
         }
     }
-    best.filter(|xi| inside(xi) <= slack)
+    best.filter(|xi| outside(xi) <= slack)
 }
 
-/// Newton's method for F(ξ) = x from `start`; the converged ξ (residual below `tolerance`) or None.
-fn newton_inverse(nodes: &[[f64; 2]; 6], x: [f64; 2], start: [f64; 2], tolerance: f64) -> Option<[f64; 2]> {
+/// How far reference point ξ lies outside the reference triangle (≤ 0 inside), in barycentric terms.
+pub fn outside(xi: &[f64; 2]) -> f64 {
+    (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0)
+}
+
+/// Newton's method for F(ξ) = x from `start`; the converged ξ (residual below 1e-13 of the
+/// element's size) or None.
+pub fn newton_inverse(nodes: &[[f64; 2]; 6], x: [f64; 2], start: [f64; 2]) -> Option<[f64; 2]> {
+    // The size from the vertices (the midpoints lie between them), squared: no root in the loop.
+    let squared = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
+    let size2 = squared(nodes[0], nodes[1]).max(squared(nodes[1], nodes[2])).max(squared(nodes[2], nodes[0]));
+    let tolerance2 = 1e-26 * size2.max(1e-300);
     let mut xi = start;
     for _ in 0..40 {
         let (values, dn) = shape(xi[0], xi[1]);
@@ -126,7 +134,7 @@ fn newton_inverse(nodes: &[[f64; 2]; 6], x: [f64; 2], start: [f64; 2], tolerance
             }
         }
         let r = [x[0] - f[0], x[1] - f[1]];
-        if r[0].hypot(r[1]) <= tolerance {
+        if r[0] * r[0] + r[1] * r[1] <= tolerance2 {
             return Some(xi);
         }
         let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];

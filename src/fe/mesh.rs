@@ -373,10 +373,26 @@ impl Mesh {
     /// wall is nearly tangent to the rings put a wall point 3e-6 outside at −1.6e-3 in ξ.
     pub fn locate(&self, x: [f64; 2], region: Region) -> Option<(usize, [f64; 2])> {
         let candidates: Vec<usize> = self.locator.candidates(x).iter().copied().filter(|&t| self.triangles[t].region == region).collect();
-        // Inside a cell: the common case, settled by the inverse map alone.
+        // Inside a cell: the common case. First one Newton solve from the centroid per cell whose
+        // straight-sided triangle is near the point (the curved edges bulge by O(h²), far less
+        // than the margin); then, should that find none (Newton can diverge from the centroid on a
+        // curved sliver), every start of the full inverse map.
+        let near = |t: usize| {
+            let [a, b, c] = [0, 1, 2].map(|k| self.nodes[self.triangles[t].nodes[k]]);
+            let det = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+            let l1 = ((x[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (x[1] - a[1])) / det;
+            let l2 = ((b[0] - a[0]) * (x[1] - a[1]) - (x[0] - a[0]) * (b[1] - a[1])) / det;
+            element::outside(&[l1, l2]) <= 0.5
+        };
+        let first = candidates.iter().filter(|&&t| near(t)).find_map(|&t| {
+            element::newton_inverse(&self.geometry(t), x, [1.0 / 3.0, 1.0 / 3.0]).filter(|xi| element::outside(xi) <= 0.0).map(|xi| (t, xi))
+        });
+        if first.is_some() {
+            return first;
+        }
         for &t in &candidates {
             if let Some(xi) = element::inverse_map(&self.geometry(t), x, f64::INFINITY)
-                && (-xi[0]).max(-xi[1]).max(xi[0] + xi[1] - 1.0) <= 0.0
+                && element::outside(&xi) <= 0.0
             {
                 return Some((t, xi));
             }

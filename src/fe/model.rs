@@ -61,9 +61,10 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
     let material = problem.material;
     let eye = mesh.eye;
     let mesh = Arc::new(mesh);
-    let families: &[Family] = match problem.fe.families {
-        FeFamilies::Excited => &[Family::Excited],
-        FeFamilies::Both => &[Family::Excited, Family::Other],
+    // The centripetal load moves the other family, which is then always solved.
+    let families: &[Family] = match (problem.fe.families, eye.keeps_centripetal()) {
+        (FeFamilies::Excited, false) => &[Family::Excited],
+        _ => &[Family::Excited, Family::Other],
     };
     let null_space = representation == Representation::Cartesian && material.detached_law == DetachedLaw::Shear;
     let shift = SHIFT_FRACTION * material.g1.min(material.g2) / material.rho1.max(material.rho2);
@@ -78,7 +79,11 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
         }
         let system = assemble(&mesh, &material, dofs.clone())?;
         let count = problem.fe.modes.min(dofs.count.saturating_sub(1)).max(1);
-        let load = (family == Family::Excited).then_some(system.load.as_slice());
+        // The load that drives the family (by symmetry each load drives one), for the static correction.
+        let load = match family {
+            Family::Excited => Some(system.load.as_slice()),
+            Family::Other => eye.keeps_centripetal().then_some(system.centripetal_load.as_slice()),
+        };
         let pairs = lowest_modes(&[&system.stiffness[0], &system.stiffness[1]], &system.mass, count, shift, null_space, load)?;
         blocks.push((dofs, offset));
         solved.push((system, pairs, offset));
@@ -100,12 +105,20 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
             for (k, v) in x.iter().enumerate() {
                 coefficients[offset + k] = scale * v;
             }
-            let participation = 2.0 * scale * x.iter().zip(&system.load).map(|(a, b)| a * b).sum::<f64>();
+            // Over the whole section a load's participation is the half's doubled where the
+            // integrand is even — the Euler load with the excited family, the centripetal load
+            // with the other — and zero where it is odd (the halves cancel).
+            let whole = |load: &[f64]| 2.0 * scale * x.iter().zip(load).map(|(a, b)| a * b).sum::<f64>();
+            let (participation, centripetal_participation) = match system.dofs.family {
+                Family::Excited => (whole(&system.load), 0.0),
+                Family::Other => (0.0, whole(&system.centripetal_load)),
+            };
             let excited = system.dofs.family == Family::Excited;
             modes.push(Mode {
                 omega,
                 zeta: (material.mu1 * k1 + material.mu2 * k2) / (2.0 * omega),
                 participation,
+                centripetal_participation,
                 stiffness_attached: k1,
                 stiffness_detached: k2,
                 rayleigh_quotient: *lambda,
@@ -165,6 +178,7 @@ pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceler
         omega: 1.0,
         zeta: 0.0,
         participation: 1.0,
+        centripetal_participation: 0.0,
         stiffness_attached: 0.0,
         stiffness_detached: 0.0,
         rayleigh_quotient: 1.0,
