@@ -1864,15 +1864,14 @@ def section_variants(ctx):
     md.append(reproduce("err", "--model", "fe", "--err", "domain", "--detachment", g.var_deltas[-1], "--amplitude", A_REF,
                         "--detached-wall", "free", *fe_extra(ctx, "fe")))
     if refused:
-        # one message per model; say so where they differ only in the model's name
-        msgs = {m: refusal(e) for m, _, e in refused}
-        generic = {x.replace(f"the {m} model", "the MODEL model") for m, x in msgs.items()}
-        m0 = refused[0][0]
+        # one line per distinct message, with the model's name abstracted
+        msgs = {}
+        for m, n, e in refused:
+            msgs.setdefault(refusal(e).replace(f"the {m} model", "the MODEL model"), []).append(f"{m} with {n}")
         md.append("Not representable (the CLI refuses them with exit status "
                   + "/".join(sorted({str(e.status) for *_, e in refused})) + "): "
-                  + ", ".join(f"{m} with {n}" for m, n, _ in refused) + ". "
-                  + (f"The message, for {m0} (the others' differ only in the model's name): “{msgs[m0]}”"
-                     if len(generic) == 1 else " ".join(f"{m}: “{x}”" for m, x in msgs.items())) + "\n")
+                  + ", ".join(f"{m} with {n}" for m, n, _ in refused) + ". The messages (MODEL is the model's name): "
+                  + " ".join(f"“{text}” ({', '.join(who)})." for text, who in msgs.items()) + "\n")
 
     def span(model_set, name, k):
         xs = [c[k] for m in model_set for c in changes.get((m, name), []) if c[k] is not None]

@@ -67,7 +67,7 @@ pub fn check(inputs: &Inputs) -> Result<Problem> {
         return Err(VitreousError::invalid(
             "load",
             format!(
-                "the {} model does not carry the centripetal load (it moves the other symmetry family, whose load only the finite-element models assemble); use 'rotation' (the Euler load alone) or a model that can: {}",
+                "the {} model does not carry the centripetal load (it moves the other symmetry family, whose load only the finite-element models assemble); use 'rotation' (the Euler load alone), or one of the models that can: {}",
                 problem.model,
                 can.join(", ")
             ),
