@@ -125,8 +125,17 @@ pub fn caveats(inputs: &Inputs, amplitude_deg: f64) -> Vec<String> {
             inputs.model
         ));
     }
+    if inputs.model.uses_mesh() && inputs.release_rate == crate::params::ReleaseRate::Domain && inputs.damping < LIGHT_DAMPING {
+        out.push(format!(
+            "with damping μ = {} the finite-element domain release rate converges slowly with the number of modes (the undamped high modes keep ringing; a homogeneous body, which releases nothing, shows G_max = 3.9e-3 with 12 modes and 0.9e-3 with 100 at μ = 0, docs/MODEL.md): compare a larger --fe-modes",
+            crate::catalog::number_text(inputs.damping)
+        ));
+    }
     out
 }
+
+/// Damping below which the finite-element domain G's modal sum is slow to converge (`caveats`).
+const LIGHT_DAMPING: f64 = 0.05;
 
 impl Solver {
     /// Validates `inputs` and computes the modal basis.

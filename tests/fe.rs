@@ -240,29 +240,44 @@ fn the_critical_amplitude_against_the_mesh() {
     // so γ is set where A_cr(h = 0.06) = 30°. G_max is flat in A near 30° (G_max ∝ A^0.26: a longer
     // saccade has a smaller acceleration), so A_cr moves by about 4× G_max's relative error: 0.5°
     // asks for 0.4 % in G_max. Measured (δ = 0.236, θ of fixed width 0.1; h = 0.06, 0.03, 0.022):
-    //   isotropic S2, clamped wall 30.00° → 29.59° → 29.48°;  free wall 30.00° → 30.41° → 30.61°
-    //   shear-only S2 (the seed's), clamped 30.00° → 30.62° → 30.90°;  free 30.00° → 30.41° → 30.59°
-    // So A_cr is mesh-independent to 0.5° from h = 0.03 on (the last step is 0.11°–0.28°), but at
-    // the default mesh it lies 0.5°–0.9° from the finest: G_max creeps by 0.1–0.3 % per refinement
-    // for every law (also with 40 modes, and with six geometric layers towards a instead of three),
-    // so the default mesh's A_cr is uncertain by about 1° (the page's uncertainty table shows it).
+    //   isotropic S2 with G2 = G1/10, clamped wall   30.00° → 30.01° → 30.02°  (a regular problem)
+    //   isotropic S2 (G2 = G1), free wall            30.00° → 30.41° → 30.61°
+    //   shear-only S2 (the seed's), free wall        30.00° → 30.41° → 30.59°
+    //   shear-only S2, clamped wall                  30.00° → 30.62° → 30.90°
+    // So A_cr is mesh-independent to 0.5° at the default mesh where the problem is regular, and
+    // from h = 0.03 on for every variant (last steps ≤ 0.28°); with a free wall or the shear-only
+    // law G_max drifts by 0.8–1 % per halving of h (not the modal truncation: the same with 40
+    // modes; not the grading at a: the same with six geometric layers), so A_cr at the default
+    // mesh is uncertain by about 1° there (the page's uncertainty table shows it).
     // The bounds below are what is achieved.
     use vitreous::params::ReleaseRate;
     use vitreous::report::EnergyReleaseReport;
     use vitreous::solver::threshold_row;
     let amplitudes = [10.0, 20.0, 30.0, 40.0, 50.0];
-    for law in [DetachedLaw::Isotropic, DetachedLaw::Shear] {
-        for wall in [DetachedWall::Clamped, DetachedWall::Free] {
-            let base = Inputs { release_rate: ReleaseRate::Domain, ..inputs(ModelKind::Fe, 0.236, wall, law, 0.06) };
+    // (An isotropic S2 of S1's own material with a clamped wall is a homogeneous body, which
+    // releases nothing: its G is the definition's viscous bias, docs/MODEL.md. The clamped
+    // isotropic case therefore takes a softer S2, G2 = G1/10.)
+    let variants = [
+        (DetachedLaw::Shear, DetachedWall::Clamped, 10.0),
+        (DetachedLaw::Shear, DetachedWall::Free, 10.0),
+        (DetachedLaw::Isotropic, DetachedWall::Free, 10.0),
+        (DetachedLaw::Isotropic, DetachedWall::Clamped, 1.0),
+    ];
+    for (law, wall, g2) in variants {
+        {
+            let base = Inputs { release_rate: ReleaseRate::Domain, detached_shear_modulus_pa: g2, ..inputs(ModelKind::Fe, 0.236, wall, law, 0.06) };
             let base = Inputs { fe_families: FeFamilies::Excited, ..base };
             let g30 = EnergyReleaseReport::new(&Solver::new(&base).unwrap(), 30.0).unwrap().g_max_j_m2;
             let calibrated = Inputs { bond_energy_j_m2: g30 / 4.0, ..base };
             let critical = |h: f64| threshold_row(&Inputs { mesh_size: h, ..calibrated.clone() }, 0.236, &amplitudes).unwrap().critical_amplitude_deg.expect("A_cr in 10°–50°");
             let [coarse, fine, finest] = [0.06, 0.03, 0.022].map(critical);
-            eprintln!("{law:?}, {wall:?}: A_cr {coarse:.3}° (h = 0.06), {fine:.3}° (0.03), {finest:.3}° (0.022)");
+            eprintln!("{law:?}, {wall:?}, G2 = {g2} Pa: A_cr {coarse:.3}° (h = 0.06), {fine:.3}° (0.03), {finest:.3}° (0.022)");
             assert!((coarse - 30.0).abs() < 1e-6, "{law:?}, {wall:?}: calibration gives {coarse}");
             assert!((fine - finest).abs() <= 0.3, "{law:?}, {wall:?}: A_cr {fine:.3}° at h = 0.03, {finest:.3}° at h = 0.022");
             assert!((coarse - finest).abs() <= 1.0, "{law:?}, {wall:?}: A_cr {coarse:.3}° at h = 0.06, {finest:.3}° at h = 0.022");
+            if (law, wall) == (DetachedLaw::Isotropic, DetachedWall::Clamped) {
+                assert!((coarse - finest).abs() <= 0.5, "{law:?}, {wall:?}: A_cr {coarse:.3}° at the default mesh, {finest:.3}° at the finest");
+            }
         }
     }
 }

@@ -104,3 +104,43 @@ fn the_centripetal_family_adds_to_the_release_rate_without_cross_terms() {
         eprintln!("{model:?}: cross terms {:e} of G; centripetal part up to {:.3} of G's peak", worst / scale, share / scale);
     }
 }
+
+#[test]
+fn a_free_mode_of_a_homogeneous_clamped_body_releases_nothing() {
+    // fe with an isotropic S2 of S1's material and a clamped wall is one homogeneous body: C4 is a
+    // fictitious line, and moving it changes no frequency, so the domain G of every free mode
+    // (η = 1, η̈ = −ω²η, no load) is ½ dλ/dRd = 0 up to the discretisation — which must shrink
+    // with the mesh. This checks the finite elements' strain and inertia forms (A, I) and θ on a
+    // case the compliance test (static) does not reach. Measured: G/ω² ≤ 2e-3 at h = 0.06, falling
+    // 7–9× at h = 0.03 (order ≈ 3).
+    use vitreous::params::{DetachedLaw, DetachedWall, ReleaseRate};
+    use vitreous::saccade::FrameMotion;
+    let at_rest = FrameMotion { duration: 1.0, acceleration: [0.0; 4], velocity: [0.0; 5], centripetal: [0.0; 9] };
+    let per_mode = |h: f64| -> Vec<f64> {
+        let inputs = Inputs {
+            model: ModelKind::Fe,
+            detachment: 0.236,
+            detached_law: DetachedLaw::Isotropic,
+            detached_wall: DetachedWall::Clamped,
+            release_rate: ReleaseRate::Domain,
+            mesh_size: h,
+            ..Default::default()
+        };
+        let solver = Solver::new(&inputs).unwrap();
+        let basis = &solver.basis;
+        let probe = DomainProbe::new(basis).unwrap();
+        (0..6)
+            .map(|k| {
+                let mut states = vec![State::default(); basis.modes.len()];
+                states[k].displacement = 1.0;
+                let omega2 = basis.modes[k].omega.powi(2);
+                probe.evaluate(basis, &states, &at_rest, 2.0) / omega2
+            })
+            .collect()
+    };
+    let (coarse, fine) = (per_mode(0.06), per_mode(0.03));
+    for (k, (c, f)) in coarse.iter().zip(&fine).enumerate() {
+        eprintln!("mode {k}: G/ω² {c:.2e} (h = 0.06), {f:.2e} (0.03)");
+        assert!(c.abs() <= 3e-3 && f.abs() <= 0.25 * c.abs(), "mode {k}: G/ω² = {c:e} at h = 0.06, {f:e} at h = 0.03");
+    }
+}
