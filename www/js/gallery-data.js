@@ -20,7 +20,7 @@
 export const CLAIMS = {
   freqFall: ['Frequencies fall as δ grows', 'Agrees for the constrained model. In the Ritz models some branches rise over part of the δ range; an exchange of mode order explains only a minority of the rises.'],
   bunch: ['Frequencies bunch toward three values at large δ', 'Agrees qualitatively: at large δ the modes live in S2, where the shear-only law makes each ray a string whose frequencies depend on j, not n.'],
-  anti: ['Anti-symmetric modes are not excited', 'Agrees: their participation is exactly zero (the load is even in φ, these modes odd).'],
+  anti: ['Anti-symmetric modes are not excited', 'Agrees for the seed\'s load and the Euler load of a rigid rotation: their participation is exactly zero (the load is even in φ, these modes odd). The centripetal term ρψ̇²(P − C), left out by the seed, is odd and moves them (load rotation-centripetal, finite-element models: +1–3 % in G_max).'],
   dominant: ['Mode (1,1) dominates the response', 'Partly: mode 1 has the largest quasi-static amplitude in most cases, but in the full model at small δ mode 2 does.'],
   overdamped: ['All modes overdamped (seed defaults)', 'Disagrees at large δ: ζ = μω/2, so a mode with ω below 5.65 is underdamped; at δ = 0.436 the lowest modes are (ζ ≈ 0.97–0.99).'],
   fullLower: ['Full-model frequencies lie below the constrained ones', 'Partly: mostly lower at small δ, mostly higher at large δ. Not a theorem: the constrained frequencies solve a mapped problem whose true-shape Rayleigh quotients are far higher.'],
