@@ -235,7 +235,7 @@ impl DomainProbe {
                 (field(r, phi), ((gp.0 - gm.0) / (2.0 * h), (gp.1 - gm.1) / (2.0 * h)))
             };
             let (g, dg) = along_theta(&|r, phi| eye.load_at(r, phi));
-            let centripetal = eye.centripetal_at(r, phi).is_some().then(|| along_theta(&|r, phi| eye.centripetal_at(r, phi).unwrap_or_default()));
+            let centripetal = eye.keeps_centripetal().then(|| along_theta(&|r, phi| eye.centripetal_at(r, phi).unwrap_or_default()));
             let sigma: Vec<[f64; 3]> = shapes.iter().map(|d| stress(m, at.region, &d.strain(r))).collect();
             let eps: Vec<[f64; 3]> = shapes.iter().map(|d| d.strains(r)).collect();
             let deps: Vec<[f64; 3]> = shapes.iter().map(|d| strain_change(d, r, e_r, e_phi, theta, &grad)).collect();

@@ -46,6 +46,18 @@ pub fn kernel_dimension(mesh: &Mesh, dofs: &DofMap, wall: DetachedWall) -> usize
     (free + usize::from(wall == DetachedWall::Clamped)).saturating_sub(3 * triangles)
 }
 
+/// The half-section load vector that drives a family: over the whole section a load's
+/// participation is the half's doubled where the integrand is even — the Euler load with the
+/// excited family, the centripetal load (zeros unless the eye's load keeps it) with the other —
+/// and zero where it is odd (the halves cancel). Used for the participations and the static
+/// correction alike.
+fn driving_load(system: &System) -> &[f64] {
+    match system.dofs.family {
+        Family::Excited => &system.load,
+        Family::Other => &system.centripetal_load,
+    }
+}
+
 /// The finite-element basis of a checked problem on `eye`.
 pub fn fe_basis(problem: &Problem, eye: &Eye) -> Result<ModalBasis> {
     fe_basis_on(problem, Mesh::for_size(eye, problem.fe.mesh_size)?)
@@ -79,11 +91,7 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
         }
         let system = assemble(&mesh, &material, dofs.clone())?;
         let count = problem.fe.modes.min(dofs.count.saturating_sub(1)).max(1);
-        // The load that drives the family (by symmetry each load drives one), for the static correction.
-        let load = match family {
-            Family::Excited => Some(system.load.as_slice()),
-            Family::Other => eye.keeps_centripetal().then_some(system.centripetal_load.as_slice()),
-        };
+        let load = Some(driving_load(&system)).filter(|l| l.iter().any(|&x| x != 0.0));
         let pairs = lowest_modes(&[&system.stiffness[0], &system.stiffness[1]], &system.mass, count, shift, null_space, load)?;
         blocks.push((dofs, offset));
         solved.push((system, pairs, offset));
@@ -105,15 +113,9 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
             for (k, v) in x.iter().enumerate() {
                 coefficients[offset + k] = scale * v;
             }
-            // Over the whole section a load's participation is the half's doubled where the
-            // integrand is even — the Euler load with the excited family, the centripetal load
-            // with the other — and zero where it is odd (the halves cancel).
-            let whole = |load: &[f64]| 2.0 * scale * x.iter().zip(load).map(|(a, b)| a * b).sum::<f64>();
-            let (participation, centripetal_participation) = match system.dofs.family {
-                Family::Excited => (whole(&system.load), 0.0),
-                Family::Other => (0.0, whole(&system.centripetal_load)),
-            };
             let excited = system.dofs.family == Family::Excited;
+            let driven = 2.0 * scale * x.iter().zip(driving_load(system)).map(|(a, b)| a * b).sum::<f64>();
+            let (participation, centripetal_participation) = if excited { (driven, 0.0) } else { (0.0, driven) };
             modes.push(Mode {
                 omega,
                 zeta: (material.mu1 * k1 + material.mu2 * k2) / (2.0 * omega),
