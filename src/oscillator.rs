@@ -45,6 +45,11 @@ impl Transition {
     }
 }
 
+/// Σ c_k t^k by Horner's rule (coefficients lowest degree first).
+pub fn polynomial(coefficients: &[f64], t: f64) -> f64 {
+    coefficients.iter().rev().fold(0.0, |acc, &c| acc * t + c)
+}
+
 /// Damping ratio from which the forced response is evaluated from its two first-order parts
 /// ([`Oscillator::split`]; roots apart by at least 1.3ω).
 const SPLIT_DAMPING: f64 = 1.2;
@@ -99,12 +104,18 @@ impl Oscillator {
             let e = (-z * w * tau).exp();
             (e * (wd * tau).cos(), e * (wd * tau).sin() / wd)
         } else {
-            let root = a.sqrt();
-            let slow = -w * w / (z * w + root); // −ζω + √a without cancellation
-            let fast = -z * w - root;
+            let (slow, fast) = self.real_roots();
             let (es, ef) = ((slow * tau).exp(), (fast * tau).exp());
-            (0.5 * (es + ef), 0.5 * (es - ef) / root)
+            (0.5 * (es + ef), (es - ef) / (slow - fast))
         }
+    }
+
+    /// The real roots (slow, fast) of λ² + 2ζωλ + ω² for ζ ≥ 1: −ζω ± ω√(ζ² − 1), the slow one
+    /// as −ω²/(ζω + ω√(ζ² − 1)), without cancellation.
+    fn real_roots(&self) -> (f64, f64) {
+        let (w, z) = (self.omega, self.zeta);
+        let root = (w * w * (z * z - 1.0)).sqrt();
+        (-w * w / (z * w + root), -z * w - root)
     }
 
     /// The free response's transition matrix over τ ≥ 0, (η, η̇)(τ) = Φ(τ) (η, η̇)(0):
@@ -143,7 +154,7 @@ impl Oscillator {
         }
         let p = self.particular(&pulse.coefficients);
         let particular_at = |t: f64| State {
-            displacement: p.iter().rev().fold(0.0, |acc, &c| acc * t + c),
+            displacement: polynomial(&p, t),
             velocity: p.iter().enumerate().skip(1).rev().fold(0.0, |acc, (k, &c)| acc * t + k as f64 * c),
         };
         let inside = |t: f64| {
@@ -174,10 +185,7 @@ impl Oscillator {
     /// particular solution of the second-order equation has coefficients of order (2ζ/ω)^k k!, which
     /// cancel against the slow homogeneous term for a forcing of degree 8.)
     fn split(&self, q: &[f64; PULSE_TERMS], t: f64) -> State {
-        let (w, z) = (self.omega, self.zeta);
-        let root = w * (z * z - 1.0).sqrt();
-        let slow = -w * w / (z * w + root); // −ζω + √(ζ²−1)ω without cancellation
-        let fast = -z * w - root;
+        let (slow, fast) = self.real_roots();
         let first_order = |lambda: f64| -> f64 {
             if lambda.abs() * t <= 8.0 {
                 // (k+1) b_{k+1} = λ b_k + q_k, b_0 = 0.
@@ -199,7 +207,7 @@ impl Oscillator {
                     let mut d = *q;
                     let (mut x, mut scale) = (0.0, -1.0 / lambda);
                     for k in 0..PULSE_TERMS {
-                        x += scale * d[k..].iter().rev().fold(0.0, |acc, &c| acc * t + c);
+                        x += scale * polynomial(&d[k..], t);
                         for j in k + 1..PULSE_TERMS {
                             d[j] *= (j - k) as f64;
                         }
@@ -245,7 +253,7 @@ impl Oscillator {
         if self.zeta < 1.0 {
             self.zeta * self.omega
         } else {
-            self.omega / (self.zeta + (self.zeta * self.zeta - 1.0).sqrt())
+            -self.real_roots().0
         }
     }
 }

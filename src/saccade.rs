@@ -4,6 +4,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
+use crate::oscillator::polynomial;
 use crate::params::validate_amplitude;
 
 /// Saccade duration ts = 0.0025 A + 0.025 s, A in degrees (Eq. 2.7).
@@ -243,10 +244,6 @@ pub struct FrameMotion {
     /// d0 ψ̇²(t) = u̇_o²/d0 = Σ c_k t^k on [0, ts], zero afterwards: the scale of the centripetal
     /// acceleration ψ̇²(P − C) = d0 ψ̇² (P − C)/d0 of the rigid-rotation load.
     pub centripetal: [f64; 9],
-}
-
-fn polynomial(coefficients: &[f64], t: f64) -> f64 {
-    coefficients.iter().rev().fold(0.0, |acc, &c| acc * t + c)
 }
 
 impl FrameMotion {
