@@ -1,6 +1,6 @@
 //! Debug: domain G against the compliance method under a static load.
 use vitreous::detachment::DomainProbe;
-use vitreous::fe::mesh::MeshCounts;
+use vitreous::fe::mesh::{Mesh, MeshCounts};
 use vitreous::fe::model::static_response;
 use vitreous::geometry::Eye;
 use vitreous::params::{DetachedLaw, DetachedWall, Inputs, ModelKind, LoadField};
@@ -15,13 +15,13 @@ fn main() {
     let inputs = Inputs { model, detachment: delta0, detached_law: if model == ModelKind::Fe { DetachedLaw::Isotropic } else { DetachedLaw::Shear }, detached_wall: wall, load, mesh_size: h, ..Default::default() };
     let problem = inputs.problem().unwrap();
     let eye0 = Eye::new(problem.lens_distance, delta0, problem.metric).unwrap().with_load(load);
-    let counts = MeshCounts::for_size(&eye0, h);
-    let (basis, d, _) = static_response(&problem, &eye0, counts, 1.0).unwrap();
+    let mesh = Mesh::new(&eye0, MeshCounts::for_size(&eye0, h)).unwrap();
+    let (basis, d, _) = static_response(&problem, mesh.clone(), 1.0).unwrap();
     let domain = DomainProbe::static_release(&basis, &d, 1.0).unwrap();
     for step in [0.004, 0.002, 0.001] {
         let energy = |delta: f64| {
             let eye = Eye::new(problem.lens_distance, delta, problem.metric).unwrap().with_load(load);
-            static_response(&problem, &eye, counts, 1.0).unwrap().2
+            static_response(&problem, mesh.moved(&eye).unwrap(), 1.0).unwrap().2
         };
         // Rd = R0 − δ: dΠ/dRd = −dΠ/dδ.
         let d_pi_d_rd = -(energy(delta0 + step) - energy(delta0 - step)) / (2.0 * step);

@@ -111,7 +111,9 @@ fn the_homogeneous_clamped_body_has_a_spectrum_independent_of_the_interface() {
 /// Dense generalised eigenvalues of one family on a coarse mesh.
 fn dense_spectrum(delta: f64, h: f64, wall: DetachedWall) -> (Vec<f64>, usize) {
     let eye = Eye::new(4.8 / 11.0, delta, Metric::True).unwrap();
-    let mesh = Mesh::new(&eye, MeshCounts::for_size(&eye, h)).unwrap();
+    // One halving at a (bisection still grades the cells there) keeps the dense solve small:
+    // 836 nodes at h = 0.25 instead of 2709.
+    let mesh = Mesh::new(&eye, MeshCounts { halvings_at_a: 1, ..MeshCounts::for_size(&eye, h) }).unwrap();
     let material = Inputs::default().problem().unwrap().material;
     let dofs = DofMap::new(&mesh, Representation::Cartesian, Family::Excited, wall);
     let kernel = kernel_dimension(&mesh, &dofs, wall);
@@ -200,11 +202,11 @@ fn compliance(model: ModelKind, law: DetachedLaw, delta0: f64, wall: DetachedWal
     let i = Inputs { load, ..inputs(model, delta0, wall, law, h) };
     let problem = i.problem().unwrap();
     let eye0 = Eye::new(problem.lens_distance, delta0, Metric::True).unwrap().with_load(load);
-    let counts = MeshCounts::for_size(&eye0, h);
-    let (basis, d, _) = static_response(&problem, &eye0, counts, 1.0).unwrap();
+    let mesh = Mesh::new(&eye0, MeshCounts::for_size(&eye0, h)).unwrap();
+    let (basis, d, _) = static_response(&problem, mesh.clone(), 1.0).unwrap();
     let domain = DomainProbe::static_release(&basis, &d, 1.0).unwrap();
     let step = 1e-3;
-    let energy = |delta: f64| static_response(&problem, &Eye::new(problem.lens_distance, delta, Metric::True).unwrap().with_load(load), counts, 1.0).unwrap().2;
+    let energy = |delta: f64| static_response(&problem, mesh.moved(&Eye::new(problem.lens_distance, delta, Metric::True).unwrap().with_load(load)).unwrap(), 1.0).unwrap().2;
     // Rd = R0 − δ, so dΠ/dRd = −dΠ/dδ; G = τ dΠ/dRd.
     (domain, -eye0.wall_tangent_projection() * (energy(delta0 + step) - energy(delta0 - step)) / (2.0 * step))
 }

@@ -1,22 +1,29 @@
-//! The mesh of the upper half section (y ≥ 0): structured, conforming to the lens plane C1, the
-//! wall, the interface C4 and the points O, a, with isoparametric quadratic (P2) geometry, and
-//! every triangle split at its centroid (Alfeld split) for the Scott–Vogelius pair.
+//! The mesh of the upper half section (y ≥ 0): a structured macro mesh conforming to the lens
+//! plane C1, the wall, the interface C4 and the points O, a, refined locally towards a by
+//! newest-vertex bisection, with isoparametric quadratic (P2) geometry, and every triangle split
+//! at its centroid (Alfeld split) for the Scott–Vogelius pair.
 //!
 //! - S1 (r ≤ Rd): rings r_i with nodes at φ = t_j φw(r_i); the rings are graded towards O on
 //!   [0, d0] (d0, the eye centre, is a ring: the printed load turns there), uniform on [d0, r_c]
-//!   and graded towards Rd on [r_c, Rd]; t_j is graded towards the wall (t = 1) and a; a fan
-//!   closes O.
+//!   and mildly graded towards Rd on [r_c, Rd]; t_j is mildly graded towards the wall (t = 1); a
+//!   fan closes O.
 //! - S2 (r ≥ Rd): straight rays φ_j = t_j φa from the C4 nodes to the wall, graded towards C4; the
 //!   ray through a has length zero, so the cells next to it are a fan at a. (Rings up to R0 would
 //!   invert cells near the pole, where the arcs and the wall curve oppositely.)
-//! - Curved edges: wall edges have their midpoint on the wall, C4 edges on the arc r = Rd.
-//! - The node positions depend smoothly on Rd at fixed counts ([`MeshCounts`]): θ = ∂X/∂Rd (by
-//!   central differences of the positions) is the virtual extension of the domain form of G.
+//! - Towards a (where a free wall makes the stresses crack-like): cells bisected until each is
+//!   at most h_a (ρ/0.2)^0.8 at distance ρ from a ([`GRADING_RADIUS`]), down to 2^−6 of the macro
+//!   cells at a.
+//! - Curved edges: wall edges have their midpoint (and any bisection point) on the wall, C4 edges
+//!   on the arc r = Rd, at the mean angle about the arc's centre.
+//! - The node positions depend smoothly on Rd at fixed counts ([`MeshCounts`]) and a fixed
+//!   refinement (its [`Plan`], made on the central mesh and replayed): θ = ∂X/∂Rd (by central
+//!   differences of the positions) is the virtual extension of the domain form of G.
 
 use std::collections::HashMap;
 use std::f64::consts::FRAC_PI_2;
 
 use crate::error::{Result, VitreousError};
+use crate::fe::bisection::{Bisection, Cell, Plan};
 use crate::fe::element::{self, MappedPoint};
 use crate::geometry::{Eye, Region};
 
@@ -33,20 +40,28 @@ pub struct MeshCounts {
     pub angular: usize,
     /// Cells along each S2 ray.
     pub along_rays: usize,
-    /// Geometric layers (each half the previous) added towards a: in the last ring cell before
-    /// C4 and the last angular cell before the wall.
+    /// Geometric layers (each half the previous) in the last ring cell before C4 and the last
+    /// angular cell before the wall: none by default (bisection grades the mesh at a); the
+    /// fallback of [`Mesh::for_size`] for thin detachments on coarse meshes, where the wall is
+    /// nearly tangent to the rings near a and the wall edges between the last rings are long.
     pub layers: usize,
+    /// Halvings of the cell size at a by local bisection (`refinement_plan`).
+    pub halvings_at_a: usize,
 }
 
-/// Grading exponents: t^p clusters nodes near t = 0.
+/// Grading exponents: t^p clusters nodes near t = 0. The rings and the angular lines are graded
+/// only mildly: the singularity at a is resolved by local bisection ([`refinement_plan`]), and
+/// strong tensor grading there (the geometric layers of earlier meshes) made thin cells along
+/// the whole of C4 and the wall, which stiffen the nearly incompressible S1 and left the
+/// free-wall ω1 1–2 % high at the default mesh.
 const GRADE_TO_O: f64 = 1.3;
-const GRADE_TO_A: f64 = 1.5;
-const GRADE_TO_WALL: f64 = 1.3;
-const GRADE_TO_C4: f64 = 1.3;
-/// Geometric layers towards a: where the retina changes from attached to detached (a free wall),
-/// the stresses at a are singular like a crack tip's, and P2 needs cells shrinking towards a to
-/// keep its order (tests/fe.rs: the free-wall elastic ω1 against scikit-fem's graded mesh).
-const LAYERS_TO_A: usize = 3;
+const GRADE_RINGS_TO_C4: f64 = 1.2;
+const GRADE_TO_WALL: f64 = 1.1;
+const GRADE_RAYS_TO_C4: f64 = 1.3;
+/// Geometric layers of the fallback meshes (`MeshCounts::layers`).
+const FALLBACK_LAYERS: usize = 3;
+/// Halvings of the cell size at a (below the macro mesh's cells there).
+const HALVINGS_AT_A: usize = 6;
 
 /// Nodes in [0, 1] clustered towards 1: u_k = 1 − (1 − k/n)^p, and the last cell split into
 /// `layers` geometric layers (sizes halving towards 1).
@@ -69,7 +84,8 @@ impl MeshCounts {
             outer: cells(eye.detachment_radius - eye.lens_edge_radius, 2),
             angular: cells(FRAC_PI_2 * eye.lens_edge_radius, 4),
             along_rays: cells(eye.detachment(), 2),
-            layers: LAYERS_TO_A,
+            layers: 0,
+            halvings_at_a: HALVINGS_AT_A,
         }
     }
 }
@@ -108,6 +124,8 @@ pub struct NodeTags {
 pub struct Mesh {
     pub eye: Eye,
     pub counts: MeshCounts,
+    /// The refinement towards a, as made on this mesh's own eye or replayed from another's.
+    pub plan: Plan,
     pub nodes: Vec<[f64; 2]>,
     pub tags: Vec<NodeTags>,
     pub triangles: Vec<Triangle>,
@@ -164,7 +182,7 @@ fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
     let mut radii = Vec::new();
     radii.extend((1..=c.inner).map(|k| d0 * (k as f64 / c.inner as f64).powf(GRADE_TO_O)));
     radii.extend((1..=c.middle).map(|k| d0 + (rc - d0) * k as f64 / c.middle as f64));
-    radii.extend(graded(c.outer, GRADE_TO_A, c.layers).into_iter().skip(1).map(|u| rc + (rd - rc) * u));
+    radii.extend(graded(c.outer, GRADE_RINGS_TO_C4, c.layers).into_iter().skip(1).map(|u| rc + (rd - rc) * u));
     let nr = radii.len();
     let t = graded(c.angular, GRADE_TO_WALL, c.layers);
     let nt = t.len() - 1;
@@ -176,9 +194,8 @@ fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
         }
     }
     let ring = |i: usize, j: usize| 1 + (i - 1) * (nt + 1) + j;
-    // Along the rays, clustered towards C4 (s = 0); no geometric layers there: a thin cell next
-    // to the curved C4 would invert.
-    let along: Vec<f64> = graded(c.along_rays, GRADE_TO_C4, 0).iter().rev().map(|u| 1.0 - u).collect();
+    // Along the rays, clustered towards C4 (s = 0).
+    let along: Vec<f64> = graded(c.along_rays, GRADE_RAYS_TO_C4, 0).iter().rev().map(|u| 1.0 - u).collect();
     let m = along.len() - 1;
     let ray_base = vertices.len();
     for &tj in &t[..nt] {
@@ -212,11 +229,7 @@ fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
             }
         }
     }
-    let position = |v: &Vertex| match (v.attached, v.detached) {
-        (Some([r, t]), _) => attached_point(eye, r, t),
-        (None, Some([t, s])) => detached_point(eye, t, s),
-        (None, None) => unreachable!("every vertex belongs to a region"),
-    };
+    let position = |v: &Vertex| vertex_position(eye, v);
     // Counter-clockwise orientation.
     for tri in &mut macros {
         let [p, q, s] = tri.vertices.map(|v| position(&vertices[v]));
@@ -227,18 +240,31 @@ fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
     (vertices, macros)
 }
 
-/// The midpoint of the edge between `p` and `q`: on the wall when the edge lies on it (both
-/// ends at t = 1 in S1 or s = 1 in S2), on C4 when it lies on C4 (both at r = Rd), else the
-/// chord's. Interior edges stay straight: on straight Alfeld-split triangles the divergence of
-/// P2 fields is exactly P1 (the Scott–Vogelius pair), which keeps the shear-only law's kernel
-/// exact (fe/model.rs).
-fn edge_midpoint(eye: &Eye, p: &Vertex, q: &Vertex, region: Region, chord: [f64; 2]) -> [f64; 2] {
+/// How an edge is drawn: straight (interior edges: on straight Alfeld-split triangles the
+/// divergence of P2 fields is exactly P1, the Scott–Vogelius pair, which keeps the shear-only
+/// law's kernel exact, fe/model.rs), or along the wall or C4, where its P2 midpoint and any
+/// bisection point lie.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+enum EdgeShape {
+    #[default]
+    Chord,
+    Wall,
+    Interface,
+}
+
+/// The shape of the macro edge between `p` and `q`: on the wall when both ends are at t = 1 in
+/// S1 (beyond the lens plane) or at s = 1 in S2, on C4 when both are at r = Rd.
+fn edge_shape(eye: &Eye, p: &Vertex, q: &Vertex, region: Region) -> EdgeShape {
     let rd = eye.detachment_radius;
     match region {
         Region::Attached => {
             let ([rp, tp], [rq, tq]) = (p.attached.expect("S1 vertex"), q.attached.expect("S1 vertex"));
-            if (tp == 1.0 && tq == 1.0) || (rp == rd && rq == rd) {
-                return attached_point(eye, 0.5 * (rp + rq), 0.5 * (tp + tq));
+            if rp == rd && rq == rd {
+                EdgeShape::Interface
+            } else if tp == 1.0 && tq == 1.0 && 0.5 * (rp + rq) > eye.lens_edge_radius {
+                EdgeShape::Wall
+            } else {
+                EdgeShape::Chord
             }
         }
         Region::Detached => {
@@ -246,24 +272,128 @@ fn edge_midpoint(eye: &Eye, p: &Vertex, q: &Vertex, region: Region, chord: [f64;
             let ([tp, sp], [tq, sq]) = (coordinates(p), coordinates(q));
             // a (t = 1) lies on the wall and on C4: its partner says which edge this is.
             let (sp, sq) = if tp == 1.0 { (sq, sq) } else if tq == 1.0 { (sp, sp) } else { (sp, sq) };
-            if (sp == 1.0 && sq == 1.0) || (sp == 0.0 && sq == 0.0) {
-                return detached_point(eye, 0.5 * (tp + tq), 0.5 * (sp + sq));
+            match (sp, sq) {
+                (1.0, 1.0) => EdgeShape::Wall,
+                (0.0, 0.0) => EdgeShape::Interface,
+                _ => EdgeShape::Chord,
             }
         }
     }
-    chord
+}
+
+/// The point halfway along an edge drawn as `shape` from `p` to `q`: the chord's midpoint, or
+/// the point of the wall (about its centre C) or of C4 (about O) at the mean angle.
+fn halfway(eye: &Eye, shape: EdgeShape, p: [f64; 2], q: [f64; 2]) -> [f64; 2] {
+    let mean_angle = |centre: f64| 0.5 * (p[1].abs().atan2(p[0] - centre) + q[1].abs().atan2(q[0] - centre));
+    match shape {
+        EdgeShape::Chord => [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])],
+        EdgeShape::Wall => {
+            let angle = mean_angle(eye.lens_distance);
+            [eye.lens_distance + angle.cos(), angle.sin()]
+        }
+        EdgeShape::Interface => {
+            let angle = mean_angle(0.0);
+            [eye.detachment_radius * angle.cos(), eye.detachment_radius * angle.sin()]
+        }
+    }
+}
+
+/// Local refinement towards a: a cell at distance ρ from a (its nearest vertex's) is bisected
+/// until it is no longer than h_a (ρ/R)^(1−μ), h_a the macro mesh's cells at a (∝ h), R =
+/// `GRADING_RADIUS`, 1 − μ = `GRADING_EXPONENT`, and no shorter than h_a/2^halvings. Where the
+/// retina changes from attached to detached (a free wall) the stresses at a are singular like a
+/// crack tip's (displacements ~ ρ^(1/2)); a mesh graded like this with μ < 1/4 keeps P2's order
+/// there (Babuška's graded meshes), and since every size scales with h the error falls with h
+/// (a fixed ratio size/ρ stalled: the free-wall ω1 error stayed at 3e-4 from h = 0.06 to 0.03).
+/// Measured against scikit-fem (tests/fe.rs, isotropic S2, free wall): ω1 to 2.8e-4 at δ = 0.236,
+/// 1.2e-4 at h = 0.03.
+const GRADING_RADIUS: f64 = 0.2;
+const GRADING_EXPONENT: f64 = 0.8;
+
+/// The refinement stops after the pass that takes the cell count past this multiple of the
+/// macro mesh's: for a thin detachment (δ ≲ 0.05) the wall, C4 and the rings meet at a at a few
+/// degrees, the cells there are slivers, and grading them to 2^−6 would multiply the mesh
+/// (50 k nodes instead of 8 k at δ = 0.01, h = 0.06); the regular range (δ = 0.1–0.45) completes
+/// every halving within it.
+const REFINEMENT_BUDGET: f64 = 2.0;
+
+/// The refinement towards a of the macro mesh, on the central eye (`Mesh::new` replays it on
+/// the meshes at Rd ± ε).
+fn refinement_plan(eye: &Eye, counts: &MeshCounts) -> Result<Plan> {
+    let (vertices, macros) = macro_mesh(eye, counts);
+    let (mut cells, rotations) = bisection(eye, &vertices, &macros, None);
+    let a = attached_point(eye, eye.detachment_radius, 1.0);
+    let distance = |x: [f64; 2]| (x[0] - a[0]).hypot(x[1] - a[1]);
+    let longest = |mesh: &Bisection<EdgeShape>, v: [usize; 3]| {
+        (0..3).map(|k| distance_between(mesh.points[v[k]], mesh.points[v[(k + 1) % 3]])).fold(0.0, f64::max)
+    };
+    let at_a = cells.cells().filter(|(_, c)| c.vertices.iter().any(|&v| distance(cells.points[v]) == 0.0)).map(|(_, c)| longest(&cells, c.vertices)).fold(0.0, f64::max);
+    let finest = at_a * 0.5_f64.powi(counts.halvings_at_a as i32);
+    let place = |shape, p, q| halfway(eye, shape, p, q);
+    let target = |near: f64| (at_a * (near / GRADING_RADIUS).powf(GRADING_EXPONENT)).max(finest);
+    let mut refined = Vec::new();
+    let budget = REFINEMENT_BUDGET * macros.len() as f64;
+    while (cells.cells().count() as f64) < budget {
+        let marked: Vec<usize> = cells
+            .cells()
+            .filter(|(_, c)| {
+                let near = c.vertices.iter().map(|&v| distance(cells.points[v])).fold(f64::INFINITY, f64::min);
+                longest(&cells, c.vertices) > target(near) * (1.0 + 1e-9)
+            })
+            .map(|(k, _)| k)
+            .collect();
+        if marked.is_empty() {
+            break;
+        }
+        for k in marked {
+            if cells.is_live(k) {
+                cells.refine(k, &place)?;
+                refined.push(k);
+            }
+        }
+    }
+    Ok(Plan { rotations, refined })
+}
+
+fn distance_between(p: [f64; 2], q: [f64; 2]) -> f64 {
+    (p[0] - q[0]).hypot(p[1] - q[1])
+}
+
+/// The macro mesh as a triangulation under bisection, with its edges' shapes.
+fn bisection(eye: &Eye, vertices: &[Vertex], macros: &[Macro], rotations: Option<&[usize]>) -> (Bisection<EdgeShape>, Vec<usize>) {
+    let points = vertices.iter().map(|v| vertex_position(eye, v)).collect();
+    let cells: Vec<Cell> = macros.iter().map(|m| Cell { vertices: m.vertices, region: m.region }).collect();
+    Bisection::new(points, &cells, rotations, |p, q, region| edge_shape(eye, &vertices[p], &vertices[q], region))
+}
+
+fn vertex_position(eye: &Eye, v: &Vertex) -> [f64; 2] {
+    match (v.attached, v.detached) {
+        (Some([r, t]), _) => attached_point(eye, r, t),
+        (None, Some([t, s])) => detached_point(eye, t, s),
+        (None, None) => unreachable!("every vertex belongs to a region"),
+    }
 }
 
 impl Mesh {
     /// The split P2 mesh of `eye` with counts `counts`, with θ = ∂X/∂Rd.
     pub fn new(eye: &Eye, counts: MeshCounts) -> Result<Self> {
-        let (nodes, triangles) = Self::split(eye, &counts);
+        Self::with_plan(eye, counts, refinement_plan(eye, &counts)?)
+    }
+
+    /// The same cells on another eye (another δ): the same counts and refinement, so the node
+    /// positions move smoothly (two static solutions a small step apart, the compliance method).
+    pub fn moved(&self, eye: &Eye) -> Result<Self> {
+        Self::with_plan(eye, self.counts, self.plan.clone())
+    }
+
+    fn with_plan(eye: &Eye, counts: MeshCounts, plan: Plan) -> Result<Self> {
+        let (nodes, triangles) = Self::split(eye, &counts, &plan)?;
         // θ by central differences of the node positions at Rd ± ε (same topology). ε is far
         // inside the geometric limits r_c < Rd < R0 even at the ends of the accepted range.
         let eps = 1e-6 * eye.detachment().min(eye.detachment_radius - eye.lens_edge_radius);
         let shifted = |by: f64| Eye { detachment_radius: eye.detachment_radius + by, ..*eye };
-        let (plus, _) = Self::split(&shifted(eps), &counts);
-        let (minus, _) = Self::split(&shifted(-eps), &counts);
+        let (plus, _) = Self::split(&shifted(eps), &counts, &plan)?;
+        let (minus, _) = Self::split(&shifted(-eps), &counts, &plan)?;
         let theta = plus.iter().zip(&minus).map(|(p, q)| [(p[0] - q[0]) / (2.0 * eps), (p[1] - q[1]) / (2.0 * eps)]).collect();
         let d0 = eye.lens_distance;
         let rd = eye.detachment_radius;
@@ -284,18 +414,21 @@ impl Mesh {
             }
         }
         let locator = Locator::new(&nodes, &triangles);
-        Ok(Self { eye: *eye, counts, nodes, tags, triangles, theta, locator })
+        Ok(Self { eye: *eye, counts, plan, nodes, tags, triangles, theta, locator })
     }
 
     /// The mesh for target edge length `h`: [`MeshCounts::for_size`], refined where that leaves an
     /// inverted cell. Near a the wall meets the rings at an angle that vanishes with δ, so a thin
     /// detachment on a coarse mesh (δ = 0.001 with h ≥ 0.12) has slivers whose curved edges fold
-    /// them; doubling the ring cells on [r_c, Rd] (then the angular and ray cells) mends them.
+    /// them; doubling the ring cells on [r_c, Rd] (then the angular and ray cells) mends them,
+    /// and where that does not suffice (δ = 0.001 at h = 0.25), geometric layers towards C4 and
+    /// the wall shorten the wall edges between the last rings.
     pub fn for_size(eye: &Eye, h: f64) -> Result<Self> {
         let base = MeshCounts::for_size(eye, h);
         let mut failure = None;
-        for (outer, angular, rays) in [(1, 1, 1), (2, 1, 1), (2, 2, 1), (4, 2, 2), (4, 4, 2)] {
-            let counts = MeshCounts { outer: outer * base.outer, angular: angular * base.angular, along_rays: rays * base.along_rays, ..base };
+        let refinements = [(1, 1, 1), (2, 1, 1), (2, 2, 1), (4, 2, 2), (4, 4, 2)];
+        for (layers, (outer, angular, rays)) in [0, FALLBACK_LAYERS, 2 * FALLBACK_LAYERS].into_iter().flat_map(|l| refinements.map(|r| (l, r))) {
+            let counts = MeshCounts { outer: outer * base.outer, angular: angular * base.angular, along_rays: rays * base.along_rays, layers, ..base };
             match Self::new(eye, counts) {
                 Ok(mesh) => return Ok(mesh),
                 Err(e) => failure = Some(e),
@@ -307,27 +440,29 @@ impl Mesh {
         ))
     }
 
-    /// Node positions and P2 triangles after the Alfeld split (node order independent of Rd).
-    fn split(eye: &Eye, counts: &MeshCounts) -> (Vec<[f64; 2]>, Vec<Triangle>) {
+    /// Node positions and P2 triangles after the refinement `plan` and the Alfeld split (node
+    /// order independent of Rd).
+    fn split(eye: &Eye, counts: &MeshCounts, plan: &Plan) -> Result<(Vec<[f64; 2]>, Vec<Triangle>)> {
         let (vertices, macros) = macro_mesh(eye, counts);
-        let mut nodes: Vec<[f64; 2]> = vertices
-            .iter()
-            .map(|v| match (v.attached, v.detached) {
-                (Some([r, t]), _) => attached_point(eye, r, t),
-                (None, Some([t, s])) => detached_point(eye, t, s),
-                (None, None) => unreachable!("every vertex belongs to a region"),
-            })
-            .collect();
+        let (mut cells, _) = bisection(eye, &vertices, &macros, Some(&plan.rotations));
+        let place = |shape, p, q| halfway(eye, shape, p, q);
+        for &k in &plan.refined {
+            if !cells.is_live(k) {
+                return Err(VitreousError::NonConvergence("the mesh refinement towards a cannot be replayed".into()));
+            }
+            cells.refine(k, &place)?;
+        }
+        let live: Vec<Cell> = cells.cells().map(|(_, c)| *c).collect();
+        let mut nodes = cells.points.clone();
         let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
-        let mut triangles = Vec::with_capacity(3 * macros.len());
-        for m in &macros {
+        let mut triangles = Vec::with_capacity(3 * live.len());
+        for m in &live {
             let v = m.vertices;
             let mut mid = [0usize; 3];
             for (e, (i, j)) in [(0, 1), (1, 2), (2, 0)].into_iter().enumerate() {
                 let key = (v[i].min(v[j]), v[i].max(v[j]));
                 mid[e] = *edges.entry(key).or_insert_with(|| {
-                    let chord = [0.5 * (nodes[v[i]][0] + nodes[v[j]][0]), 0.5 * (nodes[v[i]][1] + nodes[v[j]][1])];
-                    nodes.push(edge_midpoint(eye, &vertices[v[i]], &vertices[v[j]], m.region, chord));
+                    nodes.push(halfway(eye, cells.shape(v[i], v[j]), nodes[v[i]], nodes[v[j]]));
                     nodes.len() - 1
                 });
             }
@@ -358,7 +493,7 @@ impl Mesh {
                 triangles.push(Triangle { nodes: [v[k], v[l], centroid, mid[k], spokes[l], spokes[k]], region: m.region });
             }
         }
-        (nodes, triangles)
+        Ok((nodes, triangles))
     }
 
     /// The six node positions of triangle `t`.

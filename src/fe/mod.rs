@@ -11,6 +11,7 @@
 //! - `model.rs`: the basis: mesh → matrices → modes (and the shear-only law's kernel count).
 
 pub mod assembly;
+pub mod bisection;
 pub mod eigen;
 pub mod element;
 pub mod mesh;

@@ -5,7 +5,7 @@ use std::sync::Arc;
 use crate::error::{Result, VitreousError};
 use crate::fe::assembly::{DofMap, Family, Representation, System, assemble, linear_combination, quadratic_form};
 use crate::fe::eigen::lowest_modes;
-use crate::fe::mesh::{Mesh, MeshCounts};
+use crate::fe::mesh::Mesh;
 use crate::fe::space::FeSpace;
 use crate::geometry::{Eye, Region};
 use crate::modal::{Dominant, ModalBasis, Mode};
@@ -157,12 +157,14 @@ fn dominant_component(mesh: &Mesh, dofs: &DofMap, x: &[f64]) -> Component {
 }
 
 /// The static response of the excited family to a constant frame acceleration `acceleration`
-/// (K d = −ü_o P on the half section): its shape space, nodal vector and the total potential
-/// energy of the whole section, Π = ½dᵀKd − Fᵀd = −½ Fᵀd (×2 for both halves). Independent of any
-/// formula for G: −dΠ/da from two detachment sizes is the compliance method.
-pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceleration: f64) -> Result<(ModalBasis, Vec<f64>, f64)> {
+/// (K d = −ü_o P on the half section) on `mesh`: its shape space, nodal vector and the total
+/// potential energy of the whole section, Π = ½dᵀKd − Fᵀd = −½ Fᵀd (×2 for both halves).
+/// Independent of any formula for G: −dΠ/da from two detachment sizes (one mesh
+/// [`Mesh::moved`]) is the compliance method.
+pub fn static_response(problem: &Problem, mesh: Mesh, acceleration: f64) -> Result<(ModalBasis, Vec<f64>, f64)> {
     let representation = representation(problem);
-    let mesh = Arc::new(Mesh::new(eye, counts)?);
+    let eye = mesh.eye;
+    let mesh = Arc::new(mesh);
     let dofs = DofMap::new(&mesh, representation, Family::Excited, problem.detached_wall);
     let system = assemble(&mesh, &problem.material, dofs.clone())?;
     let stiffness = linear_combination(&[(&system.stiffness[0], 1.0), (&system.stiffness[1], 1.0)])?;
@@ -174,7 +176,7 @@ pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceler
     use faer::linalg::solvers::Solve;
     factor.solve_in_place(faer::MatMut::from_column_major_slice_mut(&mut d, dofs.count, 1));
     let energy = -force.iter().zip(&d).map(|(f, x)| f * x).sum::<f64>();
-    let extension_width = extension_width(eye);
+    let extension_width = extension_width(&eye);
     let shapes = FeSpace { mesh, representation, families: vec![(dofs, 0)], extension_width };
     let mode = Mode {
         omega: 1.0,
@@ -189,6 +191,6 @@ pub fn static_response(problem: &Problem, eye: &Eye, counts: MeshCounts, acceler
         coefficients: d.clone(),
         static_correction: true,
     };
-    let basis = ModalBasis { model: problem.model, eye: *eye, material: problem.material, shapes: Arc::new(shapes), modes: vec![mode], kernel_dimension: 0 };
+    let basis = ModalBasis { model: problem.model, eye, material: problem.material, shapes: Arc::new(shapes), modes: vec![mode], kernel_dimension: 0 };
     Ok((basis, d, energy))
 }
