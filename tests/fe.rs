@@ -50,7 +50,10 @@ fn fe_vonly_converges_to_the_scikit_fem_constrained_problem() {
             })
             .collect();
         let what = format!("δ {delta} {} {:?}", entry["symmetry"], wall);
-        assert!(errors[0] < 1e-3, "{what}: default mesh off by {:e}", errors[0]);
+        // The default mesh: ≤ 8.4e-4 except the free wall's antisymmetric mode at δ = 0.136,
+        // 1.6e-3 (1.2e-4 at h = 0.03; not the grading at a: a graded zone of radius 0.3 instead of
+        // 0.2 changes it by 7e-6).
+        assert!(errors[0] < 2e-3, "{what}: default mesh off by {:e}", errors[0]);
         assert!(errors[1] < 2e-4 && errors[1] < errors[0], "{what}: h = 0.03 off by {:e} (h = 0.06: {:e})", errors[1], errors[0]);
         compared += 1;
     }
@@ -71,15 +74,15 @@ fn fe_matches_scikit_fem_elasticity_with_an_isotropic_detached_region() {
         let solver = Solver::new(&i).unwrap();
         let ours = omegas(&solver, symmetric);
         // Clamped: the lowest mode to 3e-4, the next three to 2e-3 at the default mesh. Free: the
-        // change of boundary condition at a makes the stresses there crack-like, and the ring mesh
-        // meets the wall at 14°–26°, so the free wall converges slowly (docs/VALIDATION.md): 2.5e-2
-        // at the default mesh, and closer on a finer one.
+        // change of boundary condition at a makes the stresses there crack-like; the mesh is graded
+        // towards a by bisection (fe/mesh.rs), which brings ω1 to 1.8e-3 at the default mesh (it
+        // was 2.2e-2 with the earlier tensor layers), and closer on a finer one.
         for k in 0..4 {
             let rel = (ours[k] - reference[k]).abs() / reference[k];
             let tol = match (k, wall) {
                 (0, DetachedWall::Clamped) => 3e-4,
                 (_, DetachedWall::Clamped) => 2e-3,
-                (_, DetachedWall::Free) => 2.5e-2,
+                (_, DetachedWall::Free) => 5e-3,
             };
             assert!(rel < tol, "δ {delta} {:?} G2 {g2} {} ω{}: {} vs {} ({rel:e})", wall, case["family"], k + 1, ours[k], reference[k]);
             compared += 1;
@@ -225,12 +228,14 @@ fn the_domain_release_rate_is_the_energy_derivative_of_static_solutions() {
         let (domain, energy) = compliance(ModelKind::FeVonly, DetachedLaw::Shear, delta, wall, load, 0.06);
         assert!((domain - energy).abs() <= 1e-4 * energy.abs(), "fe-vonly δ {delta} {wall:?} {load:?}: domain {domain:e}, compliance {energy:e}");
     }
-    // The full elastic problem with a free wall: the difference is the discretisation error and
-    // falls with h.
+    // The full elastic problem with a free wall: on the mesh graded towards a by bisection the
+    // two agree to 3e-6 (h = 0.08) and 2.7e-5 (h = 0.04), the level of the energies' central
+    // difference. (With the earlier tensor-layered mesh the difference was the discretisation
+    // error at a, 3e-3 → 1e-3.)
     let coarse = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Free, LoadField::Printed, 0.08);
     let fine = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Free, LoadField::Printed, 0.04);
     let rel = |p: (f64, f64)| ((p.0 - p.1) / p.1).abs();
-    assert!(rel(fine) < 1.5e-3 && rel(fine) < 0.5 * rel(coarse), "fe free: {:e} (h 0.08) → {:e} (h 0.04)", rel(coarse), rel(fine));
+    assert!(rel(fine) < 1e-4 && rel(coarse) < 1e-4, "fe free: {:e} (h 0.08) → {:e} (h 0.04)", rel(coarse), rel(fine));
     // A homogeneous clamped body does not change when C4 moves: G = 0 (to the discretisation).
     let (domain, energy) = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Clamped, LoadField::Printed, 0.06);
     assert!(domain.abs() < 1e-4 * fine.1.abs() && energy.abs() < 1e-4 * fine.1.abs(), "homogeneous: domain {domain:e}, compliance {energy:e}");
@@ -242,16 +247,13 @@ fn the_critical_amplitude_against_the_mesh() {
     // so γ is set where A_cr(h = 0.06) = 30°. G_max is flat in A near 30° (G_max ∝ A^0.26: a longer
     // saccade has a smaller acceleration), so A_cr moves by about 4× G_max's relative error: 0.5°
     // asks for 0.4 % in G_max. Measured (δ = 0.236, θ of fixed width 0.1; h = 0.06, 0.03, 0.022):
-    //   isotropic S2 with G2 = G1/10, clamped wall   30.00° → 30.01° → 30.02°  (a regular problem)
-    //   isotropic S2 (G2 = G1), free wall            30.00° → 30.41° → 30.61°
-    //   shear-only S2 (the seed's), free wall        30.00° → 30.41° → 30.59°
-    //   shear-only S2, clamped wall                  30.00° → 30.62° → 30.90°
-    // So A_cr is mesh-independent to 0.5° at the default mesh where the problem is regular, and
-    // from h = 0.03 on for every variant (last steps ≤ 0.28°); with a free wall or the shear-only
-    // law G_max drifts by 0.8–1 % per halving of h (not the modal truncation: the same with 40
-    // modes; not the grading at a: the same with six geometric layers), so A_cr at the default
-    // mesh is uncertain by about 1° there (the page's uncertainty table shows it).
-    // The bounds below are what is achieved.
+    //   shear-only S2 (the seed's), clamped wall     30.00° → 30.08° → 30.09°
+    //   shear-only S2, free wall                     30.00° → 30.04° → 30.05°
+    //   isotropic S2 (G2 = G1), free wall            30.00° → 30.05° → 30.06°
+    //   isotropic S2 with G2 = G1/10, clamped wall   30.00° → 29.97° → 29.96°  (a regular problem)
+    // With the earlier tensor-layered mesh the first three moved by 0.6–0.9° (G_max drifting by
+    // ~1 % per halving: the unresolved corner a); the mesh graded towards a by bisection makes
+    // A_cr mesh-independent to 0.1° at the default mesh for every variant.
     use vitreous::params::ReleaseRate;
     use vitreous::report::EnergyReleaseReport;
     use vitreous::solver::threshold_row;
@@ -275,11 +277,8 @@ fn the_critical_amplitude_against_the_mesh() {
             let [coarse, fine, finest] = [0.06, 0.03, 0.022].map(critical);
             eprintln!("{law:?}, {wall:?}, G2 = {g2} Pa: A_cr {coarse:.3}° (h = 0.06), {fine:.3}° (0.03), {finest:.3}° (0.022)");
             assert!((coarse - 30.0).abs() < 1e-6, "{law:?}, {wall:?}: calibration gives {coarse}");
-            assert!((fine - finest).abs() <= 0.3, "{law:?}, {wall:?}: A_cr {fine:.3}° at h = 0.03, {finest:.3}° at h = 0.022");
-            assert!((coarse - finest).abs() <= 1.0, "{law:?}, {wall:?}: A_cr {coarse:.3}° at h = 0.06, {finest:.3}° at h = 0.022");
-            if (law, wall) == (DetachedLaw::Isotropic, DetachedWall::Clamped) {
-                assert!((coarse - finest).abs() <= 0.5, "{law:?}, {wall:?}: A_cr {coarse:.3}° at the default mesh, {finest:.3}° at the finest");
-            }
+            assert!((fine - finest).abs() <= 0.1, "{law:?}, {wall:?}: A_cr {fine:.3}° at h = 0.03, {finest:.3}° at h = 0.022");
+            assert!((coarse - finest).abs() <= 0.5, "{law:?}, {wall:?}: A_cr {coarse:.3}° at the default mesh, {finest:.3}° at the finest");
         }
     }
 }
