@@ -157,7 +157,10 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
     let norm = m_norm(&start);
     start.iter_mut().for_each(|x| *x /= norm);
 
-    let limit = n.min((4 * count + 60).max(count + 40));
+    // The Krylov space's limit: the fe-vonly shear-only spectrum crowds towards the S2 string
+    // band, and on the mesh graded towards a (h = 0.015) 12 modes needed more than 4·12 + 60
+    // vectors. Converged runs stop long before it (39 vectors for 12 modes at the default mesh).
+    let limit = n.min(8 * count + 100);
     let mut basis: Vec<Vec<f64>> = vec![start];
     // M v_i of every basis vector: reorthogonalisation coefficients are (M v_i)·w.
     let mut m_basis: Vec<Vec<f64>> = vec![m_times(&basis[0])];
