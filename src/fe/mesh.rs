@@ -313,8 +313,8 @@ const GRADING_EXPONENT: f64 = 0.8;
 /// The refinement stops after the pass that takes the cell count past this multiple of the
 /// macro mesh's: for a thin detachment (δ ≲ 0.05) the wall, C4 and the rings meet at a at a few
 /// degrees, the cells there are slivers, and grading them to 2^−6 would multiply the mesh
-/// (50 k nodes instead of 8 k at δ = 0.01, h = 0.06); the regular range (δ = 0.1–0.45) completes
-/// every halving within it.
+/// (measured with a fixed ratio size/ρ = 0.7: 50 k nodes instead of 8 k at δ = 0.01, h = 0.06);
+/// the regular range (δ = 0.1–0.45) completes every halving within it.
 const REFINEMENT_BUDGET: f64 = 2.0;
 
 /// The refinement towards a of the macro mesh, on the central eye (`Mesh::new` replays it on
@@ -323,7 +323,7 @@ fn refinement_plan(eye: &Eye, counts: &MeshCounts) -> Result<Plan> {
     let (vertices, macros) = macro_mesh(eye, counts);
     let (mut cells, rotations) = bisection(eye, &vertices, &macros, None);
     let a = attached_point(eye, eye.detachment_radius, 1.0);
-    let distance = |x: [f64; 2]| (x[0] - a[0]).hypot(x[1] - a[1]);
+    let distance = |x: [f64; 2]| distance_between(x, a);
     let longest = |mesh: &Bisection<EdgeShape>, v: [usize; 3]| {
         (0..3).map(|k| distance_between(mesh.points[v[k]], mesh.points[v[(k + 1) % 3]])).fold(0.0, f64::max)
     };
