@@ -159,7 +159,8 @@ fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
 
     // The Krylov space's limit: the fe-vonly shear-only spectrum crowds towards the S2 string
     // band, and on the mesh graded towards a (h = 0.015) 12 modes needed more than 4·12 + 60
-    // vectors. Converged runs stop long before it (39 vectors for 12 modes at the default mesh).
+    // vectors. Converged runs stop well before it (about 40 vectors for 12 modes at the default
+    // mesh, measured on the earlier mesh).
     let limit = n.min(8 * count + 100);
     let mut basis: Vec<Vec<f64>> = vec![start];
     // M v_i of every basis vector: reorthogonalisation coefficients are (M v_i)·w.
