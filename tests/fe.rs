@@ -145,12 +145,13 @@ fn dense_spectrum(delta: f64, h: f64, wall: DetachedWall) -> (Vec<f64>, usize) {
 #[test]
 fn the_shear_only_kernel_has_the_counted_dimension() {
     // Zero energy ⇔ Π γ = 0 on every S2 triangle and nothing in S1: N_S2 − 3 n_S2 (+ 1 with a
-    // clamped wall). Between the kernel (λ ≲ 1e-6) and the genuine modes (λ ≳ 1) lies a gap of
-    // six orders of magnitude.
+    // clamped wall, whose deformation has λ → 0 with h: 3.4e-6 at δ = 0.236, 3.6e-5 at δ = 0.436 on
+    // this coarse mesh). Between the kernel (λ < 1e-4) and the genuine modes (λ > 1) lies a gap
+    // of four orders of magnitude.
     for (delta, wall) in [(0.236, DetachedWall::Clamped), (0.236, DetachedWall::Free), (0.436, DetachedWall::Clamped), (0.036, DetachedWall::Clamped)] {
         let (values, kernel) = dense_spectrum(delta, 0.25, wall);
-        let below = values.iter().filter(|&&l| l < 1e-5).count();
-        assert_eq!(below, kernel, "δ {delta} {wall:?}: {below} eigenvalues below 1e-5, counted kernel {kernel}");
+        let below = values.iter().filter(|&&l| l < 1e-4).count();
+        assert_eq!(below, kernel, "δ {delta} {wall:?}: {below} eigenvalues below 1e-4, counted kernel {kernel}");
         assert!(kernel > 0 && values[kernel] > 1.0, "δ {delta} {wall:?}: first genuine λ = {}", values[kernel]);
     }
 }
@@ -168,10 +169,10 @@ fn fe_modes_are_mass_orthonormal_eigenvectors() {
         for (a, ma) in modes.iter().enumerate() {
             let (ka, mass_a) = ([0, 1].map(|s| symmetric_product(&system.stiffness[s], &ma.coefficients)), symmetric_product(&system.mass, &ma.coefficients));
             let energy: f64 = (0..2).map(|s| 2.0 * ka[s].iter().zip(&ma.coefficients).map(|(x, y)| x * y).sum::<f64>()).sum();
-            // 5e-7: the incompressible penalty (λ = 1e6 G) makes K's entries large, and a product
-            // with K loses about 1e-7 to rounding (measured: xᵀKx summed by rows and by columns of
-            // the lower triangle differ by 8e-8 for the third mode).
-            assert!((energy - ma.omega * ma.omega).abs() <= 5e-7 * ma.omega * ma.omega, "{model:?} {law:?} mode {a}: Rayleigh {energy} vs ω² {}", ma.omega * ma.omega);
+            // 1e-6 (the eigensolver's own check of each pair): the incompressible penalty (λ = 1e6 G)
+            // makes K's entries large, and a product with K loses up to about 1e-6 to rounding
+            // (measured: 5.5e-7 for the third mode, 8e-8 on the earlier mesh with fewer S2 cells).
+            assert!((energy - ma.omega * ma.omega).abs() <= 1e-6 * ma.omega * ma.omega, "{model:?} {law:?} mode {a}: Rayleigh {energy} vs ω² {}", ma.omega * ma.omega);
             for (b, mb) in modes.iter().enumerate() {
                 // Both halves: twice the half-section inner product.
                 let m_ab: f64 = 2.0 * mass_a.iter().zip(&mb.coefficients).map(|(x, y)| x * y).sum::<f64>();

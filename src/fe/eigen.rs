@@ -62,11 +62,13 @@ fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
 /// freedom. (With a null space it is solved on the complement: Q r, exact to O(s/λ_{count+1}).)
 ///
 /// With a null space, a near-kernel deformation (λ ≪ s: the discrete remnant of the kernel in a
-/// thin S2, λ = 4e-4 at δ = 0.001 with a free wall on h = 0.12) maps to λ/s², which can equal the
-/// Ritz value of a kept mode and mix with it (caught by the check of each pair), or be kept as a
-/// spurious slow mode. Under T′ no pair with λ < s is accepted: the shift is raised fourfold, at
-/// most [`SHIFT_RAISES`] times, which lowers λ/s² sixteenfold each time while the kept modes
-/// (λ ≥ 8 s at the first shift) stay on the monotone branch.
+/// thin S2, λ = 4e-4 at δ = 0.001 with a free wall on h = 0.12) maps to λ/s², which can exceed
+/// the Ritz values of the modes wanted; found, it is an exact eigenpair of the pencil (it passes
+/// the check of each pair) but no mode of the continuum. Pairs with λ < [`NEAR_KERNEL`] s are set
+/// apart like the kernel: the static correction is made orthogonal to them too, and as many more
+/// modes are asked for. (Raising the shift instead, as before, pushed the lowest genuine modes
+/// of the other family, λ = 0.58–1 at δ = 0.236–0.53, below s onto the rising branch of λ/(λ + s)²,
+/// where they were taken for near-kernel deformations and the basis was refused.)
 pub fn lowest_modes(
     stiffness: &[&SparseColMat<usize, f64>],
     mass: &SparseColMat<usize, f64>,
@@ -75,170 +77,198 @@ pub fn lowest_modes(
     null_space: bool,
     load: Option<&[f64]>,
 ) -> Result<Eigenpairs> {
-    let pencil = Pencil { stiffness, mass, count, null_space, load };
-    let mut shift = shift;
-    let mut raises = 0;
-    loop {
-        let outcome = shift_invert_lanczos(pencil, shift);
-        let mixed = match &outcome {
-            Ok(pairs) => null_space && pairs.values.first().is_some_and(|&l| l < shift),
-            Err(VitreousError::NonConvergence(_)) => null_space,
-            Err(_) => false,
-        };
-        if !mixed {
-            return outcome;
-        }
-        if raises == SHIFT_RAISES {
-            return Err(match outcome {
-                Ok(pairs) => VitreousError::NonConvergence(format!(
-                    "a near-kernel deformation (λ = {:e}) stays among the finite-element modes at the shift {shift:e}; use a coarser mesh",
-                    pairs.values[0]
-                )),
-                Err(e) => e,
-            });
-        }
-        shift *= 4.0;
-        raises += 1;
-    }
-}
-
-/// How often [`lowest_modes`] may raise the shift under T′.
-const SHIFT_RAISES: usize = 3;
-
-/// The arguments of [`lowest_modes`] that stay fixed while its shift is raised.
-#[derive(Clone, Copy)]
-struct Pencil<'a> {
-    stiffness: &'a [&'a SparseColMat<usize, f64>],
-    mass: &'a SparseColMat<usize, f64>,
-    count: usize,
-    null_space: bool,
-    load: Option<&'a [f64]>,
-}
-
-fn shift_invert_lanczos(pencil: Pencil<'_>, shift: f64) -> Result<Eigenpairs> {
-    let Pencil { stiffness, mass, count, null_space, load } = pencil;
     let n = mass.nrows();
     if count == 0 || count > n {
         return Err(VitreousError::invalid("fe_modes", format!("must be from 1 to {n} for this mesh (got {count})")));
     }
-    let factor: Llt<usize, f64> = linear_combination(&stiffness.iter().map(|k| (*k, 1.0)).chain([(mass, shift)]).collect::<Vec<_>>())?
-        .sp_cholesky(Side::Lower)
-        .map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
-    let solve = |rhs: &[f64]| -> Vec<f64> {
-        let mut x = rhs.to_vec();
-        factor.solve_in_place(MatMut::from_column_major_slice_mut(&mut x, n, 1));
-        x
+    let operator = ShiftInvert::new(stiffness, mass, shift, null_space)?;
+    let mut wanted = count;
+    let (mut pairs, near_kernel) = loop {
+        let pairs = operator.lanczos(wanted.min(n))?;
+        let near_kernel = if null_space { pairs.values.iter().take_while(|&&l| l < NEAR_KERNEL * shift).count() } else { 0 };
+        if pairs.values.len() - near_kernel >= count || wanted >= n {
+            break (pairs, near_kernel);
+        }
+        wanted = count + near_kernel;
     };
-    let mass_operator = Symmetric::from_lower(mass);
-    let m_times = |x: &[f64]| mass_operator.apply(x);
-    // T x = (K + sM)⁻¹ M x; Q y = y − s (K + sM)⁻¹ M y. The operator is applied to basis vectors
-    // whose M v is known, so it takes M x.
-    let project = |y: Vec<f64>| {
-        let mut out = y.clone();
-        axpy(&mut out, -shift, &solve(&m_times(&y)));
-        out
-    };
-    let operator = |mx: &[f64]| if null_space { project(solve(mx)) } else { solve(mx) };
-    let m_norm = |x: &[f64]| dot(x, &m_times(x)).sqrt();
-
-    // A deterministic start with every component present, cleared of the null space.
-    let mut state = 0x9E37_79B9_7F4A_7C15_u64;
-    let mut start: Vec<f64> = (0..n)
-        .map(|_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        })
-        .collect();
-    if null_space {
-        start = project(start);
+    let kept = near_kernel..(near_kernel + count).min(pairs.values.len());
+    if let Some(p) = load {
+        // Orthogonal to the kept modes and to the near-kernel pairs set apart.
+        pairs.static_correction = operator.static_correction(p, &pairs.vectors[..kept.end]);
     }
-    let norm = m_norm(&start);
-    start.iter_mut().for_each(|x| *x /= norm);
+    pairs.values = pairs.values[kept.clone()].to_vec();
+    pairs.vectors = pairs.vectors.drain(kept).collect();
+    Ok(pairs)
+}
 
-    // The Krylov space's limit: the fe-vonly shear-only spectrum crowds towards the S2 string
-    // band, and on the mesh graded towards a (h = 0.015) 12 modes needed more than 4·12 + 60
-    // vectors. Converged runs stop well before it (about 40 vectors for 12 modes at the default
-    // mesh, measured on the earlier mesh).
-    let limit = n.min(8 * count + 100);
-    let mut basis: Vec<Vec<f64>> = vec![start];
-    // M v_i of every basis vector: reorthogonalisation coefficients are (M v_i)·w.
-    let mut m_basis: Vec<Vec<f64>> = vec![m_times(&basis[0])];
-    let mut alpha: Vec<f64> = Vec::new();
-    let mut beta: Vec<f64> = Vec::new();
-    loop {
-        let j = basis.len() - 1;
-        let mut w = operator(&m_basis[j]);
-        let a = dot(&m_basis[j], &w);
-        alpha.push(a);
-        // The three-term recurrence, then full reorthogonalisation against the whole basis, a
-        // second pass only where the first cancelled much of what the recurrence left
-        // (Daniel–Gragg–Kaufman–Stewart, as in ARPACK: "twice is enough"). M w is updated
-        // alongside w (it is linear), so a step costs one product with M.
-        axpy(&mut w, -a, &basis[j]);
-        if j > 0 {
-            axpy(&mut w, -beta[j - 1], &basis[j - 1]);
+/// Pairs below this fraction of the shift are near-kernel deformations ([`lowest_modes`]): the
+/// lowest genuine mode of either family lies far above (λ ≥ 0.58, i.e. ≥ 1.9 s, over δ at the
+/// default lens distance), a near-kernel one far below (λ → 0 with h).
+const NEAR_KERNEL: f64 = 0.1;
+
+/// T or T′ over one Cholesky factor of K + sM.
+struct ShiftInvert<'a> {
+    stiffness: &'a [&'a SparseColMat<usize, f64>],
+    mass: &'a SparseColMat<usize, f64>,
+    mass_operator: Symmetric,
+    factor: Llt<usize, f64>,
+    shift: f64,
+    null_space: bool,
+}
+
+impl<'a> ShiftInvert<'a> {
+    fn new(stiffness: &'a [&'a SparseColMat<usize, f64>], mass: &'a SparseColMat<usize, f64>, shift: f64, null_space: bool) -> Result<Self> {
+        let factor = linear_combination(&stiffness.iter().map(|k| (*k, 1.0)).chain([(mass, shift)]).collect::<Vec<_>>())?
+            .sp_cholesky(Side::Lower)
+            .map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
+        Ok(Self { stiffness, mass, mass_operator: Symmetric::from_lower(mass), factor, shift, null_space })
+    }
+
+    fn solve(&self, rhs: &[f64]) -> Vec<f64> {
+        let mut x = rhs.to_vec();
+        let n = x.len();
+        self.factor.solve_in_place(MatMut::from_column_major_slice_mut(&mut x, n, 1));
+        x
+    }
+
+    fn m_times(&self, x: &[f64]) -> Vec<f64> {
+        self.mass_operator.apply(x)
+    }
+
+    fn m_norm(&self, x: &[f64]) -> f64 {
+        dot(x, &self.m_times(x)).sqrt()
+    }
+
+    /// Q y = y − s (K + sM)⁻¹ M y.
+    fn project(&self, y: Vec<f64>) -> Vec<f64> {
+        let mut out = y.clone();
+        axpy(&mut out, -self.shift, &self.solve(&self.m_times(&y)));
+        out
+    }
+
+    /// T x = (K + sM)⁻¹ M x, or T′ x = Q T x; applied to basis vectors whose M v is known, so it
+    /// takes M x.
+    fn apply(&self, mx: &[f64]) -> Vec<f64> {
+        if self.null_space { self.project(self.solve(mx)) } else { self.solve(mx) }
+    }
+
+    fn energy(&self, x: &[f64]) -> f64 {
+        self.stiffness.iter().map(|k| quadratic_form(k, x)).sum()
+    }
+
+    /// The static correction of `load` (see [`lowest_modes`]), M-orthogonal to `modes`.
+    fn static_correction(&self, load: &[f64], modes: &[Vec<f64>]) -> Option<(f64, Vec<f64>)> {
+        let mut residual = load.to_vec();
+        for phi in modes {
+            let c = dot(phi, load);
+            axpy(&mut residual, -c, &self.m_times(phi));
         }
-        let mut mw = m_times(&w);
-        let mut before = dot(&w, &mw).max(0.0).sqrt();
-        let mut b = before;
-        for _ in 0..2 {
-            for (v, mv) in basis.iter().zip(&m_basis) {
-                let c = dot(mv, &w);
-                axpy(&mut w, -c, v);
-                axpy(&mut mw, -c, mv);
-            }
-            b = dot(&w, &mw).max(0.0).sqrt();
-            if b > 0.7 * before {
-                break;
-            }
-            before = b;
+        let mut r = self.solve(&residual);
+        if self.null_space {
+            r = self.project(r);
         }
-        let size = alpha.len();
-        let check = size >= count + 2 && (size <= 64 || size.is_multiple_of(4) || size == limit || b == 0.0);
-        if check || size == limit {
-            let tri = DMatrix::from_fn(size, size, |r, c| if r == c { alpha[r] } else if r + 1 == c || c + 1 == r { beta[r.min(c)] } else { 0.0 });
-            let eigen = SymmetricEigen::new(tri);
-            let mut order: Vec<usize> = (0..size).collect();
-            order.sort_by(|&x, &y| eigen.eigenvalues[y].total_cmp(&eigen.eigenvalues[x]));
-            let wanted = &order[..count];
-            let converged = wanted.iter().all(|&i| (b * eigen.eigenvectors[(size - 1, i)]).abs() <= TOLERANCE * eigen.eigenvalues[i].abs());
-            if converged || size == limit || b == 0.0 {
-                if !converged && b != 0.0 {
-                    return Err(VitreousError::NonConvergence(format!(
-                        "the finite-element eigensolver did not converge {count} modes within {limit} Lanczos vectors; ask for fewer modes"
-                    )));
+        let norm = self.m_norm(&r);
+        (norm > 0.0 && norm.is_finite()).then(|| {
+            r.iter_mut().for_each(|x| *x /= norm);
+            (self.energy(&r), r)
+        })
+    }
+
+    /// The `count` largest eigenvalues of the operator by Lanczos, as pencil pairs.
+    fn lanczos(&self, count: usize) -> Result<Eigenpairs> {
+        let n = self.mass.nrows();
+        // A deterministic start with every component present, cleared of the null space.
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut start: Vec<f64> = (0..n)
+            .map(|_| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            })
+            .collect();
+        if self.null_space {
+            start = self.project(start);
+        }
+        let norm = self.m_norm(&start);
+        start.iter_mut().for_each(|x| *x /= norm);
+
+        // The Krylov space's limit: the fe-vonly shear-only spectrum crowds towards the S2 string
+        // band, and on the mesh graded towards a (h = 0.015) 12 modes needed more than 4·12 + 60
+        // vectors. Converged runs stop well before it (about 40 vectors for 12 modes at the default
+        // mesh, measured on the earlier mesh).
+        let limit = n.min(8 * count + 100);
+        let mut basis: Vec<Vec<f64>> = vec![start];
+        // M v_i of every basis vector: reorthogonalisation coefficients are (M v_i)·w.
+        let mut m_basis: Vec<Vec<f64>> = vec![self.m_times(&basis[0])];
+        let mut alpha: Vec<f64> = Vec::new();
+        let mut beta: Vec<f64> = Vec::new();
+        loop {
+            let j = basis.len() - 1;
+            let mut w = self.apply(&m_basis[j]);
+            let a = dot(&m_basis[j], &w);
+            alpha.push(a);
+            // The three-term recurrence, then full reorthogonalisation against the whole basis, a
+            // second pass only where the first cancelled much of what the recurrence left
+            // (Daniel–Gragg–Kaufman–Stewart, as in ARPACK: "twice is enough"). M w is updated
+            // alongside w (it is linear), so a step costs one product with M.
+            axpy(&mut w, -a, &basis[j]);
+            if j > 0 {
+                axpy(&mut w, -beta[j - 1], &basis[j - 1]);
+            }
+            let mut mw = self.m_times(&w);
+            let mut before = dot(&w, &mw).max(0.0).sqrt();
+            let mut b = before;
+            for _ in 0..2 {
+                for (v, mv) in basis.iter().zip(&m_basis) {
+                    let c = dot(mv, &w);
+                    axpy(&mut w, -c, v);
+                    axpy(&mut mw, -c, mv);
                 }
-                let energy = |x: &[f64]| stiffness.iter().map(|k| quadratic_form(k, x)).sum::<f64>();
-                let mut pairs = ritz_pairs(&energy, mass, &basis, &eigen, wanted, shift, null_space)?;
-                if let Some(p) = load {
-                    let mut residual = p.to_vec();
-                    for phi in &pairs.vectors {
-                        let c = dot(phi, p);
-                        axpy(&mut residual, -c, &m_times(phi));
-                    }
-                    let mut r = solve(&residual);
-                    if null_space {
-                        r = project(r);
-                    }
-                    let norm = m_norm(&r);
-                    if norm > 0.0 && norm.is_finite() {
-                        r.iter_mut().for_each(|x| *x /= norm);
-                        pairs.static_correction = Some((energy(&r), r));
-                    }
+                b = dot(&w, &mw).max(0.0).sqrt();
+                if b > 0.7 * before {
+                    break;
                 }
-                return Ok(pairs);
+                before = b;
             }
+            let size = alpha.len();
+            let check = size >= count + 2 && (size <= 64 || size.is_multiple_of(4) || size == limit || b == 0.0);
+            if check || size == limit {
+                let tri = DMatrix::from_fn(size, size, |r, c| {
+                    if r == c {
+                        alpha[r]
+                    } else if r + 1 == c || c + 1 == r {
+                        beta[r.min(c)]
+                    } else {
+                        0.0
+                    }
+                });
+                let eigen = SymmetricEigen::new(tri);
+                let mut order: Vec<usize> = (0..size).collect();
+                order.sort_by(|&x, &y| eigen.eigenvalues[y].total_cmp(&eigen.eigenvalues[x]));
+                let wanted = &order[..count];
+                let converged = wanted.iter().all(|&i| (b * eigen.eigenvectors[(size - 1, i)]).abs() <= TOLERANCE * eigen.eigenvalues[i].abs());
+                if converged || size == limit || b == 0.0 {
+                    if !converged && b != 0.0 {
+                        return Err(VitreousError::NonConvergence(format!(
+                            "the finite-element eigensolver did not converge {count} modes within {limit} Lanczos vectors; ask for fewer modes"
+                        )));
+                    }
+                    // M V is no longer needed: free it before the Ritz vectors are formed (the
+                    // peak memory of a fine mesh is the Krylov basis).
+                    drop(m_basis);
+                    return ritz_pairs(&|x| self.energy(x), self.mass, &basis, &eigen, wanted, self.shift, self.null_space);
+                }
+            }
+            if b == 0.0 {
+                return Err(VitreousError::NonConvergence("the Krylov space closed before the modes converged".into()));
+            }
+            beta.push(b);
+            w.iter_mut().for_each(|x| *x /= b);
+            mw.iter_mut().for_each(|x| *x /= b);
+            m_basis.push(mw);
+            basis.push(w);
         }
-        if b == 0.0 {
-            return Err(VitreousError::NonConvergence("the Krylov space closed before the modes converged".into()));
-        }
-        beta.push(b);
-        w.iter_mut().for_each(|x| *x /= b);
-        mw.iter_mut().for_each(|x| *x /= b);
-        m_basis.push(mw);
-        basis.push(w);
     }
 }
 
@@ -255,13 +285,20 @@ fn ritz_pairs(
     shift: f64,
     null_space: bool,
 ) -> Result<Eigenpairs> {
-    // X = V S as one dense product (the basis is read once, not once per Ritz vector).
-    let v = DMatrix::from_fn(basis[0].len(), basis.len(), |row, k| basis[k][row]);
+    // X = V S as dense products of row blocks of V (the basis is read once, not once per Ritz
+    // vector, and no copy of the whole basis is made).
+    let n = basis[0].len();
     let s = DMatrix::from_fn(basis.len(), wanted.len(), |k, i| eigen.eigenvectors[(k, wanted[i])]);
-    let ritz = v * s;
+    let mut ritz = vec![vec![0.0; n]; wanted.len()];
+    for first in (0..n).step_by(RITZ_BLOCK) {
+        let rows = RITZ_BLOCK.min(n - first);
+        let block = DMatrix::from_fn(rows, basis.len(), |row, k| basis[k][first + row]) * &s;
+        for (x, column) in ritz.iter_mut().zip(block.column_iter()) {
+            x[first..first + rows].iter_mut().zip(column.iter()).for_each(|(xi, &c)| *xi = c);
+        }
+    }
     let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(wanted.len());
-    for (column, &i) in ritz.column_iter().zip(wanted) {
-        let mut x: Vec<f64> = column.iter().copied().collect();
+    for (mut x, &i) in ritz.into_iter().zip(wanted) {
         let (xkx, xmx) = (energy(&x), quadratic_form(mass, &x));
         let lambda = xkx / xmx;
         let scale = 1.0 / xmx.sqrt();
@@ -278,6 +315,9 @@ fn ritz_pairs(
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     Ok(Eigenpairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect(), static_correction: None })
 }
+
+/// Rows of V per block of [`ritz_pairs`]'s product.
+const RITZ_BLOCK: usize = 4096;
 
 #[cfg(test)]
 mod tests {
@@ -317,27 +357,57 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_null_space_is_skipped_by_the_projected_operator() {
-        // K = diag(Laplacian, 0·I_k): a k-dimensional null space below the Laplacian's spectrum.
-        let n = 300;
+    /// K = diag(Laplacian(n), `diagonal`) with unit mass.
+    fn laplacian_and(n: usize, diagonal: &[f64]) -> (SparseColMat<usize, f64>, SparseColMat<usize, f64>) {
         let (k, _) = laplacian(n);
-        let extra = 50;
-        let mut entries: Vec<Triplet<usize, usize, f64>> = Vec::new();
         let a = k.as_ref();
+        let mut entries: Vec<Triplet<usize, usize, f64>> = Vec::new();
         for j in 0..n {
             for p in a.symbolic().col_ptr()[j]..a.symbolic().col_ptr()[j + 1] {
                 entries.push(Triplet::new(a.symbolic().row_idx()[p], j, a.val()[p]));
             }
         }
-        let total = n + extra;
-        let stiffness = SparseColMat::try_new_from_triplets(total, total, &entries).unwrap();
-        let mass = SparseColMat::try_new_from_triplets(total, total, &(0..total).map(|i| Triplet::new(i, i, 1.0)).collect::<Vec<_>>()).unwrap();
+        entries.extend(diagonal.iter().enumerate().map(|(i, &d)| Triplet::new(n + i, n + i, d)));
+        let total = n + diagonal.len();
+        let unit = (0..total).map(|i| Triplet::new(i, i, 1.0)).collect::<Vec<_>>();
+        (SparseColMat::try_new_from_triplets(total, total, &entries).unwrap(), SparseColMat::try_new_from_triplets(total, total, &unit).unwrap())
+    }
+
+    fn laplacian_eigenvalue(n: usize, k: usize) -> f64 {
         let h = std::f64::consts::PI / (n + 1) as f64;
+        (2.0 - 2.0 * (k as f64 * h).cos()) / (h * h)
+    }
+
+    #[test]
+    fn a_null_space_is_skipped_by_the_projected_operator() {
+        // A 50-dimensional null space below the Laplacian's spectrum.
+        let n = 300;
+        let (stiffness, mass) = laplacian_and(n, &[0.0; 50]);
         let pairs = lowest_modes(&[&stiffness], &mass, 8, 1e-3, true, None).unwrap();
         for (i, &l) in pairs.values.iter().enumerate() {
-            let exact = (2.0 - 2.0 * ((i + 1) as f64 * h).cos()) / (h * h);
+            let exact = laplacian_eigenvalue(n, i + 1);
             assert!((l - exact).abs() <= 1e-8 * exact, "λ{i} = {l} vs {exact}");
         }
+    }
+
+    #[test]
+    fn a_near_kernel_pair_is_set_apart_and_a_genuine_mode_near_the_shift_kept() {
+        // Beside the null space, a near-kernel pair (λ = 0.003 ≪ s = 0.3, which maps above the
+        // 7th mode's Ritz value) and a genuine mode at 2 s. The earlier shift raises lost the
+        // genuine mode (it fell below the raised shift) and refused the basis.
+        let n = 300;
+        let (stiffness, mass) = laplacian_and(n, &[0.0, 0.0, 0.0, 0.003, 0.6]);
+        let mut load = vec![0.0; n + 5];
+        load[n + 3] = 1.0;
+        load[n / 2] = 1.0;
+        let pairs = lowest_modes(&[&stiffness], &mass, 7, 0.3, true, Some(&load)).unwrap();
+        let expected: Vec<f64> = std::iter::once(0.6).chain((1..=6).map(|k| laplacian_eigenvalue(n, k))).collect();
+        assert_eq!(pairs.values.len(), 7);
+        for (l, e) in pairs.values.iter().zip(&expected) {
+            assert!((l - e).abs() <= 1e-8 * e, "λ = {l} vs {e}");
+        }
+        // The static correction leaves the near-kernel deformation out, like the kernel.
+        let (_, r) = pairs.static_correction.expect("a static correction");
+        assert!(r[n + 3].abs() < 1e-9, "near-kernel component {}", r[n + 3]);
     }
 }

@@ -7,17 +7,20 @@
 //!   [0, d0] (d0, the eye centre, is a ring: the printed load turns there), uniform on [d0, r_c]
 //!   and mildly graded towards Rd on [r_c, Rd]; t_j is mildly graded towards the wall (t = 1); a
 //!   fan closes O.
-//! - S2 (r ≥ Rd): straight rays φ_j = t_j φa from the C4 nodes to the wall, graded towards C4; the
-//!   ray through a has length zero, so the cells next to it are a fan at a. (Rings up to R0 would
-//!   invert cells near the pole, where the arcs and the wall curve oppositely.)
+//! - S2 (r ≥ Rd): straight rays φ_j = t_j φa from the C4 nodes to the wall, graded towards C4,
+//!   each with cells in proportion to its length (the rays shorten to nothing at a), the strips
+//!   between neighbouring rays zipped by the position along them; the ray through a has length
+//!   zero, so the cells next to it are a fan at a. (Rings up to R0 would invert cells near the
+//!   pole, where the arcs and the wall curve oppositely.)
 //! - Towards a (where a free wall makes the stresses crack-like): cells bisected until each is
 //!   at most h_a (ρ/0.2)^0.8 at distance ρ from a ([`GRADING_RADIUS`]), down to 2^−6 of the macro
 //!   cells at a.
 //! - Curved edges: wall edges have their midpoint (and any bisection point) on the wall, C4 edges
 //!   on the arc r = Rd, at the mean angle about the arc's centre.
 //! - The node positions depend smoothly on Rd at fixed counts ([`MeshCounts`]) and a fixed
-//!   refinement (its [`Plan`], made on the central mesh and replayed): θ = ∂X/∂Rd (by central
-//!   differences of the positions) is the virtual extension of the domain form of G.
+//!   [`Layout`] (the cells of each ray and the refinement's [`Plan`], made on the central mesh and
+//!   replayed): θ = ∂X/∂Rd (by central differences of the positions) is the virtual extension of
+//!   the domain form of G.
 
 use std::collections::HashMap;
 use std::f64::consts::FRAC_PI_2;
@@ -38,7 +41,8 @@ pub struct MeshCounts {
     pub outer: usize,
     /// Angular cells (each ring and C4).
     pub angular: usize,
-    /// Cells along each S2 ray.
+    /// Cells along the longest S2 ray (the one on the axis, of length δ); a shorter ray has
+    /// proportionally fewer ([`Layout::ray_cells`]).
     pub along_rays: usize,
     /// Geometric layers (each half the previous) in the last ring cell before C4 and the last
     /// angular cell before the wall: none by default (bisection grades the mesh at a); the
@@ -58,6 +62,11 @@ const GRADE_TO_O: f64 = 1.3;
 const GRADE_RINGS_TO_C4: f64 = 1.2;
 const GRADE_TO_WALL: f64 = 1.1;
 const GRADE_RAYS_TO_C4: f64 = 1.3;
+/// Cells along the axis ray per mesh size: S2's lowest modes of the shear-only law converge
+/// only like 1/cells across S2 ([`Layout::ray_cells`]), and the rest of the mesh hardly matters
+/// to them (fe ω1 at δ = 0.236 with 32 cells along the axis ray: 2.00418 at h = 0.06, 2.00355 at
+/// h = 0.03).
+const RAY_CELLS_PER_CELL: f64 = 4.0;
 /// Geometric layers of the fallback meshes (`MeshCounts::layers`).
 const FALLBACK_LAYERS: usize = 3;
 /// Halvings of the cell size at a (below the macro mesh's cells there).
@@ -83,7 +92,7 @@ impl MeshCounts {
             middle: cells(eye.lens_edge_radius - d0, 2),
             outer: cells(eye.detachment_radius - eye.lens_edge_radius, 2),
             angular: cells(FRAC_PI_2 * eye.lens_edge_radius, 4),
-            along_rays: cells(eye.detachment(), 2),
+            along_rays: cells(RAY_CELLS_PER_CELL * eye.detachment(), 2),
             layers: 0,
             halvings_at_a: HALVINGS_AT_A,
         }
@@ -124,8 +133,9 @@ pub struct NodeTags {
 pub struct Mesh {
     pub eye: Eye,
     pub counts: MeshCounts,
-    /// The refinement towards a, as made on this mesh's own eye or replayed from another's.
-    pub plan: Plan,
+    /// The cells of each ray and the refinement towards a, as made on this mesh's own eye or
+    /// replayed from another's.
+    pub layout: Layout,
     pub nodes: Vec<[f64; 2]>,
     pub tags: Vec<NodeTags>,
     pub triangles: Vec<Triangle>,
@@ -176,15 +186,51 @@ fn detached_point(eye: &Eye, t: f64, s: f64) -> [f64; 2] {
     [r * phi.cos(), r * phi.sin()]
 }
 
-/// Vertices (with their coordinates) and macro triangles of the unsplit mesh for `eye`.
-fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
+/// The topology a mesh keeps when its eye moves (the meshes at Rd ± ε, [`Mesh::moved`]): made on
+/// the central eye.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Layout {
+    /// Cells along each S2 ray, from φ = 0 towards a: in proportion to the ray's length (at
+    /// least one), so the cells along a ray keep about the axis ray's thickness δ/`along_rays`.
+    /// Equal counts on every ray made the cells on the short rays near a thinner than the bulge
+    /// of their curved C4 edge, which inverted them once the rays had more than a few cells at
+    /// large δ — and S2's lowest modes need many (fe ω1 at δ = 0.236, h = 0.06: 1.950, 1.981,
+    /// 1.997, 2.004 with 4, 8, 16, 32 cells along the axis ray, converging like 1/cells). They also
+    /// made the fan at a a stack of slivers, bisected down to areas of 6e-11 at h = 0.015, where the
+    /// shear-only kernel left K + sM too ill-conditioned for the eigensolver (that mesh was refused).
+    pub ray_cells: Vec<usize>,
+    /// The refinement towards a.
+    pub plan: Plan,
+}
+
+/// The angular nodes t_j of the rings (t = 1 on the wall or C1; on C4 that node is a).
+fn angular_nodes(c: &MeshCounts) -> Vec<f64> {
+    graded(c.angular, GRADE_TO_WALL, c.layers)
+}
+
+/// [`Layout::ray_cells`] on `eye`.
+fn ray_cells(eye: &Eye, c: &MeshCounts) -> Vec<usize> {
+    let t = angular_nodes(c);
+    let axis = eye.detachment();
+    t[..t.len() - 1]
+        .iter()
+        .map(|&tj| {
+            let length = wall_radius(eye.lens_distance, tj * eye.detachment_point_angle()) - eye.detachment_radius;
+            ((c.along_rays as f64 * length / axis - 1e-9).ceil() as usize).clamp(1, c.along_rays)
+        })
+        .collect()
+}
+
+/// Vertices (with their coordinates) and macro triangles of the unsplit mesh for `eye`, with
+/// `ray_cells` cells along the S2 rays.
+fn macro_mesh(eye: &Eye, c: &MeshCounts, ray_cells: &[usize]) -> (Vec<Vertex>, Vec<Macro>) {
     let (d0, rc, rd) = (eye.lens_distance, eye.lens_edge_radius, eye.detachment_radius);
     let mut radii = Vec::new();
     radii.extend((1..=c.inner).map(|k| d0 * (k as f64 / c.inner as f64).powf(GRADE_TO_O)));
     radii.extend((1..=c.middle).map(|k| d0 + (rc - d0) * k as f64 / c.middle as f64));
     radii.extend(graded(c.outer, GRADE_RINGS_TO_C4, c.layers).into_iter().skip(1).map(|u| rc + (rd - rc) * u));
     let nr = radii.len();
-    let t = graded(c.angular, GRADE_TO_WALL, c.layers);
+    let t = angular_nodes(c);
     let nt = t.len() - 1;
     let mut vertices = vec![Vertex { attached: Some([0.0, 0.0]), detached: None }];
     for (i, &r) in radii.iter().enumerate() {
@@ -194,17 +240,23 @@ fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
         }
     }
     let ring = |i: usize, j: usize| 1 + (i - 1) * (nt + 1) + j;
-    // Along the rays, clustered towards C4 (s = 0).
-    let along: Vec<f64> = graded(c.along_rays, GRADE_RAYS_TO_C4, 0).iter().rev().map(|u| 1.0 - u).collect();
-    let m = along.len() - 1;
-    let ray_base = vertices.len();
-    for &tj in &t[..nt] {
-        for &sk in &along[1..] {
-            vertices.push(Vertex { attached: None, detached: Some([tj, sk]) });
-        }
+    // Along each ray, clustered towards C4 (s = 0).
+    let along: Vec<Vec<f64>> = ray_cells.iter().map(|&m| graded(m, GRADE_RAYS_TO_C4, 0).iter().rev().map(|u| 1.0 - u).collect()).collect();
+    let mut first = Vec::with_capacity(nt);
+    for (&tj, s) in t[..nt].iter().zip(&along) {
+        first.push(vertices.len());
+        vertices.extend(s[1..].iter().map(|&sk| Vertex { attached: None, detached: Some([tj, sk]) }));
     }
     let a = ring(nr, nt);
-    let ray = |j: usize, k: usize| if j == nt { a } else if k == 0 { ring(nr, j) } else { ray_base + j * m + (k - 1) };
+    let ray = |j: usize, k: usize| {
+        if j == nt {
+            a
+        } else if k == 0 {
+            ring(nr, j)
+        } else {
+            first[j] + (k - 1)
+        }
+    };
     let mut macros = Vec::new();
     let mut push = |v: [usize; 3], region: Region| macros.push(Macro { vertices: v, region });
     for j in 0..nt {
@@ -218,14 +270,24 @@ fn macro_mesh(eye: &Eye, c: &MeshCounts) -> (Vec<Vertex>, Vec<Macro>) {
         }
     }
     for j in 0..nt {
-        for k in 0..m {
-            let (p, q) = (ray(j, k), ray(j, k + 1));
-            if j + 1 == nt {
-                push([p, q, a], Region::Detached);
+        let m = ray_cells[j];
+        if j + 1 == nt {
+            for k in 0..m {
+                push([ray(j, k), ray(j, k + 1), a], Region::Detached);
+            }
+            continue;
+        }
+        // The strip to the next ray, zipped: advance along whichever ray's next node lies
+        // nearer C4 (equal counts give the usual pairs of triangles per quadrilateral).
+        let (next, s, s_next) = (ray_cells[j + 1], &along[j], &along[j + 1]);
+        let (mut k, mut l) = (0, 0);
+        while k < m || l < next {
+            if k == m || (l < next && s_next[l + 1] <= s[k + 1]) {
+                push([ray(j, k), ray(j + 1, l + 1), ray(j + 1, l)], Region::Detached);
+                l += 1;
             } else {
-                let (s, u) = (ray(j + 1, k + 1), ray(j + 1, k));
-                push([p, s, u], Region::Detached);
-                push([p, q, s], Region::Detached);
+                push([ray(j, k), ray(j, k + 1), ray(j + 1, l)], Region::Detached);
+                k += 1;
             }
         }
     }
@@ -271,7 +333,13 @@ fn edge_shape(eye: &Eye, p: &Vertex, q: &Vertex, region: Region) -> EdgeShape {
             let coordinates = |v: &Vertex| v.detached.or(v.attached.map(|[_, t]| [t, 0.0])).expect("S2 vertex");
             let ([tp, sp], [tq, sq]) = (coordinates(p), coordinates(q));
             // a (t = 1) lies on the wall and on C4: its partner says which edge this is.
-            let (sp, sq) = if tp == 1.0 { (sq, sq) } else if tq == 1.0 { (sp, sp) } else { (sp, sq) };
+            let (sp, sq) = if tp == 1.0 {
+                (sq, sq)
+            } else if tq == 1.0 {
+                (sp, sp)
+            } else {
+                (sp, sq)
+            };
             match (sp, sq) {
                 (1.0, 1.0) => EdgeShape::Wall,
                 (0.0, 0.0) => EdgeShape::Interface,
@@ -319,14 +387,12 @@ const REFINEMENT_BUDGET: f64 = 2.0;
 
 /// The refinement towards a of the macro mesh, on the central eye (`Mesh::new` replays it on
 /// the meshes at Rd ± ε).
-fn refinement_plan(eye: &Eye, counts: &MeshCounts) -> Result<Plan> {
-    let (vertices, macros) = macro_mesh(eye, counts);
+fn refinement_plan(eye: &Eye, counts: &MeshCounts, ray_cells: &[usize]) -> Result<Plan> {
+    let (vertices, macros) = macro_mesh(eye, counts, ray_cells);
     let (mut cells, rotations) = bisection(eye, &vertices, &macros, None);
     let a = attached_point(eye, eye.detachment_radius, 1.0);
     let distance = |x: [f64; 2]| distance_between(x, a);
-    let longest = |mesh: &Bisection<EdgeShape>, v: [usize; 3]| {
-        (0..3).map(|k| distance_between(mesh.points[v[k]], mesh.points[v[(k + 1) % 3]])).fold(0.0, f64::max)
-    };
+    let longest = |mesh: &Bisection<EdgeShape>, v: [usize; 3]| (0..3).map(|k| distance_between(mesh.points[v[k]], mesh.points[v[(k + 1) % 3]])).fold(0.0, f64::max);
     let at_a = cells.cells().filter(|(_, c)| c.vertices.iter().any(|&v| distance(cells.points[v]) == 0.0)).map(|(_, c)| longest(&cells, c.vertices)).fold(0.0, f64::max);
     let finest = at_a * 0.5_f64.powi(counts.halvings_at_a as i32);
     let place = |shape, p, q| halfway(eye, shape, p, q);
@@ -377,23 +443,25 @@ fn vertex_position(eye: &Eye, v: &Vertex) -> [f64; 2] {
 impl Mesh {
     /// The split P2 mesh of `eye` with counts `counts`, with θ = ∂X/∂Rd.
     pub fn new(eye: &Eye, counts: MeshCounts) -> Result<Self> {
-        Self::with_plan(eye, counts, refinement_plan(eye, &counts)?)
+        let ray_cells = ray_cells(eye, &counts);
+        let plan = refinement_plan(eye, &counts, &ray_cells)?;
+        Self::with_layout(eye, counts, Layout { ray_cells, plan })
     }
 
     /// The same cells on another eye (another δ): the same counts and refinement, so the node
     /// positions move smoothly (two static solutions a small step apart, the compliance method).
     pub fn moved(&self, eye: &Eye) -> Result<Self> {
-        Self::with_plan(eye, self.counts, self.plan.clone())
+        Self::with_layout(eye, self.counts, self.layout.clone())
     }
 
-    fn with_plan(eye: &Eye, counts: MeshCounts, plan: Plan) -> Result<Self> {
-        let (nodes, triangles) = Self::split(eye, &counts, &plan)?;
+    fn with_layout(eye: &Eye, counts: MeshCounts, layout: Layout) -> Result<Self> {
+        let (nodes, triangles) = Self::split(eye, &counts, &layout)?;
         // θ by central differences of the node positions at Rd ± ε (same topology). ε is far
         // inside the geometric limits r_c < Rd < R0 even at the ends of the accepted range.
         let eps = 1e-6 * eye.detachment().min(eye.detachment_radius - eye.lens_edge_radius);
         let shifted = |by: f64| Eye { detachment_radius: eye.detachment_radius + by, ..*eye };
-        let (plus, _) = Self::split(&shifted(eps), &counts, &plan)?;
-        let (minus, _) = Self::split(&shifted(-eps), &counts, &plan)?;
+        let (plus, _) = Self::split(&shifted(eps), &counts, &layout)?;
+        let (minus, _) = Self::split(&shifted(-eps), &counts, &layout)?;
         let theta = plus.iter().zip(&minus).map(|(p, q)| [(p[0] - q[0]) / (2.0 * eps), (p[1] - q[1]) / (2.0 * eps)]).collect();
         let d0 = eye.lens_distance;
         let rd = eye.detachment_radius;
@@ -414,7 +482,7 @@ impl Mesh {
             }
         }
         let locator = Locator::new(&nodes, &triangles);
-        Ok(Self { eye: *eye, counts, plan, nodes, tags, triangles, theta, locator })
+        Ok(Self { eye: *eye, counts, layout, nodes, tags, triangles, theta, locator })
     }
 
     /// The mesh for target edge length `h`: [`MeshCounts::for_size`], refined where that leaves an
@@ -440,13 +508,13 @@ impl Mesh {
         ))
     }
 
-    /// Node positions and P2 triangles after the refinement `plan` and the Alfeld split (node
-    /// order independent of Rd).
-    fn split(eye: &Eye, counts: &MeshCounts, plan: &Plan) -> Result<(Vec<[f64; 2]>, Vec<Triangle>)> {
-        let (vertices, macros) = macro_mesh(eye, counts);
-        let (mut cells, _) = bisection(eye, &vertices, &macros, Some(&plan.rotations));
+    /// Node positions and P2 triangles of `layout` and the Alfeld split (node order independent
+    /// of Rd).
+    fn split(eye: &Eye, counts: &MeshCounts, layout: &Layout) -> Result<(Vec<[f64; 2]>, Vec<Triangle>)> {
+        let (vertices, macros) = macro_mesh(eye, counts, &layout.ray_cells);
+        let (mut cells, _) = bisection(eye, &vertices, &macros, Some(&layout.plan.rotations));
         let place = |shape, p, q| halfway(eye, shape, p, q);
-        for &k in &plan.refined {
+        for &k in &layout.plan.refined {
             if !cells.is_live(k) {
                 return Err(VitreousError::NonConvergence("the mesh refinement towards a cannot be replayed".into()));
             }
@@ -519,9 +587,10 @@ impl Mesh {
             let l2 = ((b[0] - a[0]) * (x[1] - a[1]) - (x[0] - a[0]) * (b[1] - a[1])) / det;
             element::outside(&[l1, l2]) <= 0.5
         };
-        let first = candidates.iter().filter(|&&t| near(t)).find_map(|&t| {
-            element::newton_inverse(&self.geometry(t), x, [1.0 / 3.0, 1.0 / 3.0]).filter(|xi| element::outside(xi) <= 0.0).map(|xi| (t, xi))
-        });
+        let first = candidates
+            .iter()
+            .filter(|&&t| near(t))
+            .find_map(|&t| element::newton_inverse(&self.geometry(t), x, [1.0 / 3.0, 1.0 / 3.0]).filter(|xi| element::outside(xi) <= 0.0).map(|xi| (t, xi)));
         if first.is_some() {
             return first;
         }

@@ -12,10 +12,11 @@ use crate::modal::{Dominant, ModalBasis, Mode};
 use crate::params::{DetachedLaw, DetachedWall, FeFamilies, ModelKind, Problem};
 use crate::trial::Component;
 
-/// Lanczos shift s relative to the slowest shear-wave scale min G/ρ: λ1 lies well above it
-/// (λ1 ≥ 2.4 G/ρ: ω1 ≥ 1.55 over the whole δ range), and a near-kernel deformation (λ ≲ 1e-5,
-/// in the thinnest S2 at δ = 0.001; see `kernel_dimension`) maps to λ/s² ≲ 2e-4, far below the
-/// 1/λ_N ≳ 5e-3 of the modes kept under T′ (eigen.rs), so it never competes with them.
+/// Lanczos shift s relative to the slowest shear-wave scale min G/ρ: the lowest genuine modes
+/// lie above it (excited family λ1 ≥ 2.4 G/ρ, ω1 ≥ 1.55, over the whole δ range; the other
+/// family's down to λ1 = 0.58 G/ρ at δ = 0.53), and a near-kernel deformation (λ → 0 with h)
+/// maps to λ/s², mostly below the 1/λ_N ≳ 5e-3 of the modes kept under T′; one that does not
+/// is set apart (eigen.rs, `lowest_modes`).
 const SHIFT_FRACTION: f64 = 0.3;
 
 /// Width of the virtual extension's support beyond C4 (over R̄): fixed, not in mesh sizes, so θ
@@ -30,7 +31,8 @@ fn extension_width(eye: &Eye) -> f64 {
 /// on every S2 triangle — N_S2 free dofs of S2 alone under 3 constraints per triangle. The
 /// constraints are independent except, with a clamped detached wall, for one combination (the
 /// discrete trace of ∫ r⁻² γ dA = ∮ F·n ds = 0 for F = r⁻²(v e_r + u e_φ), γ = r² div F), which
-/// leaves one more deformation of vanishing energy (λ ≈ 1e-7, → 0 with h): so the count is
+/// leaves one more deformation of vanishing energy (λ → 0 with h; 3.6e-5 at δ = 0.436 on h = 0.25,
+/// set apart by the eigensolver like any near-kernel deformation): so the count is
 /// N_S2 − 3 n_S2 + 1 (clamped) or N_S2 − 3 n_S2 (free). tests/fe.rs checks it against the zero
 /// eigenvalues of a dense solve.
 pub fn kernel_dimension(mesh: &Mesh, dofs: &DofMap, wall: DetachedWall) -> usize {
