@@ -169,7 +169,7 @@ fn fe_modes_are_mass_orthonormal_eigenvectors() {
         for (a, ma) in modes.iter().enumerate() {
             let (ka, mass_a) = ([0, 1].map(|s| symmetric_product(&system.stiffness[s], &ma.coefficients)), symmetric_product(&system.mass, &ma.coefficients));
             let energy: f64 = (0..2).map(|s| 2.0 * ka[s].iter().zip(&ma.coefficients).map(|(x, y)| x * y).sum::<f64>()).sum();
-            // 1e-6 (the eigensolver's own check of each pair): the incompressible penalty (λ = 1e6 G)
+            // 1e-6: the incompressible penalty (λ = 1e6 G)
             // makes K's entries large, and a product with K loses up to about 1e-6 to rounding
             // (measured: 5.5e-7 for the third mode, 8e-8 on the earlier mesh with fewer S2 cells).
             assert!((energy - ma.omega * ma.omega).abs() <= 1e-6 * ma.omega * ma.omega, "{model:?} {law:?} mode {a}: Rayleigh {energy} vs ω² {}", ma.omega * ma.omega);
@@ -313,6 +313,24 @@ fn every_corner_of_the_accepted_inputs_computes_finite_fields() {
                     }
                 }
             }
+        }
+    }
+}
+
+#[test]
+fn the_finest_accepted_mesh_computes_for_every_law() {
+    // h = 0.015 is the smallest mesh size the validator accepts. It was refused with the
+    // shear-only law (spurious Ritz values from slivers at a, then shift raises that lost the
+    // other family's lowest mode) and with the incompressible law (its pairs missed their check
+    // by rounding, 1.04e-6); both families, since the other one has the lowest genuine mode.
+    for law in [DetachedLaw::Shear, DetachedLaw::Incompressible] {
+        let solver = Solver::new(&inputs(ModelKind::Fe, 0.236, DetachedWall::Clamped, law, 0.015)).unwrap_or_else(|e| panic!("{law:?}: {e}"));
+        let (sym, anti) = (omegas(&solver, true), omegas(&solver, false));
+        // Against the h = 0.03 values of the same problem (section 13 of docs/VALIDATION.md):
+        // within 1 % and no lower mode appearing.
+        let coarse = Solver::new(&inputs(ModelKind::Fe, 0.236, DetachedWall::Clamped, law, 0.03)).unwrap();
+        for (fine, coarse) in [(sym[0], omegas(&coarse, true)[0]), (anti[0], omegas(&coarse, false)[0])] {
+            assert!((fine - coarse).abs() < 1e-2 * coarse, "{law:?}: ω1 {fine} at h = 0.015 against {coarse} at h = 0.03");
         }
     }
 }

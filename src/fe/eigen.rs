@@ -305,7 +305,7 @@ fn ritz_pairs(
         x.iter_mut().for_each(|v| *v *= scale);
         let theta = eigen.eigenvalues[i];
         let mapped = if null_space { lambda / (lambda + shift).powi(2) } else { 1.0 / (lambda + shift) };
-        if !(lambda.is_finite() && (mapped - theta).abs() <= 1e-6 * theta.abs()) {
+        if !(lambda.is_finite() && (mapped - theta).abs() <= PAIR_TOLERANCE * theta.abs()) {
             return Err(VitreousError::NonConvergence(format!(
                 "a finite-element mode failed its check: its Rayleigh quotient {lambda:e} does not map onto its Ritz value {theta:e}"
             )));
@@ -315,6 +315,13 @@ fn ritz_pairs(
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     Ok(Eigenpairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect(), static_correction: None })
 }
+
+/// How closely a pair's Rayleigh quotient must map onto its Ritz value ([`ritz_pairs`]). A pair
+/// that is no eigenpair misses by far more (mixed near-kernel pairs: 4e-3 to 0.5); an eigenpair
+/// misses by rounding (in the solve and in the Rayleigh quotient), which grows with K's
+/// conditioning: 1.04e-6 with the
+/// incompressible law's penalty (λ = 1e6 G) at h = 0.015 (that basis was refused at 1e-6).
+const PAIR_TOLERANCE: f64 = 1e-5;
 
 /// Rows of V per block of [`ritz_pairs`]'s product.
 const RITZ_BLOCK: usize = 4096;
