@@ -96,7 +96,7 @@ pub fn lowest_modes(
         // Orthogonal to the kept modes and to the near-kernel pairs set apart.
         pairs.static_correction = operator.static_correction(p, &pairs.vectors[..kept.end]);
     }
-    pairs.values = pairs.values[kept.clone()].to_vec();
+    pairs.values = pairs.values.drain(kept.clone()).collect();
     pairs.vectors = pairs.vectors.drain(kept).collect();
     Ok(pairs)
 }
@@ -293,8 +293,8 @@ fn ritz_pairs(
     for first in (0..n).step_by(RITZ_BLOCK) {
         let rows = RITZ_BLOCK.min(n - first);
         let block = DMatrix::from_fn(rows, basis.len(), |row, k| basis[k][first + row]) * &s;
-        for (x, column) in ritz.iter_mut().zip(block.column_iter()) {
-            x[first..first + rows].iter_mut().zip(column.iter()).for_each(|(xi, &c)| *xi = c);
+        for (x, column) in ritz.iter_mut().zip(block.as_slice().chunks_exact(rows)) {
+            x[first..first + rows].copy_from_slice(column);
         }
     }
     let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(wanted.len());
