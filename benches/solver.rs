@@ -4,11 +4,14 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use vitreous::fields::{FieldGrid, Quantity};
-use vitreous::params::{BasisSize, Inputs, ModelKind};
+use vitreous::params::{BasisSize, Inputs, ModelKind, ReleaseRate};
 use vitreous::solver::{Solver, threshold_row};
 
+/// A model's inputs as the page runs them (www/js/catalog.js): the domain release rate for the
+/// converged models.
 fn inputs(model: ModelKind) -> Inputs {
-    Inputs { model, ..Default::default() }
+    let release_rate = if model.converged() { ReleaseRate::Domain } else { ReleaseRate::Point };
+    Inputs { model, release_rate, ..Default::default() }
 }
 
 /// Every model at its defaults (the meshed models take 0.2–0.5 s each: 10 samples).
@@ -26,7 +29,7 @@ fn fe_mesh(c: &mut Criterion) {
     let mut g = c.benchmark_group("fe_mesh");
     g.sample_size(10);
     for h in [0.12, 0.09, 0.06, 0.045, 0.03] {
-        let i = Inputs { model: ModelKind::Fe, mesh_size: h, ..Default::default() };
+        let i = Inputs { mesh_size: h, ..inputs(ModelKind::Fe) };
         g.bench_function(format!("fe_{h}"), |b| b.iter(|| Solver::new(black_box(&i)).unwrap()));
     }
     g.finish();

@@ -161,9 +161,10 @@ fn gradient(q: &TrialValue, r: f64, e_r: [f64; 2], e_phi: [f64; 2]) -> [f64; 2] 
 /// dε_φφ = e_φ·g_v − ω e_r·∇v − u θ_r/r²
 /// dγ    = e_φ·g_u + e_r·g_v − ω e_r·∇u + ω e_φ·∇v + v θ_r/r²,   g_q = −(∇θ)ᵀ∇q.
 /// ```
-fn strain_change(d: &Displacement, r: f64, e_r: [f64; 2], e_phi: [f64; 2], theta: [f64; 2], grad_theta: &[[f64; 2]; 2]) -> [f64; 3] {
+/// (`gu`, `gv` = ∇u, ∇v of `d`.)
+#[allow(clippy::too_many_arguments)]
+fn strain_change(d: &Displacement, r: f64, e_r: [f64; 2], e_phi: [f64; 2], theta: [f64; 2], grad_theta: &[[f64; 2]; 2], gu: [f64; 2], gv: [f64; 2]) -> [f64; 3] {
     let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
-    let (gu, gv) = (gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi));
     let rotate = |g: [f64; 2]| [0, 1].map(|j| -(grad_theta[0][j] * g[0] + grad_theta[1][j] * g[1]));
     let (hu, hv) = (rotate(gu), rotate(gv));
     let (theta_r, omega) = (dot(theta, e_r), dot(theta, e_phi) / r);
@@ -172,6 +173,46 @@ fn strain_change(d: &Displacement, r: f64, e_r: [f64; 2], e_phi: [f64; 2], theta
         dot(e_phi, hv) - omega * dot(e_r, gv) - d.u.value * theta_r / (r * r),
         dot(e_phi, hu) + dot(e_r, hv) - omega * dot(e_r, gu) + omega * dot(e_phi, gv) + d.v.value * theta_r / (r * r),
     ]
+}
+
+/// Σ_r x_r y_rᵀ over rows r (x_r, y_r: one value per mode), gathered in blocks of rows and
+/// summed by one matrix product per block (the domain probe's forms: count² updates per
+/// quadrature point otherwise, the larger part of a finite-element basis's cost).
+struct OuterSum {
+    x: DMatrix<f64>,
+    y: DMatrix<f64>,
+    rows: usize,
+    sum: DMatrix<f64>,
+}
+
+impl OuterSum {
+    const BLOCK: usize = 512;
+
+    fn new(count: usize) -> Self {
+        Self { x: DMatrix::zeros(Self::BLOCK, count), y: DMatrix::zeros(Self::BLOCK, count), rows: 0, sum: DMatrix::zeros(count, count) }
+    }
+
+    fn push(&mut self, x: impl Fn(usize) -> f64, y: impl Fn(usize) -> f64) {
+        for a in 0..self.sum.ncols() {
+            self.x[(self.rows, a)] = x(a);
+            self.y[(self.rows, a)] = y(a);
+        }
+        self.rows += 1;
+        if self.rows == Self::BLOCK {
+            self.flush();
+        }
+    }
+
+    fn flush(&mut self) {
+        let rows = self.rows;
+        self.sum.gemm_tr(1.0, &self.x.rows(0, rows), &self.y.rows(0, rows), 1.0);
+        self.rows = 0;
+    }
+
+    fn finish(mut self) -> DMatrix<f64> {
+        self.flush();
+        self.sum
+    }
 }
 
 /// The energy release rate as the derivative of the energy with respect to the detachment size,
@@ -210,11 +251,12 @@ impl DomainProbe {
         let vectors: Vec<&[f64]> = moving.iter().map(|&k| basis.modes[k].coefficients.as_slice()).collect();
         let m = &basis.material;
         let eye = &basis.eye;
-        let mut strain_forms = [DMatrix::<f64>::zeros(count, count), DMatrix::<f64>::zeros(count, count)];
+        let mut strain_sums = [OuterSum::new(count), OuterSum::new(count)];
+        let mut inertia_sum = OuterSum::new(count);
         let mut load_form = vec![0.0; count];
         let mut centripetal_form = vec![0.0; count];
-        let mut inertia_form = DMatrix::<f64>::zeros(count, count);
-        for (point, shapes) in basis.shapes.extension(&vectors)? {
+        let extension = basis.shapes.extension(&vectors)?;
+        for (point, shapes) in &extension.points {
             let at = point.at;
             let r = at.r;
             let phi = at.mapped_angle / eye.angle_scale(r).s;
@@ -236,30 +278,54 @@ impl DomainProbe {
             };
             let (g, dg) = along_theta(&|r, phi| eye.load_at(r, phi));
             let centripetal = eye.keeps_centripetal().then(|| along_theta(&|r, phi| eye.centripetal_at(r, phi).unwrap_or_default()));
+            let gradients: Vec<[[f64; 2]; 2]> = shapes.iter().map(|d| [gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi)]).collect();
             let sigma: Vec<[f64; 3]> = shapes.iter().map(|d| stress(m, at.region, &d.strain(r))).collect();
-            let eps: Vec<[f64; 3]> = shapes.iter().map(|d| d.strains(r)).collect();
-            let deps: Vec<[f64; 3]> = shapes.iter().map(|d| strain_change(d, r, e_r, e_phi, theta, &grad)).collect();
-            let transport: Vec<[f64; 2]> = shapes
+            // The strain factor of A per unit σ: w [½ ε div θ + dε].
+            let strain_factor: Vec<[f64; 3]> = shapes
                 .iter()
-                .map(|d| {
-                    let (gu, gv) = (gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi));
-                    [gu[0] * theta[0] + gu[1] * theta[1], gv[0] * theta[0] + gv[1] * theta[1]]
+                .zip(&gradients)
+                .map(|(d, &[gu, gv])| {
+                    let (eps, deps) = (d.strains(r), strain_change(d, r, e_r, e_phi, theta, &grad, gu, gv));
+                    [0, 1, 2].map(|k| w * (0.5 * eps[k] * div + deps[k]))
                 })
                 .collect();
+            // ρ w ∇q θ of u and v.
+            let transport: Vec<[f64; 2]> = gradients.iter().map(|[gu, gv]| [gu, gv].map(|g| rho * w * (g[0] * theta[0] + g[1] * theta[1]))).collect();
             for a in 0..count {
                 let (ua, va) = (shapes[a].u.value, shapes[a].v.value);
                 load_form[a] += w * rho * ((g.0 * ua + g.1 * va) * div + dg.0 * ua + dg.1 * va);
                 if let Some((gc, dgc)) = centripetal {
                     centripetal_form[a] += w * rho * ((gc.0 * ua + gc.1 * va) * div + dgc.0 * ua + dgc.1 * va);
                 }
-                for b in 0..count {
-                    strain_forms[slot][(a, b)] += w * (0.5 * contract(sigma[a], eps[b]) * div + contract(sigma[a], deps[b]));
-                    inertia_form[(a, b)] += w * rho * (ua * transport[b][0] + va * transport[b][1]);
-                }
             }
+            for k in 0..3 {
+                strain_sums[slot].push(|a| sigma[a][k], |b| strain_factor[b][k]);
+            }
+            inertia_sum.push(|a| shapes[a].u.value, |b| transport[b][0]);
+            inertia_sum.push(|a| shapes[a].v.value, |b| transport[b][1]);
         }
-        for form in &mut strain_forms {
-            *form = (&*form + form.transpose()) * 0.5;
+        // Over a half section the mirror half doubles what is even — a pair of one family, a
+        // load with the family it drives (the frame's load the excited family, v even; the
+        // centripetal load the other) — and cancels the rest.
+        let symmetric: Vec<bool> = moving.iter().map(|&k| basis.modes[k].symmetric).collect();
+        let weight = |even: bool| {
+            if !extension.half {
+                1.0
+            } else if even {
+                2.0
+            } else {
+                0.0
+            }
+        };
+        let fold = |form: DMatrix<f64>| DMatrix::from_fn(count, count, |a, b| weight(symmetric[a] == symmetric[b]) * form[(a, b)]);
+        let strain_forms = strain_sums.map(|s| {
+            let form = fold(s.finish());
+            (&form + form.transpose()) * 0.5
+        });
+        let inertia_form = fold(inertia_sum.finish());
+        for (a, &sym) in symmetric.iter().enumerate() {
+            load_form[a] *= weight(sym);
+            centripetal_form[a] *= weight(!sym);
         }
         Ok(Self { moving, strain_forms, load_form, centripetal_form, inertia_form, tangent_projection: eye.wall_tangent_projection() })
     }
@@ -298,7 +364,10 @@ impl DomainProbe {
     /// G of a static displacement with coefficients `c` (one vector over the basis's shape
     /// functions) under a constant frame acceleration `acceleration`: the compliance check.
     pub fn static_release(basis: &ModalBasis, c: &[f64], acceleration: f64) -> Result<f64> {
-        let single = ModalBasis { modes: vec![crate::modal::Mode { participation: 1.0, centripetal_participation: 0.0, coefficients: c.to_vec(), ..basis.modes[0].clone() }], ..basis.clone() };
+        let single = ModalBasis {
+            modes: vec![crate::modal::Mode { participation: 1.0, centripetal_participation: 0.0, coefficients: c.to_vec(), ..basis.modes[0].clone() }],
+            ..basis.clone()
+        };
         let probe = Self::new(&single)?;
         Ok(probe.tangent_projection * (probe.strain_forms[0][(0, 0)] + probe.strain_forms[1][(0, 0)] + acceleration * probe.load_form[0]))
     }

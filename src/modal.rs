@@ -73,6 +73,18 @@ pub struct ExtensionPoint {
     pub grad_theta: [[f64; 2]; 2],
 }
 
+/// The quadrature of the virtual extension θ ([`ShapeSpace::extension`]).
+#[derive(Debug, Clone)]
+pub struct Extension {
+    /// Each point with the displacement of each coefficient vector there.
+    pub points: Vec<(ExtensionPoint, Vec<Displacement>)>,
+    /// The points cover only the half section φ ≥ 0 (the finite elements' half mesh). The other
+    /// half is their mirror image, where the product of two fields of one symmetry family (v
+    /// even, or v odd, in φ) takes the same value and of two families the opposite: a form's
+    /// integral over the section is twice the half's for a pair of one family and zero otherwise.
+    pub half: bool,
+}
+
 /// A fixed set of locations prepared for repeated evaluation (a field grid): each call combines
 /// the shapes with new coefficients.
 pub trait EvaluationPlan: std::fmt::Debug + Send + Sync {
@@ -96,7 +108,7 @@ pub trait ShapeSpace: std::fmt::Debug + Send + Sync {
     fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>>;
     /// The quadrature of the virtual detachment extension θ over its support, with the
     /// displacement of each coefficient vector of `vectors` at each of its points.
-    fn extension(&self, vectors: &[&[f64]]) -> Result<Vec<(ExtensionPoint, Vec<Displacement>)>>;
+    fn extension(&self, vectors: &[&[f64]]) -> Result<Extension>;
     /// The separable trials, in order (empty for finite elements).
     fn trials(&self) -> &[Trial];
 }

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use crate::error::Result;
 use crate::geometry::{AngleScale, Eye, Region, angular_rule, gauss_legendre};
-use crate::modal::{Displacement, EvaluationPlan, ExtensionPoint, Location, ShapeSpace};
+use crate::modal::{Displacement, EvaluationPlan, Extension, ExtensionPoint, Location, ShapeSpace};
 use crate::trial::{Angular, Component, RadialValue, Trial, TrialValue};
 
 /// The trials of one basis on one eye.
@@ -102,10 +102,10 @@ impl ShapeSpace for SeparableShapes {
         Ok(Box::new(SeparablePlan { trials: self.trials.iter().map(|t| (t.component, t.n)).collect(), rings, angular, count: locations.len() }))
     }
 
-    fn extension(&self, vectors: &[&[f64]]) -> Result<Vec<(ExtensionPoint, Vec<Displacement>)>> {
+    fn extension(&self, vectors: &[&[f64]]) -> Result<Extension> {
         let rule = ring_extension_rule(&self.eye);
         let locations: Vec<Location> = rule.iter().map(|p| p.at).collect();
-        Ok(rule.into_iter().zip(self.evaluate(&locations, vectors)?).collect())
+        Ok(Extension { points: rule.into_iter().zip(self.evaluate(&locations, vectors)?).collect(), half: false })
     }
 
     fn trials(&self) -> &[Trial] {

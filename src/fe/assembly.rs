@@ -113,6 +113,8 @@ pub(crate) struct PointKinematics {
     pub x: [f64; 2],
     /// Barycentric coordinates: the P1 basis of the projections.
     pub barycentric: [f64; 3],
+    /// The six shape functions' values.
+    pub shape: [f64; 6],
     pub uv: Vec<(TrialValue, TrialValue)>,
     pub strain: Vec<[f64; 3]>,
 }
@@ -135,7 +137,7 @@ pub(crate) fn kinematics(mesh: &Mesh, t: usize, representation: Representation) 
                     uv.push((u, v));
                 }
             }
-            Ok(PointKinematics { weight: w * p.det, x: p.x, barycentric: [1.0 - xi - eta, xi, eta], uv, strain })
+            Ok(PointKinematics { weight: w * p.det, x: p.x, barycentric: [1.0 - xi - eta, xi, eta], shape: p.values, uv, strain })
         })
         .collect()
 }
@@ -177,6 +179,9 @@ pub struct System {
     /// Number of triangles of S2 whose shear strain is projected (for the kernel count).
     pub projected_shear_triangles: usize,
 }
+
+/// Local dofs of a triangle at most: six nodes, two components.
+const MAX_LOCAL: usize = 12;
 
 /// Shear modulus and Lamé λ of the law of `region` (λ = 0 for the shear-only law).
 fn moduli(material: &Material, region: Region) -> (f64, f64) {
@@ -291,33 +296,44 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
     let mut p = vec![0.0; dofs.count];
     let mut centripetal_load = vec![0.0; dofs.count];
     let mut projected_shear_triangles = 0;
-    let mut ke = DMatrix::<f64>::zeros(nl, nl);
-    let mut me = DMatrix::<f64>::zeros(nl, nl);
+    // Lower triangles of the element matrices, and the mass of the six scalar shape functions:
+    // the mass couples local dofs a = (i, c), b = (j, d) by N_i N_j ê_c·ê_d (u_a u_b + v_a v_b is
+    // rotation-invariant), so it is N_i N_j where the components agree and exactly zero elsewhere.
+    let mut ke = [[0.0; MAX_LOCAL]; MAX_LOCAL];
+    let mut shape_mass = [[0.0; 6]; 6];
     for (t, (tri, local)) in mesh.triangles.iter().zip(&locals).enumerate() {
         let points = kinematics(mesh, t, dofs.representation)?;
         let (g, lambda) = moduli(material, tri.region);
         let rho = if tri.region == Region::Attached { material.rho1 } else { material.rho2 };
         let shear_only = tri.region == Region::Detached && material.detached_law == DetachedLaw::Shear;
-        ke.fill(0.0);
-        me.fill(0.0);
+        ke.iter_mut().for_each(|row| row.fill(0.0));
+        shape_mass.iter_mut().for_each(|row| row.fill(0.0));
         for q in &points {
             let (r, phi) = (q.x[0].hypot(q.x[1]), q.x[1].atan2(q.x[0]));
             let (g_r, g_phi) = mesh.eye.load_at(r, phi);
             let centripetal = mesh.eye.centripetal_at(r, phi);
-            for a in 0..nl {
-                let Some(ia) = local[a] else { continue };
+            let w_rho = q.weight * rho;
+            for (a, &ia) in local.iter().enumerate() {
+                let Some(ia) = ia else { continue };
                 let (ua, va) = q.uv[a];
-                p[ia] += q.weight * rho * (g_r * ua.value + g_phi * va.value);
+                p[ia] += w_rho * (g_r * ua.value + g_phi * va.value);
                 if let Some((c_r, c_phi)) = centripetal {
-                    centripetal_load[ia] += q.weight * rho * (c_r * ua.value + c_phi * va.value);
+                    centripetal_load[ia] += w_rho * (c_r * ua.value + c_phi * va.value);
                 }
-                let ea = q.strain[a];
-                for b in 0..=a {
-                    let (ub, vb) = q.uv[b];
-                    me[(a, b)] += q.weight * rho * (ua.value * ub.value + va.value * vb.value);
-                    if !shear_only {
-                        let eb = q.strain[b];
-                        ke[(a, b)] += q.weight * (2.0 * g * (ea[0] * eb[0] + ea[1] * eb[1]) + g * ea[2] * eb[2]);
+            }
+            for i in 0..6 {
+                for j in 0..=i {
+                    shape_mass[i][j] += w_rho * q.shape[i] * q.shape[j];
+                }
+            }
+            if !shear_only {
+                // 2G(ε_rr ε'_rr + ε_φφ ε'_φφ) + G γ γ', the weight and moduli folded into one side.
+                let (w2g, wg) = (2.0 * g * q.weight, g * q.weight);
+                for a in 0..nl {
+                    let ea = q.strain[a];
+                    let scaled = [w2g * ea[0], w2g * ea[1], wg * ea[2]];
+                    for (kab, eb) in ke[a][..=a].iter_mut().zip(&q.strain) {
+                        *kab += scaled[0] * eb[0] + scaled[1] * eb[1] + scaled[2] * eb[2];
                     }
                 }
             }
@@ -331,7 +347,12 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
             (trace, lambda)
         };
         if modulus != 0.0 {
-            ke += projected.transpose() * &mass_p * &projected * modulus;
+            let weighted = &mass_p * &projected * modulus;
+            for a in 0..nl {
+                for b in 0..=a {
+                    ke[a][b] += (0..3).map(|k| projected[(k, a)] * weighted[(k, b)]).sum::<f64>();
+                }
+            }
         }
         let stiffness = &mut k_values[usize::from(tri.region == Region::Detached)];
         for a in 0..nl {
@@ -339,8 +360,10 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
             for b in 0..=a {
                 let Some(ib) = local[b] else { continue };
                 let slot = pattern.slot(ia.max(ib), ia.min(ib));
-                stiffness[slot] += ke[(a, b)];
-                m_values[slot] += me[(a, b)];
+                stiffness[slot] += ke[a][b];
+                if a % per_node == b % per_node {
+                    m_values[slot] += shape_mass[a / per_node][b / per_node];
+                }
             }
         }
     }
@@ -358,7 +381,8 @@ pub struct Symmetric {
 }
 
 impl Symmetric {
-    /// From the lower triangle.
+    /// From the lower triangle, without its stored zeros (half of the mass matrix's entries in
+    /// the Cartesian representation: it couples no two different components).
     pub fn from_lower(lower: &SparseColMat<usize, f64>) -> Self {
         let n = lower.ncols();
         let a = lower.as_ref();
@@ -366,7 +390,11 @@ impl Symmetric {
         let mut count = vec![0usize; n + 1];
         let (col_ptr, row_idx, values) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
         for j in 0..n {
-            for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                let i = row_idx[k];
+                if values[k] == 0.0 {
+                    continue;
+                }
                 count[j + 1] += 1;
                 if i != j {
                     count[i + 1] += 1;
@@ -382,6 +410,9 @@ impl Symmetric {
         for j in 0..n {
             for k in col_ptr[j]..col_ptr[j + 1] {
                 let i = row_idx[k];
+                if values[k] == 0.0 {
+                    continue;
+                }
                 row_idx_out[next[j]] = i;
                 values_out[next[j]] = values[k];
                 next[j] += 1;

@@ -11,7 +11,7 @@ use crate::fe::assembly::{DofMap, Family, Representation, kinematics, projection
 use crate::fe::element::{self, PolarFrame, polar_kinematics};
 use crate::fe::mesh::Mesh;
 use crate::geometry::Eye;
-use crate::modal::{Displacement, EvaluationPlan, ExtensionPoint, Location, ShapeSpace};
+use crate::modal::{Displacement, EvaluationPlan, Extension, ExtensionPoint, Location, ShapeSpace};
 use crate::trial::{Trial, TrialValue, strains};
 
 /// The projections of one triangle (see assembly.rs): M_p⁻¹B for the trace and for γ.
@@ -52,14 +52,9 @@ impl FeSpace {
     }
 
     /// The displacement at a sited point of each coefficient vector of `vectors`, with its
-    /// projections: the kinematics of every local dof once, then one combination per vector.
+    /// projections: the kinematics of every local dof once, then one combination per vector
+    /// (each family's part mirrored with its parities where the point is the mirror image).
     fn displacements(&self, sited: &Sited, point: &element::MappedPoint, projection: &Projections, vectors: &[&[f64]]) -> Vec<Displacement> {
-        let (plain, mirrored) = self.displacements_and_mirror(sited, point, projection, vectors);
-        if sited.mirrored { mirrored } else { plain }
-    }
-
-    /// [`Self::displacements`] at the point and at its mirror image (y → −y) from one pass.
-    fn displacements_and_mirror(&self, sited: &Sited, point: &element::MappedPoint, projection: &Projections, vectors: &[&[f64]]) -> (Vec<Displacement>, Vec<Displacement>) {
         let kinds = self.representation.kinds();
         let per_node = kinds.len();
         let nodes = self.mesh.triangles[sited.triangle].nodes;
@@ -75,15 +70,21 @@ impl FeSpace {
                 (u, v, [projected[0] - (e[0] + e[1]), projected[1] - e[2]])
             })
             .collect();
+        // Per family: (local dof, coefficient index) of the triangle's free dofs.
+        let slots: Vec<(Family, Vec<(usize, usize)>)> = self
+            .families
+            .iter()
+            .map(|(dofs, offset)| (dofs.family, (0..local.len()).filter_map(|l| dofs.index[nodes[l / per_node] * per_node + l % per_node].map(|k| (l, offset + k))).collect()))
+            .collect();
         vectors
             .iter()
             .map(|c| {
-                let (mut plain, mut mirrored) = (Displacement::default(), Displacement::default());
-                for (dofs, offset) in &self.families {
+                let mut total = Displacement::default();
+                for (family, free) in &slots {
                     let mut d = Displacement::default();
-                    for (l, (u, v, correction)) in local.iter().enumerate() {
-                        let Some(k) = dofs.index[nodes[l / per_node] * per_node + l % per_node] else { continue };
-                        let value = c[offset + k];
+                    for &(l, k) in free {
+                        let (u, v, correction) = &local[l];
+                        let value = c[k];
                         if value != 0.0 {
                             d.u.add_scaled(u, value);
                             d.v.add_scaled(v, value);
@@ -91,13 +92,14 @@ impl FeSpace {
                             d.projection[1] += value * correction[1];
                         }
                     }
-                    plain.add_scaled(&d, 1.0);
-                    mirror(&mut d, dofs.family);
-                    mirrored.add_scaled(&d, 1.0);
+                    if sited.mirrored {
+                        mirror(&mut d, *family);
+                    }
+                    total.add_scaled(&d, 1.0);
                 }
-                (plain, mirrored)
+                total
             })
-            .unzip()
+            .collect()
     }
 }
 
@@ -161,12 +163,13 @@ impl ShapeSpace for FeSpace {
         Ok(Box::new(FePlan { space: self.clone(), points }))
     }
 
-    fn extension(&self, vectors: &[&[f64]]) -> Result<Vec<(ExtensionPoint, Vec<Displacement>)>> {
+    /// Over the half mesh (φ ≥ 0): the mirror half follows from the families' symmetry.
+    fn extension(&self, vectors: &[&[f64]]) -> Result<Extension> {
         let mesh = &self.mesh;
         let rd = mesh.eye.detachment_radius;
         let hat = |x: [f64; 2]| (1.0 - (x[0].hypot(x[1]) - rd).max(0.0) / self.extension_width).max(0.0);
         let theta: Vec<[f64; 2]> = mesh.nodes.iter().zip(&mesh.theta).map(|(x, t)| [hat(*x) * t[0], hat(*x) * t[1]]).collect();
-        let mut out = Vec::new();
+        let mut points = Vec::new();
         for (t, tri) in mesh.triangles.iter().enumerate() {
             if tri.nodes.iter().all(|&n| theta[n] == [0.0, 0.0]) {
                 continue;
@@ -187,20 +190,12 @@ impl ShapeSpace for FeSpace {
                 let r = point.x[0].hypot(point.x[1]);
                 let phi = point.x[1].atan2(point.x[0]);
                 let s = mesh.eye.angle_scale(r).s;
-                let (plain, mirrored) = self.displacements_and_mirror(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, &projection, vectors);
-                for (sign, shapes) in [(1.0, plain), (-1.0, mirrored)] {
-                    let at = Location { r, mapped_angle: sign * phi * s, region: tri.region };
-                    let extension = ExtensionPoint {
-                        at,
-                        weight: w * point.det,
-                        theta: [th[0], sign * th[1]],
-                        grad_theta: [[grad[0][0], sign * grad[0][1]], [sign * grad[1][0], grad[1][1]]],
-                    };
-                    out.push((extension, shapes));
-                }
+                let shapes = self.displacements(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, &projection, vectors);
+                let at = Location { r, mapped_angle: phi * s, region: tri.region };
+                points.push((ExtensionPoint { at, weight: w * point.det, theta: th, grad_theta: grad }, shapes));
             }
         }
-        Ok(out)
+        Ok(Extension { points, half: true })
     }
 
     fn trials(&self) -> &[Trial] {

@@ -117,7 +117,10 @@ async function benchApi(page, { reps, slowReps }) {
       if (b > 1) batches[name] = b;
       return med(xs);
     };
-    const inputsFor = (model, extra = {}) => ({ ...v.defaultInputs(), model, ...extra });
+    // A model's inputs as the page runs them (www/js/catalog.js): the domain release rate for the
+    // converged models.
+    const CONVERGED = new Set(v.catalog().models.filter(m => m.converged).map(m => m.name));
+    const inputsFor = (model, extra = {}) => ({ ...v.defaultInputs(), model, ...(CONVERGED.has(model) ? { release_rate: 'domain' } : {}), ...extra });
     const free = s => { try { s.free(); } catch { /* already freed */ } };
     // Every model of the catalog; the slow ones (FE: the basis takes 0.2–0.8 s) get fewer repetitions
     // and no live threshold path (the page ships their tables, scripts/converged_tables.py).
