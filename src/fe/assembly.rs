@@ -10,6 +10,8 @@
 //! — the pressure of the mixed u–p form eliminated triangle by triangle, so ν → 0.5 does not lock,
 //! and the shear-only law's zero-energy deformations are exactly those with Π γ = 0.
 
+use std::sync::Arc;
+
 use faer::sparse::{SparseColMat, Triplet};
 use nalgebra::{DMatrix, Matrix3};
 
@@ -165,6 +167,9 @@ pub(crate) fn projections(points: &[PointKinematics]) -> Result<(DMatrix<f64>, [
     Ok((DMatrix::from_fn(3, 3, |i, j| mass[(i, j)]), [&inverse * trace, &inverse * shear]))
 }
 
+/// The projections of one triangle ([`projections`]): M_p⁻¹B for the trace and for γ.
+pub type Projections = [DMatrix<f64>; 2];
+
 /// The assembled half-section problem of one family.
 #[derive(Debug, Clone)]
 pub struct System {
@@ -178,6 +183,9 @@ pub struct System {
     pub centripetal_load: Vec<f64>,
     /// Number of triangles of S2 whose shear strain is projected (for the kernel count).
     pub projected_shear_triangles: usize,
+    /// The projections of every triangle (the same for both families: the shapes' evaluation
+    /// reads them, computed once here).
+    pub projections: Arc<Vec<Projections>>,
 }
 
 /// Local dofs of a triangle at most: six nodes, two components.
@@ -296,6 +304,7 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
     let mut p = vec![0.0; dofs.count];
     let mut centripetal_load = vec![0.0; dofs.count];
     let mut projected_shear_triangles = 0;
+    let mut triangle_projections = Vec::with_capacity(mesh.triangles.len());
     // Lower triangles of the element matrices, and the mass of the six scalar shape functions:
     // the mass couples local dofs a = (i, c), b = (j, d) by N_i N_j ê_c·ê_d (u_a u_b + v_a v_b is
     // rotation-invariant), so it is N_i N_j where the components agree and exactly zero elsewhere.
@@ -339,15 +348,15 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
             }
         }
         // ∫ (Π q_a)(Π q_b) = B̂_aᵀ M_p B̂_b with B̂ = M_p⁻¹ B.
-        let (mass_p, [trace, shear]) = projections(&points)?;
+        let (mass_p, pair) = projections(&points)?;
         let (projected, modulus) = if shear_only {
             projected_shear_triangles += 1;
-            (shear, g)
+            (&pair[1], g)
         } else {
-            (trace, lambda)
+            (&pair[0], lambda)
         };
         if modulus != 0.0 {
-            let weighted = &mass_p * &projected * modulus;
+            let weighted = &mass_p * projected * modulus;
             for a in 0..nl {
                 for b in 0..=a {
                     ke[a][b] += (0..3).map(|k| projected[(k, a)] * weighted[(k, b)]).sum::<f64>();
@@ -366,9 +375,10 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
                 }
             }
         }
+        triangle_projections.push(pair);
     }
     let [k1, k2] = k_values;
-    Ok(System { stiffness: [pattern.matrix(k1), pattern.matrix(k2)], mass: pattern.matrix(m_values), load: p, centripetal_load, dofs, projected_shear_triangles })
+    Ok(System { stiffness: [pattern.matrix(k1), pattern.matrix(k2)], mass: pattern.matrix(m_values), load: p, centripetal_load, dofs, projected_shear_triangles, projections: Arc::new(triangle_projections) })
 }
 
 /// A symmetric sparse matrix for repeated products y = A x: both triangles in compressed columns,

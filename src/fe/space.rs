@@ -4,18 +4,13 @@
 
 use std::sync::Arc;
 
-use nalgebra::DMatrix;
-
 use crate::error::{Result, VitreousError};
-use crate::fe::assembly::{DofMap, Family, Representation, kinematics, projections};
+use crate::fe::assembly::{DofMap, Family, Projections, Representation};
 use crate::fe::element::{self, PolarFrame, polar_kinematics};
 use crate::fe::mesh::Mesh;
 use crate::geometry::Eye;
 use crate::modal::{Displacement, EvaluationPlan, Extension, ExtensionPoint, Location, ShapeSpace};
 use crate::trial::{Trial, TrialValue, strains};
-
-/// The projections of one triangle (see assembly.rs): M_p⁻¹B for the trace and for γ.
-type Projections = [DMatrix<f64>; 2];
 
 /// Finite-element shape functions of one basis.
 #[derive(Debug, Clone)]
@@ -26,6 +21,8 @@ pub struct FeSpace {
     pub families: Vec<(DofMap, usize)>,
     /// Half-width of the virtual extension's support beyond C4 (θ = ψ ∂X/∂Rd, ψ = 1 on C4).
     pub extension_width: f64,
+    /// Every triangle's projections (from the assembly).
+    pub projections: Arc<Vec<Projections>>,
 }
 
 /// Where one location sits in the mesh: triangle, reference point, mirrored or not.
@@ -47,14 +44,11 @@ impl FeSpace {
         Ok(Sited { triangle, xi, mirrored: y < 0.0 })
     }
 
-    fn projections_of(&self, triangle: usize) -> Result<Projections> {
-        Ok(projections(&kinematics(&self.mesh, triangle, self.representation)?)?.1)
-    }
-
     /// The displacement at a sited point of each coefficient vector of `vectors`, with its
     /// projections: the kinematics of every local dof once, then one combination per vector
     /// (each family's part mirrored with its parities where the point is the mirror image).
-    fn displacements(&self, sited: &Sited, point: &element::MappedPoint, projection: &Projections, vectors: &[&[f64]]) -> Vec<Displacement> {
+    fn displacements(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]]) -> Vec<Displacement> {
+        let projection = &self.projections[sited.triangle];
         let kinds = self.representation.kinds();
         let per_node = kinds.len();
         let nodes = self.mesh.triangles[sited.triangle].nodes;
@@ -129,37 +123,25 @@ impl ShapeSpace for FeSpace {
     }
 
     fn evaluate(&self, locations: &[Location], vectors: &[&[f64]]) -> Result<Vec<Vec<Displacement>>> {
-        let mut cache: std::collections::HashMap<usize, Projections> = std::collections::HashMap::new();
         locations
             .iter()
             .map(|at| {
                 let sited = self.site(at)?;
                 let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
-                if let std::collections::hash_map::Entry::Vacant(slot) = cache.entry(sited.triangle) {
-                    slot.insert(self.projections_of(sited.triangle)?);
-                }
-                let projection = &cache[&sited.triangle];
-                Ok(self.displacements(&sited, &point, projection, vectors))
+                Ok(self.displacements(&sited, &point, vectors))
             })
             .collect()
     }
 
     fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>> {
-        let mut cache: std::collections::HashMap<usize, Arc<Projections>> = std::collections::HashMap::new();
-        let mut points = Vec::with_capacity(locations.len());
-        for at in locations {
-            let sited = self.site(at)?;
-            let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
-            let projection = match cache.get(&sited.triangle) {
-                Some(p) => p.clone(),
-                None => {
-                    let p = Arc::new(self.projections_of(sited.triangle)?);
-                    cache.insert(sited.triangle, p.clone());
-                    p
-                }
-            };
-            points.push((sited, point, projection));
-        }
+        let points = locations
+            .iter()
+            .map(|at| {
+                let sited = self.site(at)?;
+                let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+                Ok((sited, point))
+            })
+            .collect::<Result<_>>()?;
         Ok(Box::new(FePlan { space: self.clone(), points }))
     }
 
@@ -174,7 +156,6 @@ impl ShapeSpace for FeSpace {
             if tri.nodes.iter().all(|&n| theta[n] == [0.0, 0.0]) {
                 continue;
             }
-            let projection = self.projections_of(t)?;
             for (xi, eta, w) in element::quadrature() {
                 let point = mesh.map(t, [xi, eta]).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
                 let mut th = [0.0; 2];
@@ -190,7 +171,7 @@ impl ShapeSpace for FeSpace {
                 let r = point.x[0].hypot(point.x[1]);
                 let phi = point.x[1].atan2(point.x[0]);
                 let s = mesh.eye.angle_scale(r).s;
-                let shapes = self.displacements(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, &projection, vectors);
+                let shapes = self.displacements(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, vectors);
                 let at = Location { r, mapped_angle: phi * s, region: tri.region };
                 points.push((ExtensionPoint { at, weight: w * point.det, theta: th, grad_theta: grad }, shapes));
             }
@@ -207,13 +188,13 @@ impl ShapeSpace for FeSpace {
 #[derive(Debug)]
 struct FePlan {
     space: FeSpace,
-    points: Vec<(Sited, element::MappedPoint, Arc<Projections>)>,
+    points: Vec<(Sited, element::MappedPoint)>,
 }
 
 impl EvaluationPlan for FePlan {
     fn for_each(&self, a: &[f64], b: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement)) {
-        for (k, (sited, point, projection)) in self.points.iter().enumerate() {
-            let both = self.space.displacements(sited, point, projection, &[a, b]);
+        for (k, (sited, point)) in self.points.iter().enumerate() {
+            let both = self.space.displacements(sited, point, &[a, b]);
             visit(k, &both[0], &both[1]);
         }
     }
