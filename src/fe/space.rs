@@ -44,19 +44,17 @@ impl FeSpace {
         Ok(Sited { triangle, xi, mirrored: y < 0.0 })
     }
 
-    /// The displacement at a sited point of each coefficient vector of `vectors`.
+    /// The displacement at a sited point of each coefficient vector of `vectors`, with its
+    /// projections: the kinematics of every local dof once, then one combination per vector
+    /// (each family's part mirrored with its parities where the point is the mirror image).
     fn displacements(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]]) -> Vec<Displacement> {
-        self.local_shapes(sited, point).displacements(vectors)
-    }
-
-    /// The shapes at a sited point, with their projections: the kinematics of every local dof.
-    fn local_shapes(&self, sited: &Sited, point: &element::MappedPoint) -> LocalShapes {
         let projection = &self.projections[sited.triangle];
         let kinds = self.representation.kinds();
         let per_node = kinds.len();
         let nodes = self.mesh.triangles[sited.triangle].nodes;
         let barycentric = [1.0 - sited.xi[0] - sited.xi[1], sited.xi[0], sited.xi[1]];
         let frame = PolarFrame::at(point.x);
+        // Per local dof: (u, v) and its projected trace and shear, minus the pointwise ones.
         let local: Vec<(TrialValue, TrialValue, [f64; 2])> = (0..6 * per_node)
             .map(|l| {
                 let (a, comp) = (l / per_node, l % per_node);
@@ -66,38 +64,20 @@ impl FeSpace {
                 (u, v, [projected[0] - (e[0] + e[1]), projected[1] - e[2]])
             })
             .collect();
-        let slots = self
+        // Per family: (local dof, coefficient index) of the triangle's free dofs.
+        let slots: Vec<(Family, Vec<(usize, usize)>)> = self
             .families
             .iter()
             .map(|(dofs, offset)| (dofs.family, (0..local.len()).filter_map(|l| dofs.index[nodes[l / per_node] * per_node + l % per_node].map(|k| (l, offset + k))).collect()))
             .collect();
-        LocalShapes { mirrored: sited.mirrored, local, slots }
-    }
-}
-
-/// What a coefficient vector is combined with at one sited point: per local dof (u, v) and its
-/// projected trace and shear minus the pointwise ones, and per family the (local dof, coefficient
-/// index) of the triangle's free dofs. A field grid keeps these, so a repeated evaluation only
-/// combines.
-#[derive(Debug, Clone)]
-struct LocalShapes {
-    mirrored: bool,
-    local: Vec<(TrialValue, TrialValue, [f64; 2])>,
-    slots: Vec<(Family, Vec<(usize, usize)>)>,
-}
-
-impl LocalShapes {
-    /// The displacement of each coefficient vector of `vectors`, each family's part mirrored with
-    /// its parities where the point is the mirror image.
-    fn displacements(&self, vectors: &[&[f64]]) -> Vec<Displacement> {
         vectors
             .iter()
             .map(|c| {
                 let mut total = Displacement::default();
-                for (family, free) in &self.slots {
+                for (family, free) in &slots {
                     let mut d = Displacement::default();
                     for &(l, k) in free {
-                        let (u, v, correction) = &self.local[l];
+                        let (u, v, correction) = &local[l];
                         let value = c[k];
                         if value != 0.0 {
                             d.u.add_scaled(u, value);
@@ -106,7 +86,7 @@ impl LocalShapes {
                             d.projection[1] += value * correction[1];
                         }
                     }
-                    if self.mirrored {
+                    if sited.mirrored {
                         mirror(&mut d, *family);
                     }
                     total.add_scaled(&d, 1.0);
@@ -159,10 +139,10 @@ impl ShapeSpace for FeSpace {
             .map(|at| {
                 let sited = self.site(at)?;
                 let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
-                Ok(self.local_shapes(&sited, &point))
+                Ok((sited, point))
             })
             .collect::<Result<_>>()?;
-        Ok(Box::new(FePlan { points }))
+        Ok(Box::new(FePlan { space: self.clone(), points }))
     }
 
     /// Over the half mesh (φ ≥ 0): the mirror half follows from the families' symmetry.
@@ -204,16 +184,17 @@ impl ShapeSpace for FeSpace {
     }
 }
 
-/// A field grid's points sited in the mesh, with their shapes.
+/// A field grid's points sited in the mesh.
 #[derive(Debug)]
 struct FePlan {
-    points: Vec<LocalShapes>,
+    space: FeSpace,
+    points: Vec<(Sited, element::MappedPoint)>,
 }
 
 impl EvaluationPlan for FePlan {
     fn for_each(&self, a: &[f64], b: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement)) {
-        for (k, shapes) in self.points.iter().enumerate() {
-            let both = shapes.displacements(&[a, b]);
+        for (k, (sited, point)) in self.points.iter().enumerate() {
+            let both = self.space.displacements(sited, point, &[a, b]);
             visit(k, &both[0], &both[1]);
         }
     }
