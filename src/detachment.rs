@@ -362,10 +362,18 @@ impl DomainProbe {
     }
 
     /// G of a static displacement with coefficients `c` (one vector over the basis's shape
-    /// functions) under a constant frame acceleration `acceleration`: the compliance check.
+    /// functions) under a constant frame acceleration `acceleration`: the compliance check. The
+    /// frame's load moves the excited family, so the displacement is of that family (the fold of a
+    /// half-section extension reads it), whatever family the basis's first mode is of.
     pub fn static_release(basis: &ModalBasis, c: &[f64], acceleration: f64) -> Result<f64> {
         let single = ModalBasis {
-            modes: vec![crate::modal::Mode { participation: 1.0, centripetal_participation: 0.0, coefficients: c.to_vec(), ..basis.modes[0].clone() }],
+            modes: vec![crate::modal::Mode {
+                participation: 1.0,
+                centripetal_participation: 0.0,
+                symmetric: true,
+                coefficients: c.to_vec(),
+                ..basis.modes[0].clone()
+            }],
             ..basis.clone()
         };
         let probe = Self::new(&single)?;

@@ -319,8 +319,8 @@ fn ritz_pairs(
 /// How closely a pair's Rayleigh quotient must map onto its Ritz value ([`ritz_pairs`]). A pair
 /// that is no eigenpair misses by far more (mixed near-kernel pairs: 4e-3 to 0.5); an eigenpair
 /// misses by rounding (in the solve and in the Rayleigh quotient), which grows with K's
-/// conditioning: 1.04e-6 with the
-/// incompressible law's penalty (λ = 1e6 G) at h = 0.015 (that basis was refused at 1e-6).
+/// conditioning: 1.04e-6 with the incompressible law's penalty (λ = 1e6 G) at h = 0.015 (that
+/// basis was refused at 1e-6).
 const PAIR_TOLERANCE: f64 = 1e-5;
 
 /// Rows of V per block of [`ritz_pairs`]'s product.
