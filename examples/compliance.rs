@@ -17,7 +17,7 @@ fn main() {
     let eye0 = Eye::new(problem.lens_distance, delta0, problem.metric).unwrap().with_load(load);
     let mesh = Mesh::new(&eye0, MeshCounts::for_size(&eye0, h)).unwrap();
     let (basis, d, _) = static_response(&problem, mesh.clone(), 1.0).unwrap();
-    let domain = DomainProbe::static_release(&basis, &d, 1.0).unwrap();
+    let domain = DomainProbe::static_release(&basis, &d, 1.0, problem.domain_support).unwrap();
     for step in [0.004, 0.002, 0.001] {
         let energy = |delta: f64| {
             let eye = Eye::new(problem.lens_distance, delta, problem.metric).unwrap().with_load(load);

@@ -14,7 +14,7 @@ fn main() {
         let solver = Solver::new(&inputs).unwrap();
         let mut without = solver.basis.clone();
         without.modes.retain(|m| !m.static_correction);
-        let probe = ReleaseRateProbe::new(&without, ReleaseRate::Domain).unwrap();
+        let probe = ReleaseRateProbe::new(&without, ReleaseRate::Domain, inputs.domain_support).unwrap();
         let response = ModalResponse::new(&without, solver.saccade(20.0).unwrap().frame_motion(solver.problem.scales.time_s, solver.problem.lens_distance));
         let bare = energy_release_curve(&without, &probe, &response, 400).unwrap().g_max;
         println!("modes {n}: corrected {:.7}  bare {:.7}", solver.energy_release(20.0).unwrap().g_max, bare);

@@ -15,6 +15,9 @@ detachment presets, `relative` = (value − reference)/reference with the refere
 model of the same physics on a mesh twice as fine as the default (h/2): `fe-vonly` for the models
 without radial motion (constrained, vonly, fe-vonly), `fe` for those with it (full, fe). For the
 converged models themselves `relative` is then their own discretisation error at the default mesh.
+For the models with the energy-derivative G, each G_max row also holds `support_relative`: the G_max
+of the band support (`--domain-support band`) relative to that of the model's own support — zero
+for exact fields, so a measure of what the discrete fields lack (docs/VALIDATION.md §13, §17).
 """
 
 import argparse
@@ -121,7 +124,7 @@ def headline(model, inputs, presets, amplitudes, run=None):
     for d in presets:
         m = run("modes", "--model", model, "--detachment", d, *flags(inputs))
         sym = [x for x in m["modes"] if x["symmetric"] and not x.get("static_correction")]
-        g = {a: run("err", "--model", model, "--detachment", d, "--amplitude", a, *flags(inputs))["g_max_j_m2"] for a in amplitudes}
+        g = g_max(model, inputs, d, amplitudes, run)
         t = run("threshold", "--model", model, "--detachments", str(d), "--amplitudes", ",".join(map(str, AMPLITUDES)), *flags(inputs))
         row = t["rows"][0]
         crit = t["critical_amplitude"][0]
@@ -131,6 +134,12 @@ def headline(model, inputs, presets, amplitudes, run=None):
             text = "below 10°" if row["g_max_j_m2"][0] >= level else "above 50°"
         out[d] = {"omega1": sym[0]["omega"], "g_max": g, "a_cr": crit, "a_cr_text": text}
     return out
+
+
+def g_max(model, inputs, detachment, amplitudes, run):
+    """G_max (J/m²) at each amplitude."""
+    run = run or cli
+    return {a: run("err", "--model", model, "--detachment", detachment, "--amplitude", a, *flags(inputs))["g_max_j_m2"] for a in amplitudes}
 
 
 def relative(value, reference):
@@ -157,12 +166,18 @@ def uncertainty(presets, amplitudes, reference_mesh, run=None, mesh=None):
         if mesh is not None and info["uses_mesh"]:
             inputs["mesh_size"] = mesh
         ours = headline(model, inputs, presets, amplitudes, run)
+        # The domain G's dependence on the extension's support (the same G for exact fields): the
+        # band support against the model's own, at the model's own mesh.
+        band = {d: g_max(model, dict(inputs, domain_support="band"), d, amplitudes, run) for d in presets} if inputs["release_rate"] == "domain" else None
         rows = {"omega1": [], "g_max": [], "a_cr": []}
         for d in presets:
             o, r = ours[d], ref[d]
             rows["omega1"].append({"detachment": d, "amplitude_deg": None, "value": o["omega1"], "reference": r["omega1"], "relative": relative(o["omega1"], r["omega1"])})
             for a in amplitudes:
-                rows["g_max"].append({"detachment": d, "amplitude_deg": a, "value": o["g_max"][a], "reference": r["g_max"][a], "relative": relative(o["g_max"][a], r["g_max"][a])})
+                row = {"detachment": d, "amplitude_deg": a, "value": o["g_max"][a], "reference": r["g_max"][a], "relative": relative(o["g_max"][a], r["g_max"][a])}
+                if band is not None:
+                    row["support_relative"] = relative(band[d][a], o["g_max"][a])
+                rows["g_max"].append(row)
             row = {"detachment": d, "amplitude_deg": None, "value": o["a_cr"], "reference": r["a_cr"], "relative": relative(o["a_cr"], r["a_cr"])}
             if o["a_cr_text"]:
                 row["value_text"] = o["a_cr_text"]

@@ -266,7 +266,7 @@ pub fn number_text(x: f64) -> String {
     if text.len() > 12 { format!("{x:.6e}") } else { text }
 }
 
-use crate::params::{DetachedLaw, DetachedWall, FeFamilies, LoadField, Metric, ModelKind, ReleaseRate};
+use crate::params::{DetachedLaw, DetachedWall, DomainSupport, FeFamilies, LoadField, Metric, ModelKind, ReleaseRate};
 
 static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
     InputSpec {
@@ -540,6 +540,19 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         rule: "",
         reason: "",
         help: "How G, the energy released per unit growth of the detachment, is computed.",
+        fitted: None,
+    },
+    InputSpec {
+        key: "domain_support",
+        flag: "domain-support",
+        url: "supp",
+        label: "Support of the virtual extension",
+        symbol: "θ",
+        unit: "",
+        kind: InputKind::Choice { options: DomainSupport::options() },
+        rule: "",
+        reason: "",
+        help: "Where the energy-derivative G integrates (energy-derivative G only). Exact fields give the same G on either; the difference is an uncertainty of the discrete G.",
         fitted: None,
     },
     InputSpec {

@@ -8,6 +8,7 @@ use crate::error::{Result, VitreousError};
 use crate::geometry::{Region, gauss_legendre};
 use crate::modal::{Displacement, Location, ModalBasis, driven_modes, total_stress};
 use crate::oscillator::State;
+use crate::params::{DomainSupport, ReleaseRate};
 use crate::saccade::FrameMotion;
 use crate::trial::{TrialValue, damping, density, stress};
 
@@ -243,8 +244,8 @@ pub struct DomainProbe {
 }
 
 impl DomainProbe {
-    /// The forms of `basis` over its modes with nonzero participation.
-    pub fn new(basis: &ModalBasis) -> Result<Self> {
+    /// The forms of `basis` over its modes with nonzero participation, θ on `support`.
+    pub fn new(basis: &ModalBasis, support: DomainSupport) -> Result<Self> {
         let driven = driven_modes(basis);
         let moving: Vec<usize> = (0..basis.modes.len()).filter(|&k| driven[k] != (0.0, 0.0)).collect();
         let count = moving.len();
@@ -255,7 +256,7 @@ impl DomainProbe {
         let mut inertia_sum = OuterSum::new(count);
         let mut load_form = vec![0.0; count];
         let mut centripetal_form = vec![0.0; count];
-        let extension = basis.shapes.extension(&vectors)?;
+        let extension = basis.shapes.extension(&vectors, support)?;
         for (point, shapes) in &extension.points {
             let at = point.at;
             let r = at.r;
@@ -364,8 +365,8 @@ impl DomainProbe {
     /// G of a static displacement with coefficients `c` (one vector over the basis's shape
     /// functions) under a constant frame acceleration `acceleration`: the compliance check. The
     /// frame's load moves the excited family, so the displacement is of that family (the fold of a
-    /// half-section extension reads it), whatever family the basis's first mode is of.
-    pub fn static_release(basis: &ModalBasis, c: &[f64], acceleration: f64) -> Result<f64> {
+    /// half-section extension reads it), whatever family the basis's first mode is of. θ on `support`.
+    pub fn static_release(basis: &ModalBasis, c: &[f64], acceleration: f64, support: DomainSupport) -> Result<f64> {
         let single = ModalBasis {
             modes: vec![crate::modal::Mode {
                 participation: 1.0,
@@ -376,7 +377,7 @@ impl DomainProbe {
             }],
             ..basis.clone()
         };
-        let probe = Self::new(&single)?;
+        let probe = Self::new(&single, support)?;
         Ok(probe.tangent_projection * (probe.strain_forms[0][(0, 0)] + probe.strain_forms[1][(0, 0)] + acceleration * probe.load_form[0]))
     }
 }
@@ -389,10 +390,11 @@ pub enum ReleaseRateProbe {
 }
 
 impl ReleaseRateProbe {
-    pub fn new(basis: &ModalBasis, kind: crate::params::ReleaseRate) -> Result<Self> {
+    /// `support` is read by the domain probe only.
+    pub fn new(basis: &ModalBasis, kind: ReleaseRate, support: DomainSupport) -> Result<Self> {
         Ok(match kind {
-            crate::params::ReleaseRate::Point => Self::Point(EnergyReleaseProbe::new(basis)?),
-            crate::params::ReleaseRate::Domain => Self::Domain(DomainProbe::new(basis)?),
+            ReleaseRate::Point => Self::Point(EnergyReleaseProbe::new(basis)?),
+            ReleaseRate::Domain => Self::Domain(DomainProbe::new(basis, support)?),
         })
     }
 

@@ -7,7 +7,7 @@ use serde::Serialize;
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Eye, Region};
 use crate::oscillator::{Oscillator, PULSE_TERMS, PolynomialPulse, State, Transition};
-use crate::params::{Material, ModelKind};
+use crate::params::{DomainSupport, Material, ModelKind};
 use crate::saccade::FrameMotion;
 use crate::trial::{Component, Strain, Trial, TrialValue, damping, strains, stress};
 
@@ -106,9 +106,9 @@ pub trait ShapeSpace: std::fmt::Debug + Send + Sync {
     fn evaluate(&self, locations: &[Location], vectors: &[&[f64]]) -> Result<Vec<Vec<Displacement>>>;
     /// `locations` prepared for repeated evaluation.
     fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>>;
-    /// The quadrature of the virtual detachment extension θ over its support, with the
+    /// The quadrature of the virtual detachment extension θ over its `support`, with the
     /// displacement of each coefficient vector of `vectors` at each of its points.
-    fn extension(&self, vectors: &[&[f64]]) -> Result<Extension>;
+    fn extension(&self, vectors: &[&[f64]], support: DomainSupport) -> Result<Extension>;
     /// The separable trials, in order (empty for finite elements).
     fn trials(&self) -> &[Trial];
 }

@@ -161,6 +161,18 @@ crate::choices! {
     }
 }
 
+crate::choices! {
+    /// Where the virtual extension θ of the energy-derivative release rate is non-zero. For exact
+    /// fields G does not depend on it (docs/MODEL.md §9), so the spread between the two measures
+    /// what the discrete fields lack (docs/VALIDATION.md §17).
+    pub enum DomainSupport for "domain_support" {
+        Widest = "widest", "the model's widest",
+            "θ = ∂X/∂Rd in all of S1 for the finite-element models; the seed models integrate the band.";
+        Band = "band", "a band around C4",
+            "θ also falls to zero inside S1, at Rd − min(0.1, (Rd − r_c)/2), for every model (the seed models' support).";
+    }
+}
+
 /// Number of trial functions in each family (Eqs. 4.24–4.27).
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -218,6 +230,8 @@ pub struct Inputs {
     pub detached_wall: DetachedWall,
     pub load: LoadField,
     pub release_rate: ReleaseRate,
+    /// The support of the domain release rate's virtual extension.
+    pub domain_support: DomainSupport,
     /// Target edge length of the finite-element mesh, as a fraction of the eye radius.
     pub mesh_size: f64,
     /// Modes the finite-element models keep per symmetry family.
@@ -260,6 +274,7 @@ impl Default for Inputs {
             detached_wall: DetachedWall::Clamped,
             load: LoadField::Printed,
             release_rate: ReleaseRate::Point,
+            domain_support: DomainSupport::Widest,
             mesh_size: DEFAULT_MESH_SIZE,
             fe_modes: 12,
             fe_families: FeFamilies::Excited,
@@ -344,6 +359,7 @@ pub struct Problem {
     pub detached_wall: DetachedWall,
     pub load: LoadField,
     pub release_rate: ReleaseRate,
+    pub domain_support: DomainSupport,
     pub fe: FeSettings,
     /// Critical energy release rate 4γ (2γ at a + 2γ at b), nondimensional.
     pub critical_energy_release: f64,
@@ -498,6 +514,7 @@ impl Inputs {
             detached_wall: self.detached_wall,
             load: self.load,
             release_rate: self.release_rate,
+            domain_support: self.domain_support,
             fe: FeSettings { mesh_size, modes: fe_modes, families: self.fe_families },
             critical_energy_release: 4.0 * bond / scales.energy_release_j_m2,
         })

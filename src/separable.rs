@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use crate::error::Result;
 use crate::geometry::{AngleScale, Eye, Region, angular_rule, gauss_legendre};
 use crate::modal::{Displacement, EvaluationPlan, Extension, ExtensionPoint, Location, ShapeSpace};
+use crate::params::DomainSupport;
 use crate::trial::{Angular, Component, RadialValue, Trial, TrialValue};
 
 /// The trials of one basis on one eye.
@@ -102,7 +103,8 @@ impl ShapeSpace for SeparableShapes {
         Ok(Box::new(SeparablePlan { trials: self.trials.iter().map(|t| (t.component, t.n)).collect(), rings, angular, count: locations.len() }))
     }
 
-    fn extension(&self, vectors: &[&[f64]]) -> Result<Extension> {
+    /// The band is the widest support of the ring rule (θ has a kink at r_c), so both supports are the band.
+    fn extension(&self, vectors: &[&[f64]], _support: DomainSupport) -> Result<Extension> {
         let rule = ring_extension_rule(&self.eye);
         let locations: Vec<Location> = rule.iter().map(|p| p.at).collect();
         Ok(Extension { points: rule.into_iter().zip(self.evaluate(&locations, vectors)?).collect(), half: false })
@@ -163,13 +165,19 @@ impl EvaluationPlan for SeparablePlan {
 const EXTENSION_RADIAL_POINTS: usize = 24;
 const EXTENSION_ANGULAR_POINTS: usize = 32;
 
+/// How far inside S1 the band support of the virtual extension reaches from C4: it keeps the band
+/// above r_c, where ∂X/∂r|φ* has a kink, and at most 0.1.
+pub fn inner_band_width(eye: &Eye) -> f64 {
+    (0.5 * (eye.detachment_radius - eye.lens_edge_radius)).min(0.1)
+}
+
 /// The virtual extension of the seed's models: θ = ψ(r) ∂X/∂r|φ*, moving C4 outwards by one unit
 /// and every other ring r by ψ(r) at fixed mapped angle (so the wall maps onto itself), with ψ the
 /// hat that is 1 on C4 and 0 at Rd − w1 and Rd + w2. w1 keeps the band above r_c (where ∂X/∂r|φ*
 /// has a kink) and w2 inside S2; both at most 0.1.
 pub fn ring_extension_rule(eye: &Eye) -> Vec<ExtensionPoint> {
     let rd = eye.detachment_radius;
-    let w1 = (0.5 * (rd - eye.lens_edge_radius)).min(0.1);
+    let w1 = inner_band_width(eye);
     let w2 = (0.5 * (eye.max_radius - rd)).min(0.1);
     let hat = |r: f64| if r <= rd { (r - (rd - w1)) / w1 } else { (rd + w2 - r) / w2 };
     let theta_at = |x: f64, y: f64| -> [f64; 2] {

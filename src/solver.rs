@@ -142,7 +142,7 @@ impl Solver {
     pub fn new(inputs: &Inputs) -> Result<Self> {
         let problem = check(inputs)?;
         let basis = modal_basis(&problem)?;
-        let probe = ReleaseRateProbe::new(&basis, problem.release_rate)?;
+        let probe = ReleaseRateProbe::new(&basis, problem.release_rate, problem.domain_support)?;
         Ok(Self { inputs: inputs.clone(), problem, basis, probe })
     }
 

@@ -12,7 +12,7 @@ use vitreous::fe::assembly::{DofMap, Family, Representation, assemble, symmetric
 use vitreous::fe::mesh::{Mesh, MeshCounts};
 use vitreous::fe::model::{kernel_dimension, static_response};
 use vitreous::geometry::Eye;
-use vitreous::params::{DetachedLaw, DetachedWall, FeFamilies, Inputs, LoadField, Metric, ModelKind};
+use vitreous::params::{DetachedLaw, DetachedWall, DomainSupport, FeFamilies, Inputs, LoadField, Metric, ModelKind};
 use vitreous::solver::Solver;
 
 fn inputs(model: ModelKind, delta: f64, wall: DetachedWall, law: DetachedLaw, h: f64) -> Inputs {
@@ -202,18 +202,23 @@ fn the_seeds_ritz_values_lie_above_the_fe_values_of_their_class() {
     }
 }
 
-fn compliance(model: ModelKind, law: DetachedLaw, delta0: f64, wall: DetachedWall, load: LoadField, h: f64) -> (f64, f64) {
+/// (domain G on each support of θ [widest, band], −dΠ/da by central differences).
+fn compliance(model: ModelKind, law: DetachedLaw, delta0: f64, wall: DetachedWall, load: LoadField, h: f64) -> ([f64; 2], f64) {
     let i = Inputs { load, ..inputs(model, delta0, wall, law, h) };
     let problem = i.problem().unwrap();
     let eye0 = Eye::new(problem.lens_distance, delta0, Metric::True).unwrap().with_load(load);
     let mesh = Mesh::new(&eye0, MeshCounts::for_size(&eye0, h)).unwrap();
     let (basis, d, _) = static_response(&problem, mesh.clone(), 1.0).unwrap();
-    let domain = DomainProbe::static_release(&basis, &d, 1.0).unwrap();
+    let domain = [DomainSupport::Widest, DomainSupport::Band].map(|support| DomainProbe::static_release(&basis, &d, 1.0, support).unwrap());
     let step = 1e-3;
     let energy = |delta: f64| static_response(&problem, mesh.moved(&Eye::new(problem.lens_distance, delta, Metric::True).unwrap().with_load(load)).unwrap(), 1.0).unwrap().2;
     // Rd = R0 − δ, so dΠ/dRd = −dΠ/dδ; G = τ dΠ/dRd.
     (domain, -eye0.wall_tangent_projection() * (energy(delta0 + step) - energy(delta0 - step)) / (2.0 * step))
 }
+
+/// How closely the static domain G of fe-vonly must match the compliance on each support [widest,
+/// band] at h = 0.06 (measured: ≤ 6.8e-6 and ≤ 4.4e-4; see the fe case below for why they differ).
+const SUPPORT_TOLERANCE: [f64; 2] = [1e-4, 1e-3];
 
 #[test]
 fn the_domain_release_rate_is_the_energy_derivative_of_static_solutions() {
@@ -227,7 +232,10 @@ fn the_domain_release_rate_is_the_energy_derivative_of_static_solutions() {
         (0.436, DetachedWall::Free, LoadField::Rotation),
     ] {
         let (domain, energy) = compliance(ModelKind::FeVonly, DetachedLaw::Shear, delta, wall, load, 0.06);
-        assert!((domain - energy).abs() <= 1e-4 * energy.abs(), "fe-vonly δ {delta} {wall:?} {load:?}: domain {domain:e}, compliance {energy:e}");
+        eprintln!("fe-vonly δ {delta} {wall:?} {load:?}: domain G / compliance − 1 = {:?} (widest, band)", domain.map(|g| g / energy - 1.0));
+        for (g, tolerance) in domain.into_iter().zip(SUPPORT_TOLERANCE) {
+            assert!((g - energy).abs() <= tolerance * energy.abs(), "fe-vonly δ {delta} {wall:?} {load:?}: domain {domain:?}, compliance {energy:e}");
+        }
     }
     // The full elastic problem with a free wall: on the mesh graded towards a by bisection the
     // two agree to 3e-6 (h = 0.08) and 2.7e-5 (h = 0.04), the level of the energies' central
@@ -235,11 +243,17 @@ fn the_domain_release_rate_is_the_energy_derivative_of_static_solutions() {
     // error at a, 3e-3 → 1e-3.)
     let coarse = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Free, LoadField::Printed, 0.08);
     let fine = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Free, LoadField::Printed, 0.04);
-    let rel = |p: (f64, f64)| ((p.0 - p.1) / p.1).abs();
-    assert!(rel(fine) < 1e-4 && rel(coarse) < 1e-4, "fe free: {:e} (h 0.08) → {:e} (h 0.04)", rel(coarse), rel(fine));
+    let rel = |p: ([f64; 2], f64), s: usize| ((p.0[s] - p.1) / p.1).abs();
+    // The compliance's two meshes differ by the mesh's own motion ∂X/∂Rd, which is θ on the widest
+    // support: that G is the discrete energy's derivative itself (1.4e-5, 1.2e-5). The band's θ is
+    // another motion, so its G differs by the discretisation error, which must converge (measured
+    // 1.1e-2 at h = 0.08, 2.3e-3 at 0.04: order 2.3).
+    eprintln!("fe free: domain G / compliance − 1 = {:e}, {:e} (widest; h 0.08, 0.04), {:e}, {:e} (band)", rel(coarse, 0), rel(fine, 0), rel(coarse, 1), rel(fine, 1));
+    assert!(rel(fine, 0) < 1e-4 && rel(coarse, 0) < 1e-4, "fe free, widest support: {:e} (h 0.08) → {:e} (h 0.04)", rel(coarse, 0), rel(fine, 0));
+    assert!(rel(coarse, 1) < 2e-2 && rel(fine, 1) < 0.3 * rel(coarse, 1), "fe free, band support: {:e} (h 0.08) → {:e} (h 0.04)", rel(coarse, 1), rel(fine, 1));
     // A homogeneous clamped body does not change when C4 moves: G = 0 (to the discretisation).
     let (domain, energy) = compliance(ModelKind::Fe, DetachedLaw::Isotropic, 0.236, DetachedWall::Clamped, LoadField::Printed, 0.06);
-    assert!(domain.abs() < 1e-4 * fine.1.abs() && energy.abs() < 1e-4 * fine.1.abs(), "homogeneous: domain {domain:e}, compliance {energy:e}");
+    assert!(domain.iter().all(|g| g.abs() < 1e-4 * fine.1.abs()) && energy.abs() < 1e-4 * fine.1.abs(), "homogeneous: domain {domain:?}, compliance {energy:e}");
 }
 
 #[test]

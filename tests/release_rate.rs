@@ -12,7 +12,7 @@
 use vitreous::detachment::{DomainProbe, EnergyReleaseProbe};
 use vitreous::geometry::{Region, gauss_legendre};
 use vitreous::oscillator::State;
-use vitreous::params::{Inputs, Metric, ModelKind};
+use vitreous::params::{DomainSupport, Inputs, Metric, ModelKind};
 use vitreous::solver::Solver;
 use vitreous::trial::stress;
 
@@ -21,7 +21,7 @@ fn the_domain_form_equals_its_line_form_on_exact_modes() {
     for delta in [0.136, 0.236, 0.436] {
         let solver = Solver::new(&Inputs { model: ModelKind::Constrained, metric: Metric::Mapped, detachment: delta, ..Default::default() }).unwrap();
         let basis = &solver.basis;
-        let probe = DomainProbe::new(basis).unwrap();
+        let probe = DomainProbe::new(basis, DomainSupport::Widest).unwrap();
         let point_probe = EnergyReleaseProbe::new(basis).unwrap();
         let eye = &basis.eye;
         let rd = eye.detachment_radius;
@@ -78,7 +78,7 @@ fn the_centripetal_family_adds_to_the_release_rate_without_cross_terms() {
                 .map(|m| Mode { participation: if euler { m.participation } else { 0.0 }, centripetal_participation: if centripetal { m.centripetal_participation } else { 0.0 }, ..m.clone() })
                 .collect();
             let basis = ModalBasis { modes, ..solver.basis.clone() };
-            (DomainProbe::new(&basis).unwrap(), ModalResponse::new(&basis, frame), basis)
+            (DomainProbe::new(&basis, DomainSupport::Widest).unwrap(), ModalResponse::new(&basis, frame), basis)
         };
         let parts = [with(true, true), with(true, false), with(false, true)];
         assert!(solver.basis.modes.iter().any(|m| !m.symmetric && m.centripetal_participation.abs() > 0.0), "{model:?}: the other family is solved and driven");
@@ -110,13 +110,13 @@ fn a_free_mode_of_a_homogeneous_clamped_body_releases_nothing() {
     // fe with an isotropic S2 of S1's material and a clamped wall is one homogeneous body: C4 is a
     // fictitious line, and moving it changes no frequency, so the domain G of every free mode
     // (η = 1, η̈ = −ω²η, no load) is ½ dλ/dRd = 0 up to the discretisation — which must shrink
-    // with the mesh. This checks the finite elements' strain and inertia forms (A, I) and θ on a
-    // case the compliance test (static) does not reach. Measured: G/ω² ≤ 2e-3 at h = 0.06, falling
-    // 7–9× at h = 0.03 (order ≈ 3).
+    // with the mesh, on either support of θ. This checks the finite elements' strain and inertia
+    // forms (A, I) and θ on a case the compliance test (static) does not reach. Measured: G/ω² ≤
+    // 2e-3 at h = 0.06, falling 7–9× at h = 0.03 (order ≈ 3).
     use vitreous::params::{DetachedLaw, DetachedWall, ReleaseRate};
     use vitreous::saccade::FrameMotion;
     let at_rest = FrameMotion { duration: 1.0, acceleration: [0.0; 4], velocity: [0.0; 5], centripetal: [0.0; 9] };
-    let per_mode = |h: f64| -> Vec<f64> {
+    let per_mode = |h: f64, support: DomainSupport| -> Vec<f64> {
         let inputs = Inputs {
             model: ModelKind::Fe,
             detachment: 0.236,
@@ -128,7 +128,7 @@ fn a_free_mode_of_a_homogeneous_clamped_body_releases_nothing() {
         };
         let solver = Solver::new(&inputs).unwrap();
         let basis = &solver.basis;
-        let probe = DomainProbe::new(basis).unwrap();
+        let probe = DomainProbe::new(basis, support).unwrap();
         (0..6)
             .map(|k| {
                 let mut states = vec![State::default(); basis.modes.len()];
@@ -138,9 +138,11 @@ fn a_free_mode_of_a_homogeneous_clamped_body_releases_nothing() {
             })
             .collect()
     };
-    let (coarse, fine) = (per_mode(0.06), per_mode(0.03));
-    for (k, (c, f)) in coarse.iter().zip(&fine).enumerate() {
-        eprintln!("mode {k}: G/ω² {c:.2e} (h = 0.06), {f:.2e} (0.03)");
-        assert!(c.abs() <= 3e-3 && f.abs() <= 0.25 * c.abs(), "mode {k}: G/ω² = {c:e} at h = 0.06, {f:e} at h = 0.03");
+    for support in [DomainSupport::Widest, DomainSupport::Band] {
+        let (coarse, fine) = (per_mode(0.06, support), per_mode(0.03, support));
+        for (k, (c, f)) in coarse.iter().zip(&fine).enumerate() {
+            eprintln!("{support:?} mode {k}: G/ω² {c:.2e} (h = 0.06), {f:.2e} (0.03)");
+            assert!(c.abs() <= 3e-3 && f.abs() <= 0.25 * c.abs(), "{support:?} mode {k}: G/ω² = {c:e} at h = 0.06, {f:e} at h = 0.03");
+        }
     }
 }

@@ -26,12 +26,26 @@ use crate::fe::assembly::{Symmetric, linear_combination, quadratic_form};
 pub struct Eigenpairs {
     pub values: Vec<f64>,
     pub vectors: Vec<Vec<f64>>,
-    /// (Rayleigh quotient, unit-mass vector) of the static residual of a load (see [`lowest_modes`]).
-    pub static_correction: Option<(f64, Vec<f64>)>,
+    /// xᵀK_s x of every vector for each part K_s of the stiffness (their sum is its value).
+    pub energies: Vec<Vec<f64>>,
+    /// The static residual of a load (see [`lowest_modes`]), a unit-mass vector.
+    pub static_correction: Option<RitzVector>,
 }
 
-/// Relative residual to which Ritz pairs are converged (eigenvalues then to ~its square).
-const TOLERANCE: f64 = 1e-9;
+/// A unit-mass vector with its Rayleigh quotient and the parts of its energy (as in [`Eigenpairs`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RitzVector {
+    pub value: f64,
+    pub energies: Vec<f64>,
+    pub vector: Vec<f64>,
+}
+
+/// Relative residual to which Ritz pairs are converged (eigenvalues then to ~its square). Against
+/// 1e-9 before, at the defaults: 36 Lanczos steps instead of 38 (fe), 53 instead of 54 (fe-vonly),
+/// G_max changed by 1e-10 of itself. Not looser: a Ritz vector's Rayleigh quotient in λ weighs
+/// its error's stiff components by their λ, and at 1e-6 a mode of fe at h = 0.03 missed the
+/// check that it maps onto its Ritz value ([`PAIR_TOLERANCE`]).
+const TOLERANCE: f64 = 1e-8;
 
 /// a·b with four partial sums (lets the compiler vectorise; the Lanczos loop is dominated by these).
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -97,6 +111,7 @@ pub fn lowest_modes(
         pairs.static_correction = operator.static_correction(p, &pairs.vectors[..kept.end]);
     }
     pairs.values = pairs.values.drain(kept.clone()).collect();
+    pairs.energies = pairs.energies.drain(kept.clone()).collect();
     pairs.vectors = pairs.vectors.drain(kept).collect();
     Ok(pairs)
 }
@@ -152,25 +167,33 @@ impl<'a> ShiftInvert<'a> {
         if self.null_space { self.project(self.solve(mx)) } else { self.solve(mx) }
     }
 
-    fn energy(&self, x: &[f64]) -> f64 {
-        self.stiffness.iter().map(|k| quadratic_form(k, x)).sum()
+    /// xᵀK_s x for each part of the stiffness.
+    fn energies(&self, x: &[f64]) -> Vec<f64> {
+        self.stiffness.iter().map(|k| quadratic_form(k, x)).collect()
     }
 
     /// The static correction of `load` (see [`lowest_modes`]), M-orthogonal to `modes`.
-    fn static_correction(&self, load: &[f64], modes: &[Vec<f64>]) -> Option<(f64, Vec<f64>)> {
+    fn static_correction(&self, load: &[f64], modes: &[Vec<f64>]) -> Option<RitzVector> {
+        let m_modes: Vec<Vec<f64>> = modes.iter().map(|phi| self.m_times(phi)).collect();
         let mut residual = load.to_vec();
-        for phi in modes {
-            let c = dot(phi, load);
-            axpy(&mut residual, -c, &self.m_times(phi));
+        for (phi, m_phi) in modes.iter().zip(&m_modes) {
+            axpy(&mut residual, -dot(phi, load), m_phi);
         }
         let mut r = self.solve(&residual);
         if self.null_space {
             r = self.project(r);
         }
+        // K⁻¹P⊥ is M-orthogonal to exact eigenvectors only; the modes are converged to TOLERANCE,
+        // so the orthogonality the modal equations assume is made exact here.
+        for (phi, m_phi) in modes.iter().zip(&m_modes) {
+            let c = dot(m_phi, &r);
+            axpy(&mut r, -c, phi);
+        }
         let norm = self.m_norm(&r);
         (norm > 0.0 && norm.is_finite()).then(|| {
             r.iter_mut().for_each(|x| *x /= norm);
-            (self.energy(&r), r)
+            let energies = self.energies(&r);
+            RitzVector { value: energies.iter().sum(), energies, vector: r }
         })
     }
 
@@ -257,7 +280,7 @@ impl<'a> ShiftInvert<'a> {
                     // M V is no longer needed: free it before the Ritz vectors are formed (the
                     // peak memory of a fine mesh is the Krylov basis).
                     drop(m_basis);
-                    return ritz_pairs(&|x| self.energy(x), self.mass, &basis, &eigen, wanted, self.shift, self.null_space);
+                    return ritz_pairs(&|x| self.energies(x), self.mass, &basis, &eigen, wanted, self.shift, self.null_space);
                 }
             }
             if b == 0.0 {
@@ -277,7 +300,7 @@ impl<'a> ShiftInvert<'a> {
 /// λ/(λ + s)² for T′ — or the pair is not an eigenpair of the pencil (a null-space vector that
 /// leaked into the Krylov space would have λ ≈ 0 and fail this).
 fn ritz_pairs(
-    energy: &dyn Fn(&[f64]) -> f64,
+    energies: &dyn Fn(&[f64]) -> Vec<f64>,
     mass: &SparseColMat<usize, f64>,
     basis: &[Vec<f64>],
     eigen: &SymmetricEigen<f64, nalgebra::Dyn>,
@@ -297,10 +320,11 @@ fn ritz_pairs(
             x[first..first + rows].copy_from_slice(column);
         }
     }
-    let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(wanted.len());
+    let mut pairs: Vec<RitzVector> = Vec::with_capacity(wanted.len());
     for (mut x, &i) in ritz.into_iter().zip(wanted) {
-        let (xkx, xmx) = (energy(&x), quadratic_form(mass, &x));
-        let lambda = xkx / xmx;
+        let (mut parts, xmx) = (energies(&x), quadratic_form(mass, &x));
+        parts.iter_mut().for_each(|e| *e /= xmx);
+        let lambda: f64 = parts.iter().sum();
         let scale = 1.0 / xmx.sqrt();
         x.iter_mut().for_each(|v| *v *= scale);
         let theta = eigen.eigenvalues[i];
@@ -310,10 +334,12 @@ fn ritz_pairs(
                 "a finite-element mode failed its check: its Rayleigh quotient {lambda:e} does not map onto its Ritz value {theta:e}"
             )));
         }
-        pairs.push((lambda, x));
+        pairs.push(RitzVector { value: lambda, energies: parts, vector: x });
     }
-    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    Ok(Eigenpairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect(), static_correction: None })
+    pairs.sort_by(|a, b| a.value.total_cmp(&b.value));
+    let values = pairs.iter().map(|p| p.value).collect();
+    let (energies, vectors) = pairs.into_iter().map(|p| (p.energies, p.vector)).unzip();
+    Ok(Eigenpairs { values, vectors, energies, static_correction: None })
 }
 
 /// How closely a pair's Rayleigh quotient must map onto its Ritz value ([`ritz_pairs`]). A pair
@@ -413,8 +439,9 @@ mod tests {
         for (l, e) in pairs.values.iter().zip(&expected) {
             assert!((l - e).abs() <= 1e-8 * e, "λ = {l} vs {e}");
         }
-        // The static correction leaves the near-kernel deformation out, like the kernel.
-        let (_, r) = pairs.static_correction.expect("a static correction");
-        assert!(r[n + 3].abs() < 1e-9, "near-kernel component {}", r[n + 3]);
+        // The static correction leaves the near-kernel deformation out, like the kernel (to the
+        // residual the pairs are converged to).
+        let r = pairs.static_correction.expect("a static correction").vector;
+        assert!(r[n + 3].abs() < TOLERANCE, "near-kernel component {}", r[n + 3]);
     }
 }

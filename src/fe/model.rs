@@ -3,7 +3,7 @@
 use std::sync::Arc;
 
 use crate::error::{Result, VitreousError};
-use crate::fe::assembly::{DofMap, Family, Representation, System, assemble, linear_combination, quadratic_form};
+use crate::fe::assembly::{DofMap, Family, Representation, System, assemble, linear_combination};
 use crate::fe::eigen::lowest_modes;
 use crate::fe::mesh::Mesh;
 use crate::fe::space::FeSpace;
@@ -104,10 +104,11 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
     // x/√2 there and its mirror image, so P = 2 Pᵀ(x/√2) and k̃ = xᵀKx.
     let mut modes = Vec::new();
     for (system, pairs, offset) in &solved {
-        let correction = pairs.static_correction.iter().map(|(l, x)| (l, x, true));
-        for (lambda, x, static_correction) in pairs.values.iter().zip(&pairs.vectors).map(|(l, x)| (l, x, false)).chain(correction) {
+        let correction = pairs.static_correction.iter().map(|c| (&c.value, &c.energies, &c.vector, true));
+        let kept = pairs.values.iter().zip(&pairs.energies).zip(&pairs.vectors).map(|((l, e), x)| (l, e, x, false));
+        for (lambda, energies, x, static_correction) in kept.chain(correction) {
             let omega = lambda.sqrt();
-            let [k1, k2] = [0, 1].map(|s| quadratic_form(&system.stiffness[s], x));
+            let [k1, k2] = [energies[0], energies[1]];
             let largest = x.iter().copied().fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
             let sign = if largest < 0.0 { -1.0 } else { 1.0 };
             let scale = sign / std::f64::consts::SQRT_2;

@@ -10,6 +10,8 @@ use crate::fe::element::{self, PolarFrame, polar_kinematics};
 use crate::fe::mesh::Mesh;
 use crate::geometry::Eye;
 use crate::modal::{Displacement, EvaluationPlan, Extension, ExtensionPoint, Location, ShapeSpace};
+use crate::params::DomainSupport;
+use crate::separable::inner_band_width;
 use crate::trial::{Trial, TrialValue, strains};
 
 /// Finite-element shape functions of one basis.
@@ -146,10 +148,19 @@ impl ShapeSpace for FeSpace {
     }
 
     /// Over the half mesh (φ ≥ 0): the mirror half follows from the families' symmetry.
-    fn extension(&self, vectors: &[&[f64]]) -> Result<Extension> {
+    /// θ = ψ ∂X/∂Rd with ψ = 1 on C4, falling linearly to zero at Rd + w into S2 and, with the band
+    /// support, at Rd − w1 into S1 (the seed models' band; with the widest, ψ = 1 in all of S1).
+    fn extension(&self, vectors: &[&[f64]], support: DomainSupport) -> Result<Extension> {
         let mesh = &self.mesh;
         let rd = mesh.eye.detachment_radius;
-        let hat = |x: [f64; 2]| (1.0 - (x[0].hypot(x[1]) - rd).max(0.0) / self.extension_width).max(0.0);
+        let inner = match support {
+            DomainSupport::Widest => f64::INFINITY,
+            DomainSupport::Band => inner_band_width(&mesh.eye),
+        };
+        let hat = |x: [f64; 2]| {
+            let beyond = x[0].hypot(x[1]) - rd;
+            (1.0 - (beyond / self.extension_width).max(-beyond / inner)).max(0.0)
+        };
         let theta: Vec<[f64; 2]> = mesh.nodes.iter().zip(&mesh.theta).map(|(x, t)| [hat(*x) * t[0], hat(*x) * t[1]]).collect();
         let mut points = Vec::new();
         for (t, tri) in mesh.triangles.iter().enumerate() {

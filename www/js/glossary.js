@@ -25,6 +25,7 @@ export const GLOSSARY = {
   ritz: { term: 'Rayleigh–Ritz', text: 'An approximation that builds the motion from a fixed set of trial shapes. More trial shapes give a more accurate answer; “converged” means adding more no longer changes it.' },
   fe: { term: 'finite elements (FE)', text: 'The eye’s section cut into many small triangles; refining them until the answer stops changing gives a converged result on the true eye shape.' },
   converged: { term: 'converged', text: 'A model whose answer no longer changes when its approximation is refined (more trial shapes, smaller elements). Its remaining error is measured, and small.' },
+  support: { term: 'θ support', text: 'The energy-derivative G is an integral over a region around the detachment boundary. For exact fields it does not matter how wide that region is; for the computed fields it does by this much (two regions compared: all of the attached gel, and a band around the boundary), an uncertainty beside the mesh error.' },
   uncertainty: { term: 'uncertainty', text: 'How far a model’s number is from the converged value, measured on committed convergence tables (www/data/uncertainty.json). “Not yet measured” means no such table exists for it yet.' },
   s1: { term: 'S1, attached gel', text: 'The part of the vitreous still attached to the retina (in front of the detachment, towards the lens).' },
   s2: { term: 'S2, detached layer', text: 'The detached region behind the gel at the back of the eye: detached cortex and liquefied vitreous, treated as one material that resists shear only.' },

@@ -24,7 +24,7 @@ import { fmt, siPrefix } from './charts.js';
 
 /**
  * A row of a table in uncertainty.json.
- * @typedef {{detachment: number, amplitude_deg?: number | null, value?: number | null, reference?: number | null, relative?: number | null, value_text?: string, reference_text?: string}} UncertaintyRow
+ * @typedef {{detachment: number, amplitude_deg?: number | null, value?: number | null, reference?: number | null, relative?: number | null, support_relative?: number | null, value_text?: string, reference_text?: string}} UncertaintyRow
  */
 
 /**
@@ -61,7 +61,9 @@ export function uncertaintyText(file, model, delta, A) {
     const r = nearest(m.headline[k], delta, A);
     if (!r) continue;
     const at = `δ ${fmt(r.detachment, 3)}${r.amplitude_deg != null ? `, ${r.amplitude_deg}°` : ''}`;
-    if (r.relative != null && Number.isFinite(r.relative)) parts.push(`${label} ${r.relative >= 0 ? '+' : '−'}${fmt(Math.abs(r.relative) * 100, 2)} % (${at})`);
+    // The energy-derivative G also depends on where θ is supported (zero for exact fields): shown beside the mesh error.
+    const support = r.support_relative != null && Number.isFinite(r.support_relative) ? `, ${term('support', 'θ support')} ±${fmt(Math.abs(r.support_relative) * 100, 2)} %` : '';
+    if (r.relative != null && Number.isFinite(r.relative)) parts.push(`${label} ${r.relative >= 0 ? '+' : '−'}${fmt(Math.abs(r.relative) * 100, 2)} %${support} (${at})`);
     else if (r.value_text || r.reference_text || r.value != null) parts.push(`${label} ${esc(r.value_text || fmt(r.value, 4))} vs ${esc(r.reference_text || fmt(r.reference, 4))} (${at})`);
   }
   const against = file.reference ? ` against ${esc(file.reference)}` : ' against the converged model';
