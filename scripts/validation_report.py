@@ -1984,17 +1984,20 @@ def section_uncertainty(ctx):
           f"(the same code writes www/data/uncertainty.json for the page). For fe and fe-vonly 'relative' is their "
           f"own discretisation error at h = {model_h}.\n"]
     verdicts = []
-    rows, worst = [], {}
+    rows, worst, spread = [], {}, {}
     for model, info in u["models"].items():
         for q, label in (("omega1", "ω1"), ("g_max", f"G_max({A_REF}°) [J/m²]"), ("a_cr", "A_cr [°]")):
             for r in info["headline"][q]:
                 val = r.get("value_text") or r["value"]
                 ref = r.get("reference_text") or r["reference"]
+                support = r.get("support_relative")
                 rows.append([model, info["reference_model"], info["release_rate"], label, r["detachment"], val, ref,
-                             pct(r["relative"], 3)])
+                             pct(r["relative"], 3), "—" if support is None else pct(support, 3)])
                 if r["relative"] is not None:
                     worst.setdefault(model, {}).setdefault(q, []).append(abs(r["relative"]))
-    md.append(table(["model", "reference", "G", "quantity", "δ", "value", "reference", "relative"], rows))
+                if support is not None:
+                    spread.setdefault(model, []).append(abs(support))
+    md.append(table(["model", "reference", "G", "quantity", "δ", "value", "reference", "relative", "band support"], rows))
     md.append(reproduce("threshold", "--model", "fe", "--err", "domain", "--detachments", g.seed_deltas[-1],
                         "--mesh-size", ref_h))
     names = {"omega1": "ω1", "g_max": "G_max", "a_cr": "A_cr"}
@@ -2002,6 +2005,11 @@ def section_uncertainty(ctx):
         f"{m}: " + ", ".join(f"{names[q]} {pct(max(v))[1:]}" for q, v in qs.items()) for m, qs in worst.items())
         + ("" if any("a_cr" in qs for qs in worst.values()) else
            "; A_cr has no relative error anywhere (a value or its reference lies outside the window)") + ".\n")
+    if spread:
+        md.append("'band support': G_max with the virtual extension's band support (`--domain-support band`) "
+                  "relative to the model's own support, at the model's own mesh — zero for exact fields. Largest: "
+                  + "; ".join(f"{m}: {pct(max(v))[1:]}" for m, v in spread.items()) + ".\n")
+    md.append(note(ctx, "uncertainty"))
     conv = [m for m in FE_MODELS if m in worst]
     seed = [m for m in worst if m not in FE_MODELS]
     if conv and seed:
