@@ -163,7 +163,7 @@ crate::choices! {
 
 crate::choices! {
     /// Where the virtual extension θ of the energy-derivative release rate is non-zero. For exact
-    /// fields G does not depend on it (docs/MODEL.md §9), so the spread between the two measures
+    /// fields G does not depend on it (docs/MODEL.md, "Energy release rate as an energy derivative"), so the spread between the two measures
     /// what the discrete fields lack (docs/VALIDATION.md §17).
     pub enum DomainSupport for "domain_support" {
         Widest = "widest", "the model's widest",
