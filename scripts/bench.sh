@@ -283,14 +283,17 @@ ${growthField.join('\n')}
 
 Finite-element basis against the mesh size (\`fe_mesh/fe_<h>\`: model fe, shear-only S2, excited family, 12
 modes; h = target edge length / R̄). "slope" is p in cost ∝ h^(−p) (2 would be linear in the number of
-unknowns); memory is the wasm linear memory after that basis (it never shrinks, so it is the peak so far;
-the finest mesh is last).
+unknowns); memory is the page's peak wasm memory for that mesh: the linear memory of a fresh instance in
+a fresh worker after one basis, its G(t) and a 128² field (the page's solver worker holds one basis at a
+time; wasm memory never shrinks).
 
 | h | native | slope | wasm | slope | wasm memory |
 |---|---:|---:|---:|---:|---:|
 ${growthFe.join('\n')}
 
-Peak wasm memory over the whole browser run: ${m.wasm_peak_memory_bytes ? (m.wasm_peak_memory_bytes / 2 ** 20).toFixed(0) + ' MiB' : '?'} (budget ≤ 200 MB).
+Budget: peak memory in the browser ≤ 200 MB (≈ 191 MiB). For scale, the benchmark's own instance, which
+holds up to six finite-element solvers at once (the fresh solvers of the first-field rows), reached
+${m.wasm_peak_memory_bytes ? (m.wasm_peak_memory_bytes / 2 ** 20).toFixed(0) + ' MiB' : '?'}.
 
 ## Machine and load
 

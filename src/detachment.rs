@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
 use crate::geometry::{Region, gauss_legendre};
-use crate::modal::{Displacement, Location, ModalBasis, driven_modes, total_stress};
+use crate::modal::{Coverage, Displacement, Location, ModalBasis, driven_modes, total_stress};
 use crate::oscillator::State;
 use crate::params::{DomainSupport, ReleaseRate};
 use crate::saccade::FrameMotion;
@@ -256,8 +256,7 @@ impl DomainProbe {
         let mut inertia_sum = OuterSum::new(count);
         let mut load_form = vec![0.0; count];
         let mut centripetal_form = vec![0.0; count];
-        let extension = basis.shapes.extension(&vectors, support)?;
-        for (point, shapes) in &extension.points {
+        let coverage = basis.shapes.extension(&vectors, support, &mut |point, shapes| {
             let at = point.at;
             let r = at.r;
             let phi = at.mapped_angle / eye.angle_scale(r).s;
@@ -304,13 +303,13 @@ impl DomainProbe {
             }
             inertia_sum.push(|a| shapes[a].u.value, |b| transport[b][0]);
             inertia_sum.push(|a| shapes[a].v.value, |b| transport[b][1]);
-        }
+        })?;
         // Over a half section the mirror half doubles what is even — a pair of one family, a
         // load with the family it drives (the frame's load the excited family, v even; the
         // centripetal load the other) — and cancels the rest.
         let symmetric: Vec<bool> = moving.iter().map(|&k| basis.modes[k].symmetric).collect();
         let weight = |even: bool| {
-            if !extension.half {
+            if coverage == Coverage::Whole {
                 1.0
             } else if even {
                 2.0

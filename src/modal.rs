@@ -73,16 +73,16 @@ pub struct ExtensionPoint {
     pub grad_theta: [[f64; 2]; 2],
 }
 
-/// The quadrature of the virtual extension θ ([`ShapeSpace::extension`]).
-#[derive(Debug, Clone)]
-pub struct Extension {
-    /// Each point with the displacement of each coefficient vector there.
-    pub points: Vec<(ExtensionPoint, Vec<Displacement>)>,
-    /// The points cover only the half section φ ≥ 0 (the finite elements' half mesh). The other
-    /// half is their mirror image, where the product of two fields of one symmetry family (v
-    /// even, or v odd, in φ) takes the same value and of two families the opposite: a form's
-    /// integral over the section is twice the half's for a pair of one family and zero otherwise.
-    pub half: bool,
+/// Which part of the section the points of a virtual extension ([`ShapeSpace::extension`]) cover.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Coverage {
+    /// The whole section.
+    Whole,
+    /// Only the half section φ ≥ 0 (the finite elements' half mesh). The other half is their
+    /// mirror image, where the product of two fields of one symmetry family (v even, or v odd,
+    /// in φ) takes the same value and of two families the opposite: a form's integral over the
+    /// section is twice the half's for a pair of one family and zero otherwise.
+    Half,
 }
 
 /// A fixed set of locations prepared for repeated evaluation (a field grid): each call combines
@@ -106,9 +106,11 @@ pub trait ShapeSpace: std::fmt::Debug + Send + Sync {
     fn evaluate(&self, locations: &[Location], vectors: &[&[f64]]) -> Result<Vec<Vec<Displacement>>>;
     /// `locations` prepared for repeated evaluation.
     fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>>;
-    /// The quadrature of the virtual detachment extension θ over its `support`, with the
-    /// displacement of each coefficient vector of `vectors` at each of its points.
-    fn extension(&self, vectors: &[&[f64]], support: DomainSupport) -> Result<Extension>;
+    /// The quadrature of the virtual detachment extension θ over its `support`: calls
+    /// `visit(point, displacements)` with the displacement of each coefficient vector of
+    /// `vectors` at each of its points, one point at a time (a fine mesh has 10⁵ points: kept
+    /// together, their displacements were the peak memory of a basis).
+    fn extension(&self, vectors: &[&[f64]], support: DomainSupport, visit: &mut dyn FnMut(&ExtensionPoint, &[Displacement])) -> Result<Coverage>;
     /// The separable trials, in order (empty for finite elements).
     fn trials(&self) -> &[Trial];
 }

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use crate::error::Result;
 use crate::geometry::{AngleScale, Eye, Region, angular_rule, gauss_legendre};
-use crate::modal::{Displacement, EvaluationPlan, Extension, ExtensionPoint, Location, ShapeSpace};
+use crate::modal::{Coverage, Displacement, EvaluationPlan, ExtensionPoint, Location, ShapeSpace};
 use crate::params::DomainSupport;
 use crate::trial::{Angular, Component, RadialValue, Trial, TrialValue};
 
@@ -104,10 +104,13 @@ impl ShapeSpace for SeparableShapes {
     }
 
     /// The band is the widest support of the ring rule (θ has a kink at r_c), so both supports are the band.
-    fn extension(&self, vectors: &[&[f64]], _support: DomainSupport) -> Result<Extension> {
+    fn extension(&self, vectors: &[&[f64]], _support: DomainSupport, visit: &mut dyn FnMut(&ExtensionPoint, &[Displacement])) -> Result<Coverage> {
         let rule = ring_extension_rule(&self.eye);
         let locations: Vec<Location> = rule.iter().map(|p| p.at).collect();
-        Ok(Extension { points: rule.into_iter().zip(self.evaluate(&locations, vectors)?).collect(), half: false })
+        for (point, shapes) in rule.iter().zip(self.evaluate(&locations, vectors)?) {
+            visit(point, &shapes);
+        }
+        Ok(Coverage::Whole)
     }
 
     fn trials(&self) -> &[Trial] {

@@ -189,7 +189,7 @@ pub struct System {
 }
 
 /// Local dofs of a triangle at most: six nodes, two components.
-const MAX_LOCAL: usize = 12;
+pub(crate) const MAX_LOCAL: usize = 12;
 
 /// Shear modulus and Lamé λ of the law of `region` (λ = 0 for the shear-only law).
 fn moduli(material: &Material, region: Region) -> (f64, f64) {

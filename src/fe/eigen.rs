@@ -222,19 +222,21 @@ impl<'a> ShiftInvert<'a> {
         // mesh, measured on the earlier mesh).
         let limit = n.min(8 * count + 100);
         let mut basis: Vec<Vec<f64>> = vec![start];
-        // M v_i of every basis vector: reorthogonalisation coefficients are (M v_i)·w.
-        let mut m_basis: Vec<Vec<f64>> = vec![self.m_times(&basis[0])];
+        // M v_j of the newest basis vector (the operator takes M x).
+        let mut m_newest = self.m_times(&basis[0]);
         let mut alpha: Vec<f64> = Vec::new();
         let mut beta: Vec<f64> = Vec::new();
         loop {
             let j = basis.len() - 1;
-            let mut w = self.apply(&m_basis[j]);
-            let a = dot(&m_basis[j], &w);
+            let mut w = self.apply(&m_newest);
+            let a = dot(&m_newest, &w);
             alpha.push(a);
-            // The three-term recurrence, then full reorthogonalisation against the whole basis, a
+            // The three-term recurrence, then full reorthogonalisation against the whole basis by
+            // classical Gram–Schmidt (every coefficient v_iᵀ(M w) from one product with M), a
             // second pass only where the first cancelled much of what the recurrence left
-            // (Daniel–Gragg–Kaufman–Stewart, as in ARPACK: "twice is enough"). M w is updated
-            // alongside w (it is linear), so a step costs one product with M.
+            // (Daniel–Gragg–Kaufman–Stewart, as in ARPACK: "twice is enough"). Not keeping M V
+            // halves the Krylov basis's memory, the peak of a fine mesh, for one more product
+            // with M a pass.
             axpy(&mut w, -a, &basis[j]);
             if j > 0 {
                 axpy(&mut w, -beta[j - 1], &basis[j - 1]);
@@ -243,11 +245,11 @@ impl<'a> ShiftInvert<'a> {
             let mut before = dot(&w, &mw).max(0.0).sqrt();
             let mut b = before;
             for _ in 0..2 {
-                for (v, mv) in basis.iter().zip(&m_basis) {
-                    let c = dot(mv, &w);
+                let coefficients: Vec<f64> = basis.iter().map(|v| dot(v, &mw)).collect();
+                for (v, &c) in basis.iter().zip(&coefficients) {
                     axpy(&mut w, -c, v);
-                    axpy(&mut mw, -c, mv);
                 }
+                mw = self.m_times(&w);
                 b = dot(&w, &mw).max(0.0).sqrt();
                 if b > 0.7 * before {
                     break;
@@ -277,9 +279,6 @@ impl<'a> ShiftInvert<'a> {
                             "the finite-element eigensolver did not converge {count} modes within {limit} Lanczos vectors; ask for fewer modes"
                         )));
                     }
-                    // M V is no longer needed: free it before the Ritz vectors are formed (the
-                    // peak memory of a fine mesh is the Krylov basis).
-                    drop(m_basis);
                     return ritz_pairs(&|x| self.energies(x), self.mass, &basis, &eigen, wanted, self.shift, self.null_space);
                 }
             }
@@ -289,7 +288,7 @@ impl<'a> ShiftInvert<'a> {
             beta.push(b);
             w.iter_mut().for_each(|x| *x /= b);
             mw.iter_mut().for_each(|x| *x /= b);
-            m_basis.push(mw);
+            m_newest = mw;
             basis.push(w);
         }
     }

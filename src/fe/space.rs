@@ -5,11 +5,11 @@
 use std::sync::Arc;
 
 use crate::error::{Result, VitreousError};
-use crate::fe::assembly::{DofMap, Family, Projections, Representation};
+use crate::fe::assembly::{DofMap, Family, MAX_LOCAL, Projections, Representation};
 use crate::fe::element::{self, PolarFrame, polar_kinematics};
 use crate::fe::mesh::Mesh;
 use crate::geometry::Eye;
-use crate::modal::{Displacement, EvaluationPlan, Extension, ExtensionPoint, Location, ShapeSpace};
+use crate::modal::{Coverage, Displacement, EvaluationPlan, ExtensionPoint, Location, ShapeSpace};
 use crate::params::DomainSupport;
 use crate::separable::inner_band_width;
 use crate::trial::{Trial, TrialValue, strains};
@@ -47,8 +47,12 @@ impl FeSpace {
     }
 
     /// The displacement at a sited point of each coefficient vector of `vectors`, with its
-    /// projections: the kinematics of every local dof once, then one combination per vector
-    /// (each family's part mirrored with its parities where the point is the mirror image).
+    /// projections. Everything is linear in the coefficients, so each vector's local nodal values
+    /// are combined first — per component one value and gradient, one polar transformation, one
+    /// product with the projections — instead of transforming each local dof's shape function
+    /// (a field grid's point evaluates two vectors; with 12 local dofs that was 12 transformations
+    /// and four allocations per point). Each family's part is mirrored with its parities where the
+    /// point is the mirror image.
     fn displacements(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]]) -> Vec<Displacement> {
         let projection = &self.projections[sited.triangle];
         let kinds = self.representation.kinds();
@@ -56,38 +60,57 @@ impl FeSpace {
         let nodes = self.mesh.triangles[sited.triangle].nodes;
         let barycentric = [1.0 - sited.xi[0] - sited.xi[1], sited.xi[0], sited.xi[1]];
         let frame = PolarFrame::at(point.x);
-        // Per local dof: (u, v) and its projected trace and shear, minus the pointwise ones.
-        let local: Vec<(TrialValue, TrialValue, [f64; 2])> = (0..6 * per_node)
-            .map(|l| {
-                let (a, comp) = (l / per_node, l % per_node);
-                let (u, v) = polar_kinematics(kinds[comp], &frame, point.values[a], point.gradients[a]);
-                let e = strains(frame.r, &u, &v);
-                let projected = [0, 1].map(|slot| (0..3).map(|p| projection[slot][(p, l)] * barycentric[p]).sum::<f64>());
-                (u, v, [projected[0] - (e[0] + e[1]), projected[1] - e[2]])
-            })
-            .collect();
-        // Per family: (local dof, coefficient index) of the triangle's free dofs.
-        let slots: Vec<(Family, Vec<(usize, usize)>)> = self
+        // Π tr ε and Π γ at the point per unit local dof: Σ_p ψ_p (M_p⁻¹B)_pl (column-major 3 × local).
+        let mut projected = [[0.0; MAX_LOCAL]; 2];
+        for (row, matrix) in projected.iter_mut().zip(projection) {
+            for (value, column) in row.iter_mut().zip(matrix.as_slice().chunks_exact(3)) {
+                *value = column[0] * barycentric[0] + column[1] * barycentric[1] + column[2] * barycentric[2];
+            }
+        }
+        // Per family, the coefficient index of each local dof (None where a condition fixes it).
+        let slots: Vec<(Family, [Option<usize>; MAX_LOCAL])> = self
             .families
             .iter()
-            .map(|(dofs, offset)| (dofs.family, (0..local.len()).filter_map(|l| dofs.index[nodes[l / per_node] * per_node + l % per_node].map(|k| (l, offset + k))).collect()))
+            .map(|(dofs, offset)| {
+                let mut slot = [None; MAX_LOCAL];
+                for (a, &node) in nodes.iter().enumerate() {
+                    for component in 0..per_node {
+                        slot[a * per_node + component] = dofs.index[node * per_node + component].map(|k| offset + k);
+                    }
+                }
+                (dofs.family, slot)
+            })
             .collect();
         vectors
             .iter()
             .map(|c| {
                 let mut total = Displacement::default();
-                for (family, free) in &slots {
-                    let mut d = Displacement::default();
-                    for &(l, k) in free {
-                        let (u, v, correction) = &local[l];
-                        let value = c[k];
-                        if value != 0.0 {
-                            d.u.add_scaled(u, value);
-                            d.v.add_scaled(v, value);
-                            d.projection[0] += value * correction[0];
-                            d.projection[1] += value * correction[1];
+                for (family, slot) in &slots {
+                    let mut local = [0.0; MAX_LOCAL];
+                    for (value, k) in local.iter_mut().zip(slot) {
+                        if let Some(k) = k {
+                            *value = c[*k];
                         }
                     }
+                    if local.iter().all(|&x| x == 0.0) {
+                        continue;
+                    }
+                    let mut d = Displacement::default();
+                    for (component, &kind) in kinds.iter().enumerate() {
+                        let (mut n, mut gradient) = (0.0, [0.0; 2]);
+                        for a in 0..6 {
+                            let x = local[a * per_node + component];
+                            n += x * point.values[a];
+                            gradient[0] += x * point.gradients[a][0];
+                            gradient[1] += x * point.gradients[a][1];
+                        }
+                        let (u, v) = polar_kinematics(kind, &frame, n, gradient);
+                        d.u.add_scaled(&u, 1.0);
+                        d.v.add_scaled(&v, 1.0);
+                    }
+                    let e = strains(frame.r, &d.u, &d.v);
+                    let combined = |row: &[f64; MAX_LOCAL]| row.iter().zip(&local).map(|(p, x)| p * x).sum::<f64>();
+                    d.projection = [combined(&projected[0]) - (e[0] + e[1]), combined(&projected[1]) - e[2]];
                     if sited.mirrored {
                         mirror(&mut d, *family);
                     }
@@ -150,7 +173,7 @@ impl ShapeSpace for FeSpace {
     /// Over the half mesh (φ ≥ 0): the mirror half follows from the families' symmetry.
     /// θ = ψ ∂X/∂Rd with ψ = 1 on C4, falling linearly to zero at Rd + w into S2 and, with the band
     /// support, at Rd − w1 into S1 (the seed models' band; with the widest, ψ = 1 in all of S1).
-    fn extension(&self, vectors: &[&[f64]], support: DomainSupport) -> Result<Extension> {
+    fn extension(&self, vectors: &[&[f64]], support: DomainSupport, visit: &mut dyn FnMut(&ExtensionPoint, &[Displacement])) -> Result<Coverage> {
         let mesh = &self.mesh;
         let rd = mesh.eye.detachment_radius;
         let inner = match support {
@@ -162,7 +185,6 @@ impl ShapeSpace for FeSpace {
             (1.0 - (beyond / self.extension_width).max(-beyond / inner)).max(0.0)
         };
         let theta: Vec<[f64; 2]> = mesh.nodes.iter().zip(&mesh.theta).map(|(x, t)| [hat(*x) * t[0], hat(*x) * t[1]]).collect();
-        let mut points = Vec::new();
         for (t, tri) in mesh.triangles.iter().enumerate() {
             if tri.nodes.iter().all(|&n| theta[n] == [0.0, 0.0]) {
                 continue;
@@ -184,10 +206,10 @@ impl ShapeSpace for FeSpace {
                 let s = mesh.eye.angle_scale(r).s;
                 let shapes = self.displacements(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, vectors);
                 let at = Location { r, mapped_angle: phi * s, region: tri.region };
-                points.push((ExtensionPoint { at, weight: w * point.det, theta: th, grad_theta: grad }, shapes));
+                visit(&ExtensionPoint { at, weight: w * point.det, theta: th, grad_theta: grad }, &shapes);
             }
         }
-        Ok(Extension { points, half: true })
+        Ok(Coverage::Half)
     }
 
     fn trials(&self) -> &[Trial] {

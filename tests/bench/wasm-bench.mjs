@@ -200,14 +200,35 @@ async function benchApi(page, { reps, slowReps }) {
       }
       free(s);
     }
-    // FE cost and memory against the mesh size; wasm memory only grows, so its size after each basis
-    // is the peak of everything so far (the finest mesh last).
+    // The page's peak memory for one mesh: its solver worker holds one basis at a time, and wasm
+    // memory only grows, so a fresh instance in a fresh worker, asked what the page asks of a
+    // basis (build, G(t), a 128² field), ends at that session's peak.
+    const pkgUrl = new URL('./pkg/vitreous.js', location.href).href;
+    const workerSource = `import init, * as v from ${JSON.stringify(pkgUrl)};
+      self.onmessage = async e => {
+        try {
+          const memory = (await init()).memory;
+          const s = new v.Solver(e.data);
+          s.energyRelease(20);
+          s.field(20, 0.03, 'sigma_phiphi', 128, 128);
+          self.postMessage({ bytes: memory.buffer.byteLength });
+        } catch (err) { self.postMessage({ error: String(err && err.message ? err.message : err) }); }
+      };`;
+    const workerUrl = URL.createObjectURL(new Blob([workerSource], { type: 'text/javascript' }));
+    const sessionMemory = inputs => new Promise(resolve => {
+      const w = new Worker(workerUrl, { type: 'module' });
+      w.onmessage = e => { w.terminate(); resolve(e.data); };
+      w.onerror = e => { w.terminate(); resolve({ error: e.message || 'worker failed' }); };
+      w.postMessage(inputs);
+    });
+    // FE cost and memory against the mesh size.
     growth.fe_mesh = [];
     for (const h of [0.12, 0.09, 0.06, 0.045, 0.03]) {
       const inp = inputsFor('fe', { mesh_size: h });
       try {
         time(`fe_mesh_${h}`, h < 0.05 ? Math.min(slowReps, 3) : slowReps, () => new v.Solver(inp), { warm: 0, teardown: free });
-        growth.fe_mesh.push({ h, memory_bytes: memoryBytes() });
+        const session = await sessionMemory(inp);
+        growth.fe_mesh.push({ h, memory_bytes: session.bytes ?? null, memory_error: session.error });
       } catch (e) { growth.fe_mesh.push({ h, error: e.message }); }
     }
     const round = x => Math.round(x * 1e4) / 1e4;
