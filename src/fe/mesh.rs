@@ -601,13 +601,26 @@ impl Mesh {
                 return Some((t, xi));
             }
         }
-        // Just outside the P2 boundary: the nearest edge point of the nearest cell (the costly
-        // search runs only for such points).
+        // Just outside the P2 boundary: the nearest edge point of the nearest cell (relative to its
+        // diameter). The costly search runs only for such points, and only in the cells that can
+        // be the nearest: a curved edge lies within its bulge (|midpoint node − chord midpoint|)
+        // of its chord, so the distance to a cell's edges is its chords' ± the largest bulge.
+        let bounds: Vec<(usize, f64, f64, f64)> = candidates
+            .iter()
+            .map(|&t| {
+                let g = self.geometry(t);
+                let diameter = g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max);
+                let (chords, bulge) = [(0, 1, 3), (1, 2, 4), (2, 0, 5)].iter().fold((f64::INFINITY, 0.0_f64), |(d, b), &(i, j, m)| {
+                    let middle = [0.5 * (g[i][0] + g[j][0]), 0.5 * (g[i][1] + g[j][1])];
+                    (d.min(segment_distance(x, g[i], g[j])), b.max((g[m][0] - middle[0]).hypot(g[m][1] - middle[1])))
+                });
+                (t, diameter, (chords - bulge) / diameter, (chords + bulge) / diameter)
+            })
+            .collect();
+        let ceiling = bounds.iter().map(|b| b.3).fold(f64::INFINITY, f64::min);
         let mut best: Option<(f64, usize, [f64; 2])> = None;
-        for &t in &candidates {
+        for &(t, diameter, _, _) in bounds.iter().filter(|b| b.2 <= ceiling) {
             let (distance, nearest) = self.nearest_on_edges(t, x);
-            let g = self.geometry(t);
-            let diameter = g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max);
             let gap = distance / diameter;
             if best.is_none_or(|b| gap < b.0) {
                 best = Some((gap, t, nearest));
@@ -651,6 +664,13 @@ impl Mesh {
 /// chord error of the wall and of C4 is a small fraction of the cell (O(h³) against h), up to
 /// 3e-3 of R̄ for the long wall edges of the coarsest accepted mesh.
 const BOUNDARY_GAP: f64 = 0.02;
+
+/// The distance from `x` to the segment from `a` to `b`.
+fn segment_distance(x: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (d, w) = ([b[0] - a[0], b[1] - a[1]], [x[0] - a[0], x[1] - a[1]]);
+    let s = ((w[0] * d[0] + w[1] * d[1]) / (d[0] * d[0] + d[1] * d[1])).clamp(0.0, 1.0);
+    (w[0] - s * d[0]).hypot(w[1] - s * d[1])
+}
 
 /// A uniform bucket grid over the triangles' bounding boxes, for point location.
 #[derive(Debug, Clone)]
@@ -764,6 +784,38 @@ mod tests {
                 assert!((th[0] * normal[0] + th[1] * normal[1]).abs() < 1e-6, "θ leaves the wall");
             }
         }
+    }
+
+    #[test]
+    fn a_point_just_outside_the_wall_goes_to_the_nearest_cell_of_every_candidate() {
+        // The bulge bound only skips cells that cannot be the nearest: the search over every
+        // candidate cell (as before the bound) picks the same cell and point.
+        let m = mesh(0.236, 0.06);
+        let (c, rd) = (m.eye.lens_distance, m.eye.detachment_radius);
+        let top = (-c).acos();
+        let mut checked = 0;
+        for k in 0..=120 {
+            for lift in [1e-7, 1e-5, 1e-3] {
+                let alpha = top * k as f64 / 120.0;
+                let x = [c + (1.0 + lift) * alpha.cos(), (1.0 + lift) * alpha.sin()];
+                let region = if x[0].hypot(x[1]) > rd { Region::Detached } else { Region::Attached };
+                let Some(found) = m.locate(x, region) else { continue };
+                let candidates = m.locator.candidates(x).iter().copied().filter(|&t| m.triangles[t].region == region);
+                let inside = candidates.clone().any(|t| element::inverse_map(&m.geometry(t), x, f64::INFINITY).is_some_and(|xi| element::outside(&xi) <= 0.0));
+                if inside {
+                    continue;
+                }
+                let gap = |t: usize| {
+                    let g = m.geometry(t);
+                    let diameter = g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max);
+                    m.nearest_on_edges(t, x).0 / diameter
+                };
+                let every = candidates.min_by(|&a, &b| gap(a).total_cmp(&gap(b))).expect("a candidate");
+                assert_eq!(found, (every, m.nearest_on_edges(every, x).1), "α = {alpha}, lift {lift}");
+                checked += 1;
+            }
+        }
+        assert!(checked > 50, "only {checked} points outside the P2 wall");
     }
 
     #[test]
