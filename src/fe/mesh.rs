@@ -609,7 +609,7 @@ impl Mesh {
             .iter()
             .map(|&t| {
                 let g = self.geometry(t);
-                let diameter = g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max);
+                let diameter = diameter(&g);
                 let (chords, bulge) = [(0, 1, 3), (1, 2, 4), (2, 0, 5)].iter().fold((f64::INFINITY, 0.0_f64), |(d, b), &(i, j, m)| {
                     let middle = [0.5 * (g[i][0] + g[j][0]), 0.5 * (g[i][1] + g[j][1])];
                     (d.min(segment_distance(x, g[i], g[j])), b.max((g[m][0] - middle[0]).hypot(g[m][1] - middle[1])))
@@ -664,6 +664,11 @@ impl Mesh {
 /// chord error of the wall and of C4 is a small fraction of the cell (O(h³) against h), up to
 /// 3e-3 of R̄ for the long wall edges of the coarsest accepted mesh.
 const BOUNDARY_GAP: f64 = 0.02;
+
+/// The largest distance between two of a cell's six nodes.
+fn diameter(g: &[[f64; 2]; 6]) -> f64 {
+    g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max)
+}
 
 /// The distance from `x` to the segment from `a` to `b`.
 fn segment_distance(x: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -805,11 +810,7 @@ mod tests {
                 if inside {
                     continue;
                 }
-                let gap = |t: usize| {
-                    let g = m.geometry(t);
-                    let diameter = g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max);
-                    m.nearest_on_edges(t, x).0 / diameter
-                };
+                let gap = |t: usize| m.nearest_on_edges(t, x).0 / diameter(&m.geometry(t));
                 let every = candidates.min_by(|&a, &b| gap(a).total_cmp(&gap(b))).expect("a candidate");
                 assert_eq!(found, (every, m.nearest_on_edges(every, x).1), "α = {alpha}, lift {lift}");
                 checked += 1;
