@@ -162,9 +162,10 @@ crate::choices! {
 }
 
 crate::choices! {
-    /// Where the virtual extension θ of the energy-derivative release rate is non-zero. For exact
-    /// fields G does not depend on it (docs/MODEL.md, "Energy release rate as an energy derivative"), so the spread between the two measures
-    /// what the discrete fields lack (docs/VALIDATION.md §17).
+    /// Where the virtual extension θ of the energy-derivative release rate is non-zero. Undamped,
+    /// exact fields give the same G on either; the seed's damped energy functional does not
+    /// (docs/MODEL.md, "Why the support matters: the viscous work"), so the spread between the two
+    /// is an uncertainty of the domain G (docs/VALIDATION.md §17).
     pub enum DomainSupport for "domain_support" {
         Widest = "widest", "the model's widest",
             "θ = ∂X/∂Rd in all of S1 for the finite-element models; the seed models integrate the band.";
