@@ -17,8 +17,8 @@ without radial motion (constrained, vonly, fe-vonly), `fe` for those with it (fu
 converged models themselves `relative` is then their own discretisation error at the default mesh.
 For the models with the energy-derivative G, each G_max row also holds `support_relative`: the G_max
 of the band support (`--domain-support band`) relative to that of the model's own support — zero
-for exact undamped fields; with damping the energy functional's viscous work makes G depend on the
-support (docs/MODEL.md, "Why the support matters"; docs/VALIDATION.md §13, §17).
+for fields that satisfy the equations of motion (the viscous work's support term is subtracted,
+docs/MODEL.md (D3)); what remains is what the truncated modal fields lack (docs/VALIDATION.md §13, §17).
 """
 
 import argparse
@@ -167,8 +167,8 @@ def uncertainty(presets, amplitudes, reference_mesh, run=None, mesh=None):
         if mesh is not None and info["uses_mesh"]:
             inputs["mesh_size"] = mesh
         ours = headline(model, inputs, presets, amplitudes, run)
-        # The domain G's dependence on the extension's support (the viscous work's): the
-        # band support against the model's own, at the model's own mesh.
+        # The domain G's dependence on the extension's support (what the truncated modal fields
+        # lack, docs/MODEL.md (D3)): the band support against the model's own, at its own mesh.
         band = {d: g_max(model, dict(inputs, domain_support="band"), d, amplitudes, run) for d in presets} if inputs["release_rate"] == "domain" else None
         rows = {"omega1": [], "g_max": [], "a_cr": []}
         for d in presets:

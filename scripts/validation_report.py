@@ -2007,12 +2007,13 @@ def section_uncertainty(ctx):
            "; A_cr has no relative error anywhere (a value or its reference lies outside the window)") + ".\n")
     if spread:
         md.append("'band support': G_max with the virtual extension's band support (`--domain-support band`) "
-                  "relative to the model's own support, at the model's own mesh (zero for exact fields without damping; see below). Largest: "
+                  "relative to the model's own support, at the model's own mesh (zero for fields that satisfy the equations of motion; see below). Largest: "
                   + "; ".join(f"{m}: {pct(max(v))[1:]}" for m, v in spread.items()) + ".\n")
-        # Where the support spread comes from: the viscous work (the spread with and without it; undamped,
-        # the high modes ring and the modal sum converges slowly, so also with more modes).
+        # What the support spread measures: with the viscous work's support term (D3) subtracted, what the
+        # truncated modal sum lacks of the equations of motion, so it is shown against the number of
+        # modes, damped and undamped.
         damping = ct.cli_catalog()["defaults"]["damping"]
-        cases = ((damping, None), (0, None), (0, 48))
+        cases = ((damping, None), (damping, 48), (0, 48))
         rows = []
         for model in FE_MODELS:
             for d in g.seed_deltas:
@@ -2026,9 +2027,9 @@ def section_uncertainty(ctx):
         for mu, modes in cases:
             label = f"μ = {mu}" + (f", {modes} modes" if modes else "")
             headers += [f"G_max, {label}", "band"]
-        md.append(f"**Where the support spread comes from.** Domain G_max({A_REF}°) (nondimensional) on the widest "
-                  f"support and the band's change against it, with the default damping μ = {damping} and undamped "
-                  f"(with the default modes and with 48):\n")
+        md.append(f"**What the support spread measures.** Domain G_max({A_REF}°) (nondimensional) on the widest "
+                  f"support and the band's change against it, with the default damping μ = {damping} (the default "
+                  f"modes and 48) and undamped (48 modes):\n")
         md.append(table(headers, rows))
         md.append(reproduce("err", "--model", "fe-vonly", "--err", "domain", "--detachment", g.seed_deltas[0],
                             "--amplitude", A_REF, "--damping", 0, "--fe-modes", 48, "--domain-support", "band"))

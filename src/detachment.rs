@@ -229,7 +229,15 @@ impl OuterSum {
 /// I_mn = ∫ ρ q_m·(∇q_n θ) dA                                (inertia −ρ q̈, fixed in space)
 /// ```
 /// The kinetic-energy terms of the transversality condition cancel identically: ρ1 = ρ2 and the
-/// velocity is continuous across C4, so −∫ div(Tθ) dA = 0.
+/// velocity is continuous across C4, so −∫ div(Tθ) dA = 0. What this G owes to θ's support away
+/// from a and b — the viscous work's term P (D3) and the work of the modal sum's residual forces Q
+/// (D4) — is subtracted, so `evaluate` returns the support-independent G − τ(P + Q), in which the
+/// inertia form cancels:
+/// ```text
+/// G(t) = τ [ Σ_mn ((η_m + μ η̇_m) η_n (A + D)_mn − ½ μ D_mn (η̇_m η_n − η_m η̇_n))  +  ü_o Σ_n η_n (L + J)_n  −  w Σ_n η_n (L′ + J′)_n ]
+/// D_mn = ∫ ρ d_m·(∇q_n θ) dA,  div σ(q_m) = −ρ d_m        (per region; d_m = ω_m² q_m for an eigenmode)
+/// J_n  = ∫ ρ g·(∇q_n θ) dA,  J′_n the same with g_c
+/// ```
 #[derive(Debug, Clone)]
 pub struct DomainProbe {
     /// The modes in motion (nonzero participation).
@@ -239,7 +247,11 @@ pub struct DomainProbe {
     load_form: Vec<f64>,
     /// L′ of the centripetal load (zero without it).
     centripetal_form: Vec<f64>,
-    inertia_form: DMatrix<f64>,
+    /// J and J′: the loads' work on the transported modes, ∫ ρ g·(∇q_n θ) dA (D4).
+    load_transport: Vec<f64>,
+    centripetal_transport: Vec<f64>,
+    /// D per region [S1, S2]: ∫ ρ d_m·(∇q_n θ) dA with div σ(q_m) = −ρ d_m (D4).
+    divergence_forms: [DMatrix<f64>; 2],
     tangent_projection: f64,
 }
 
@@ -253,9 +265,11 @@ impl DomainProbe {
         let m = &basis.material;
         let eye = &basis.eye;
         let mut strain_sums = [OuterSum::new(count), OuterSum::new(count)];
-        let mut inertia_sum = OuterSum::new(count);
+        let mut inertia_sums = [OuterSum::new(count), OuterSum::new(count)];
         let mut load_form = vec![0.0; count];
         let mut centripetal_form = vec![0.0; count];
+        let mut load_transports = [vec![0.0; count], vec![0.0; count]];
+        let mut centripetal_transports = [vec![0.0; count], vec![0.0; count]];
         let coverage = basis.shapes.extension(&vectors, support, &mut |point, shapes| {
             let at = point.at;
             let r = at.r;
@@ -294,15 +308,17 @@ impl DomainProbe {
             for a in 0..count {
                 let (ua, va) = (shapes[a].u.value, shapes[a].v.value);
                 load_form[a] += w * rho * ((g.0 * ua + g.1 * va) * div + dg.0 * ua + dg.1 * va);
+                load_transports[slot][a] += g.0 * transport[a][0] + g.1 * transport[a][1];
                 if let Some((gc, dgc)) = centripetal {
                     centripetal_form[a] += w * rho * ((gc.0 * ua + gc.1 * va) * div + dgc.0 * ua + dgc.1 * va);
+                    centripetal_transports[slot][a] += gc.0 * transport[a][0] + gc.1 * transport[a][1];
                 }
             }
             for k in 0..3 {
                 strain_sums[slot].push(|a| sigma[a][k], |b| strain_factor[b][k]);
             }
-            inertia_sum.push(|a| shapes[a].u.value, |b| transport[b][0]);
-            inertia_sum.push(|a| shapes[a].v.value, |b| transport[b][1]);
+            inertia_sums[slot].push(|a| shapes[a].u.value, |b| transport[b][0]);
+            inertia_sums[slot].push(|a| shapes[a].v.value, |b| transport[b][1]);
         })?;
         // Over a half section the mirror half doubles what is even — a pair of one family, a
         // load with the family it drives (the frame's load the excited family, v even; the
@@ -322,41 +338,67 @@ impl DomainProbe {
             let form = fold(s.finish());
             (&form + form.transpose()) * 0.5
         });
-        let inertia_form = fold(inertia_sum.finish());
+        let inertia_forms = inertia_sums.map(|s| fold(s.finish()));
         for (a, &sym) in symmetric.iter().enumerate() {
             load_form[a] *= weight(sym);
             centripetal_form[a] *= weight(!sym);
+            for slot in 0..2 {
+                load_transports[slot][a] *= weight(sym);
+                centripetal_transports[slot][a] *= weight(!sym);
+            }
         }
-        Ok(Self { moving, strain_forms, load_form, centripetal_form, inertia_form, tangent_projection: eye.wall_tangent_projection() })
+        // d_m = ω_m² q_m for an eigenmode; the static correction r solves K r ∝ the load its
+        // family's modes leave out, so d_r = (ω_r²/P_r) (g − Σ_k P_k q_k) (D4).
+        let divergence_forms: [DMatrix<f64>; 2] = std::array::from_fn(|slot| {
+            let inertia = &inertia_forms[slot];
+            DMatrix::from_fn(count, count, |a, b| {
+                let mode = &basis.modes[moving[a]];
+                if !mode.static_correction {
+                    return mode.omega.powi(2) * inertia[(a, b)];
+                }
+                let (loads, participation): (&[f64], fn(&(f64, f64)) -> f64) =
+                    if mode.symmetric { (&load_transports[slot], |d| d.0) } else { (&centripetal_transports[slot], |d| d.1) };
+                let spanned: f64 = (0..count)
+                    .filter(|&k| !basis.modes[moving[k]].static_correction)
+                    .map(|k| participation(&driven[moving[k]]) * inertia[(k, b)])
+                    .sum();
+                mode.omega.powi(2) / participation(&driven[moving[a]]) * (loads[b] - spanned)
+            })
+        });
+        let [load_transport, centripetal_transport] =
+            [load_transports, centripetal_transports].map(|[attached, detached]| attached.iter().zip(&detached).map(|(x, y)| x + y).collect());
+        Ok(Self {
+            moving,
+            strain_forms,
+            load_form,
+            centripetal_form,
+            load_transport,
+            centripetal_transport,
+            divergence_forms,
+            tangent_projection: eye.wall_tangent_projection(),
+        })
     }
 
-    /// G(t) for modal states `states` at time t.
+    /// G(t) for modal states `states` at time t: (D2) less the terms (D3) and (D4) by which it
+    /// depends on θ's support, i.e. its limit as the support shrinks onto a and b.
     pub fn evaluate(&self, basis: &ModalBasis, states: &[State], frame: &FrameMotion, t: f64) -> f64 {
         let m = &basis.material;
         let (acceleration, centripetal) = (frame.acceleration_at(t), frame.centripetal_at(t));
         let eta: Vec<f64> = self.moving.iter().map(|&k| states[k].displacement).collect();
         let rate: Vec<f64> = self.moving.iter().map(|&k| states[k].velocity).collect();
-        let accel: Vec<f64> = self
-            .moving
-            .iter()
-            .zip(eta.iter().zip(&rate))
-            .map(|(&k, (&e, &v))| {
-                let mode = &basis.modes[k];
-                -mode.participation * acceleration + mode.centripetal_participation * centripetal - 2.0 * mode.zeta * mode.omega * v - mode.omega * mode.omega * e
-            })
-            .collect();
         let mut total = 0.0;
         for (slot, mu) in [m.mu1, m.mu2].into_iter().enumerate() {
-            let form = &self.strain_forms[slot];
+            let (strain, divergence) = (&self.strain_forms[slot], &self.divergence_forms[slot]);
             for a in 0..eta.len() {
-                let row: f64 = (0..eta.len()).map(|b| form[(a, b)] * eta[b]).sum();
-                total += (eta[a] + mu * rate[a]) * row;
+                for b in 0..eta.len() {
+                    // (η + μη̇)_a η_b (A + D)_ab, less P of (D3) with D for ω² I.
+                    total += (eta[a] + mu * rate[a]) * eta[b] * (strain[(a, b)] + divergence[(a, b)])
+                        - 0.5 * mu * divergence[(a, b)] * (rate[a] * eta[b] - eta[a] * rate[b]);
+                }
             }
         }
         for a in 0..eta.len() {
-            total += (acceleration * self.load_form[a] - centripetal * self.centripetal_form[a]) * eta[a];
-            let row: f64 = (0..eta.len()).map(|b| self.inertia_form[(a, b)] * eta[b]).sum();
-            total -= accel[a] * row;
+            total += (acceleration * (self.load_form[a] + self.load_transport[a]) - centripetal * (self.centripetal_form[a] + self.centripetal_transport[a])) * eta[a];
         }
         self.tangent_projection * total
     }

@@ -127,7 +127,7 @@ pub fn caveats(inputs: &Inputs, amplitude_deg: f64) -> Vec<String> {
     }
     if inputs.model.uses_mesh() && inputs.release_rate == crate::params::ReleaseRate::Domain && inputs.damping < LIGHT_DAMPING {
         out.push(format!(
-            "with damping μ = {} the finite-element domain release rate converges slowly with the number of modes (the undamped high modes keep ringing; a homogeneous body, which releases nothing, shows G_max = 3.9e-3 with 12 modes and 0.9e-3 with 100 at μ = 0, docs/MODEL.md): compare a larger --fe-modes",
+            "with damping μ = {} the finite-element domain release rate converges slowly with the number of modes (the undamped high modes keep ringing: at μ = 0, δ = 0.236 and 20°, G_max moves by −11 % from 12 to 24 modes and +17 % from 24 to 96, docs/MODEL.md): compare a larger --fe-modes",
             crate::catalog::number_text(inputs.damping)
         ));
     }

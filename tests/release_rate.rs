@@ -146,3 +146,69 @@ fn a_free_mode_of_a_homogeneous_clamped_body_releases_nothing() {
         }
     }
 }
+
+#[test]
+fn the_forced_response_of_a_homogeneous_clamped_body_releases_nothing() {
+    // (D2) alone gives G_max = 6.4e-4 here with the default damping (1.6 % of the shear-only law's
+    // 0.04: the viscous work's support term, D3) and 3.9e-3 undamped with 12 modes (the load the
+    // truncated modes leave out, D4). With both subtracted, G is its support-independent limit and
+    // the fictitious line C4 releases nothing, to the discretisation, damped or not.
+    use vitreous::params::{DetachedLaw, DetachedWall, ReleaseRate};
+    for (damping, bound) in [(Inputs::default().damping, 1e-5), (0.0, 2e-4)] {
+        for support in [DomainSupport::Widest, DomainSupport::Band] {
+            let inputs = Inputs {
+                model: ModelKind::Fe,
+                detachment: 0.236,
+                detached_law: DetachedLaw::Isotropic,
+                detached_wall: DetachedWall::Clamped,
+                release_rate: ReleaseRate::Domain,
+                domain_support: support,
+                damping,
+                ..Default::default()
+            };
+            let g_max = Solver::new(&inputs).unwrap().energy_release(30.0).unwrap().g_max;
+            assert!(g_max.abs() < bound, "μ = {damping}, {support:?}: G_max = {g_max:e}");
+        }
+    }
+}
+
+#[test]
+fn the_fe_release_rate_does_not_depend_on_the_support() {
+    // Band against widest at A = 20°: (D2) alone −6.8 / +0.7 / +1.5 % (fe-vonly) and −1.6 / −1.5 /
+    // +0.2 % (fe) at δ = 0.136 / 0.236 / 0.436, not shrinking with the mesh; with (D3) fe-vonly
+    // ≤ 0.6 % and fe still −1.9 %; with (D3) and (D4) fe-vonly ≤ 0.01 % and fe +1.2 / +0.25 /
+    // +0.3 %, a mesh error (δ = 0.136: +0.31 % at h = 0.03).
+    use vitreous::params::ReleaseRate;
+    let spread = |model, detachment, mesh_size| {
+        let g = |domain_support| {
+            let inputs = Inputs { model, detachment, mesh_size, release_rate: ReleaseRate::Domain, domain_support, ..Default::default() };
+            Solver::new(&inputs).unwrap().energy_release(20.0).unwrap().g_max
+        };
+        let (widest, band) = (g(DomainSupport::Widest), g(DomainSupport::Band));
+        eprintln!("{model:?} δ = {detachment}, h = {mesh_size}: band {:+.3} % of {widest:e}", 100.0 * (band - widest) / widest);
+        (band - widest) / widest
+    };
+    let h = Inputs::default().mesh_size;
+    for (model, tolerance) in [(ModelKind::FeVonly, 1e-3), (ModelKind::Fe, 1.5e-2)] {
+        for detachment in [0.136, 0.236, 0.436] {
+            let relative = spread(model, detachment, h);
+            assert!(relative.abs() < tolerance, "{model:?} δ = {detachment}: band {relative:e} off widest");
+        }
+    }
+    let (coarse, fine) = (spread(ModelKind::Fe, 0.136, h), spread(ModelKind::Fe, 0.136, h / 2.0));
+    assert!(fine.abs() < 0.5 * coarse.abs(), "fe δ = 0.136: band {coarse:e} off widest at h, {fine:e} at h/2");
+}
+
+#[test]
+fn the_fe_release_rate_converges_in_the_number_of_modes() {
+    // The truncated modal sum satisfies the equations of motion only for the load its modes span;
+    // (D4) removes the rest's share, which (D2) spread over θ's support. Measured at δ = 0.236, 20°:
+    // 12 against 48 modes 0.23 % (3.4 % without D4).
+    use vitreous::params::ReleaseRate;
+    let g = |fe_modes| {
+        let inputs = Inputs { model: ModelKind::Fe, detachment: 0.236, release_rate: ReleaseRate::Domain, fe_modes, ..Default::default() };
+        Solver::new(&inputs).unwrap().energy_release(20.0).unwrap().g_max
+    };
+    let (few, many) = (g(12), g(48));
+    assert!((few - many).abs() < 5e-3 * many, "G_max {few:e} (12 modes) against {many:e} (48)");
+}
