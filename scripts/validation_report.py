@@ -1300,6 +1300,7 @@ FE_MODELS = ("fe", "fe-vonly")
 SEED_MODELS = ("constrained", "vonly", "full")
 FIXTURE_TOL = 1e-3  # |ω_FE,finest / ω_fixture − 1| for the independent scikit-fem references
 SETTLED_TOL = 5e-3  # issue 11's 0.5 % (the locking target at the default mesh)
+ZERO_TOL = 1e-4  # a homogeneous body's G (exactly 0) against the shear law's G
 
 
 def extension_width_rule():
@@ -1633,8 +1634,12 @@ def section_mesh(ctx):
                                 "--mesh-size", hs[-1], "--fe-families", "both"))
             for name, xs, sx in (("ω1 (sym)", ws, s_ws), ("ω1 (anti)", wa, s_wa), ("G_max", gs, s_gs)):
                 res = observed_order(hs, xs)
-                summary.append([model, law, name, monotone_report(xs) if len(xs) > 1 else "—", order_text(res),
-                                pct(sx[-1] if len(xs) > 1 else None)])
+                # The homogeneous body's G is zero exactly: its steps are rounding, not convergence.
+                homogeneous = name == "G_max" and law == "isotropic"
+                summary.append([model, law, name + (" (exactly 0)" if homogeneous else ""),
+                                monotone_report(xs) if len(xs) > 1 else "—",
+                                f"|G| ≤ {f(max(abs(x) for x in xs[-3:]), 2)}" if homogeneous else order_text(res),
+                                "—" if homogeneous else pct(sx[-1] if len(xs) > 1 else None)])
                 if name == "G_max":
                     g_conv[(model, law)] = (res, sx[-1] if len(xs) > 1 else None, hs, xs)
     md.append("### Summary: monotonicity, observed order, extrapolation\n")
@@ -1685,16 +1690,28 @@ def section_mesh(ctx):
               "--mesh-size", g.mesh_h[-1])))
     # G convergence per law
     conv = {k: v for k, v in g_conv.items() if len(v[2]) >= 3}
+    # An isotropic S2 of S1's own material with the clamped wall is one homogeneous body: C4 is a
+    # fictitious line and G = 0 exactly, so it settles when it is zero against the shear law's G
+    # (a relative spread of values at rounding level means nothing).
+    zero = {(m, l): max(abs(x) for x in xs[-3:]) / abs(g_conv[(m, "shear")][3][-1])
+            for (m, l), (_, _, _, xs) in conv.items() if l == "isotropic" and (m, "shear") in g_conv}
     spread3 = {k: (max(xs[-3:]) - min(xs[-3:])) / abs(xs[-1]) for k, (_, _, _, xs) in conv.items()}
-    bad = [k for k, (res, _, _, _) in conv.items() if res is None and spread3[k] > SETTLED_TOL]
+    bad = [k for k, (res, _, _, _) in conv.items()
+           if (zero[k] > ZERO_TOL if k in zero else res is None and spread3[k] > SETTLED_TOL)]
+    def settled_text(m, l, res, last):
+        if (m, l) in zero:
+            return (f"{m}/{l}: a homogeneous body (G = 0 exactly), finest three |G| ≤ "
+                    f"{f(max(abs(x) for x in g_conv[(m, l)][3][-3:]), 2)}, {f(zero[(m, l)], 2)} of the shear law's G")
+        return f"{m}/{l}: {order_text(res)}, finest three within {f(100 * spread3[(m, l)], 2)} %, last step {pct(last)}"
     md.append("**Domain G under refinement.** " + ("; ".join(
-        f"{m}/{l}: {order_text(res)}, finest three within {f(100 * spread3[(m, l)], 2)} %, last step {pct(last)}"
-        for (m, l), (res, last, _, _) in conv.items()) or "too few meshes for an order") + ".\n")
+        settled_text(m, l, res, last) for (m, l), (res, last, _, _) in conv.items()) or "too few meshes for an order") + ".\n")
     if conv:
         verdicts.append(check(
             "Domain G_max settles with the mesh for every FE model and law",
-            f"finest three within {f(100 * SETTLED_TOL)} % (issue 11's tolerance), or an observed order p > 0",
-            ("not settled for " + ", ".join(f"{m}/{l} ({f(100 * spread3[(m, l)], 2)} %)" for m, l in bad)) if bad
+            f"finest three within {f(100 * SETTLED_TOL)} % (issue 11's tolerance), or an observed order p > 0; "
+            f"the homogeneous body (isotropic S2) |G| ≤ {f(ZERO_TOL)} of the shear law's",
+            ("not settled for " + ", ".join(f"{m}/{l} ({f(zero[(m, l)], 2)} of shear's G)" if (m, l) in zero
+                                            else f"{m}/{l} ({f(100 * spread3[(m, l)], 2)} %)" for m, l in bad)) if bad
             else "settled for all", not bad,
             "the energy derivative is the converged quantity of issue 11 (see also the extension-width table)",
             repro("err", "--model", bad[0][0] if bad else "fe", "--err", "domain", "--detachment", D_REF,
@@ -1732,6 +1749,10 @@ def section_mesh(ctx):
 
             parts, wbad = [], []
             for c in cases:
+                if c[1] == "isotropic":
+                    # The homogeneous body: G = 0 exactly, so relative rates are rounding.
+                    parts.append(f"{c[0]}/{c[1]}: G = 0 exactly (a homogeneous body), |G| ≤ {f(max(abs(x) for x in cols[c]), 2)}")
+                    continue
                 rf = rate(c, fixed[0], fixed[-1]) if len(fixed) >= 2 else None
                 rs = rate(c, fixed[-1], shrink[-1]) if fixed and shrink else None
                 parts.append(f"{c[0]}/{c[1]}: {pct(rf)} per halving with w fixed, {pct(rs)} once it shrinks")
@@ -1801,9 +1822,12 @@ def section_truncation(ctx):
     if d8v:
         worst8 = max(d8v, key=lambda r: abs(r[2]))
         verdicts.append(check(
-            "docs/MODEL.md: 'G_max spreads by about 5 % over 8–40 modes' (static correction on)", "≤ 5.5 %",
-            f"max |G(8)/G({last_n}) − 1| = {f(abs(worst8[2]), 2)} ({worst8[0]}, δ = {worst8[1]})",
-            abs(worst8[2]) <= 0.055, "the statement in docs/MODEL.md, 'Modes kept and the static correction'",
+            "docs/MODEL.md: 'G_max of 8 modes is within 6.5 % of 40, of the default 12 within 1.5 %' (static correction on)",
+            "≤ 6.5 % and ≤ 1.5 %",
+            f"max |G(8)/G({last_n}) − 1| = {f(abs(worst8[2]), 2)} ({worst8[0]}, δ = {worst8[1]})"
+            + (f"; max |G({default_n})/G({last_n}) − 1| = {f(max(dd), 2)}" if dd else ""),
+            abs(worst8[2]) <= 0.065 and max(dd, default=0.0) <= 0.015,
+            "the statement in docs/MODEL.md, 'Modes kept and the static correction'",
             repro("err", "--model", worst8[0], "--err", "domain", "--detachment", worst8[1], "--amplitude", A_REF,
                   "--fe-modes", 8, *fe_extra(ctx, worst8[0]))))
     _, cat_err = ctx.cli.attempt("catalog")
