@@ -16,9 +16,9 @@ model of the same physics on a mesh twice as fine as the default (h/2): `fe-vonl
 without radial motion (constrained, vonly, fe-vonly), `fe` for those with it (full, fe). For the
 converged models themselves `relative` is then their own discretisation error at the default mesh.
 For the models with the energy-derivative G, each G_max row also holds `support_relative`: the G_max
-of the band support (`--domain-support band`) relative to that of the model's own support — zero
-for fields that satisfy the equations of motion (the viscous work's support term is subtracted,
-docs/MODEL.md (D3)); what remains is what the truncated modal fields lack (docs/VALIDATION.md §13, §17).
+of the band support (`--domain-support band`) relative to that of the model's own support — the
+mesh error of θ's hat, since the terms by which G would depend on the support are subtracted
+(docs/MODEL.md (D3), (D4); docs/VALIDATION.md §13, §17).
 """
 
 import argparse
@@ -167,8 +167,8 @@ def uncertainty(presets, amplitudes, reference_mesh, run=None, mesh=None):
         if mesh is not None and info["uses_mesh"]:
             inputs["mesh_size"] = mesh
         ours = headline(model, inputs, presets, amplitudes, run)
-        # The domain G's dependence on the extension's support (what the truncated modal fields
-        # lack, docs/MODEL.md (D3)): the band support against the model's own, at its own mesh.
+        # The domain G's dependence on the extension's support (the mesh error of θ's hat,
+        # docs/MODEL.md (D3), (D4)): the band support against the model's own, at its own mesh.
         band = {d: g_max(model, dict(inputs, domain_support="band"), d, amplitudes, run) for d in presets} if inputs["release_rate"] == "domain" else None
         rows = {"omega1": [], "g_max": [], "a_cr": []}
         for d in presets:

@@ -2031,7 +2031,7 @@ def section_uncertainty(ctx):
            "; A_cr has no relative error anywhere (a value or its reference lies outside the window)") + ".\n")
     if spread:
         md.append("'band support': G_max with the virtual extension's band support (`--domain-support band`) "
-                  "relative to the model's own support, at the model's own mesh (zero for fields that satisfy the equations of motion; see below). Largest: "
+                  "relative to the model's own support, at the model's own mesh (zero but for the mesh error of θ's hat; see below). Largest: "
                   + "; ".join(f"{m}: {pct(max(v))[1:]}" for m, v in spread.items()) + ".\n")
         # What the support spread measures: with the viscous work's support term (D3) subtracted, what the
         # truncated modal sum lacks of the equations of motion, so it is shown against the number of

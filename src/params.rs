@@ -163,10 +163,9 @@ crate::choices! {
 
 crate::choices! {
     /// Where the virtual extension θ of the energy-derivative release rate is non-zero. With the
-    /// viscous work's support term (D3) subtracted, fields that satisfy the equations of motion
-    /// give the same G on either (docs/MODEL.md, "A support-independent G"); a truncated modal sum
-    /// does not quite, so the spread between the two is an uncertainty of the domain G
-    /// (docs/VALIDATION.md §17).
+    /// viscous work's term (D3) and the truncated modes' residual (D4) subtracted, G does not depend
+    /// on the support but for the mesh error of θ's hat (docs/MODEL.md), which the spread between
+    /// the two measures: an uncertainty of the domain G (docs/VALIDATION.md §17).
     pub enum DomainSupport for "domain_support" {
         Widest = "widest", "the model's widest",
             "θ = ∂X/∂Rd in all of S1 for the finite-element models; the seed models integrate the band.";

@@ -61,7 +61,7 @@ export function uncertaintyText(file, model, delta, A) {
     const r = nearest(m.headline[k], delta, A);
     if (!r) continue;
     const at = `δ ${fmt(r.detachment, 3)}${r.amplitude_deg != null ? `, ${r.amplitude_deg}°` : ''}`;
-    // The energy-derivative G of the truncated modal fields still depends a little on where θ is supported (docs/MODEL.md, (D3)): shown beside the mesh error.
+    // The energy-derivative G depends on where θ is supported by the mesh error of θ's hat only (docs/MODEL.md, (D3), (D4)): shown beside the mesh error.
     const support = r.support_relative != null && Number.isFinite(r.support_relative) ? `, ${term('support', 'θ support')} ±${fmt(Math.abs(r.support_relative) * 100, 2)} %` : '';
     if (r.relative != null && Number.isFinite(r.relative)) parts.push(`${label} ${r.relative >= 0 ? '+' : '−'}${fmt(Math.abs(r.relative) * 100, 2)} %${support} (${at})`);
     else if (r.value_text || r.reference_text || r.value != null) parts.push(`${label} ${esc(r.value_text || fmt(r.value, 4))} vs ${esc(r.reference_text || fmt(r.reference, 4))} (${at})`);
