@@ -1301,6 +1301,9 @@ SEED_MODELS = ("constrained", "vonly", "full")
 FIXTURE_TOL = 1e-3  # |ω_FE,finest / ω_fixture − 1| for the independent scikit-fem references
 SETTLED_TOL = 5e-3  # issue 11's 0.5 % (the locking target at the default mesh)
 ZERO_TOL = 1e-4  # a homogeneous body's G (exactly 0) against the shear law's G
+# The band support against the widest at the default mesh: fe's hat spans few cells at δ = 0.136
+# (+1.2 %, +0.31 % at h/2), fe-vonly's fields are smoother (≤ 0.09 %).
+SUPPORT_TOL = {"fe": 1.5e-2, "fe-vonly": 1e-3}
 
 
 def extension_width_rule():
@@ -2033,12 +2036,11 @@ def section_uncertainty(ctx):
         md.append("'band support': G_max with the virtual extension's band support (`--domain-support band`) "
                   "relative to the model's own support, at the model's own mesh (zero but for the mesh error of θ's hat; see below). Largest: "
                   + "; ".join(f"{m}: {pct(max(v))[1:]}" for m, v in spread.items()) + ".\n")
-        # What the support spread measures: with the viscous work's support term (D3) subtracted, what the
-        # truncated modal sum lacks of the equations of motion, so it is shown against the number of
-        # modes, damped and undamped.
+        # What the support spread measures: with the terms (D3) and (D4) subtracted, the mesh error of
+        # θ's hat — shown against the number of modes and the damping, on which it must not depend.
         damping = ct.cli_catalog()["defaults"]["damping"]
         cases = ((damping, None), (damping, 48), (0, 48))
-        rows = []
+        rows, off = [], []
         for model in FE_MODELS:
             for d in g.seed_deltas:
                 row = [model, d]
@@ -2046,6 +2048,8 @@ def section_uncertainty(ctx):
                     extra = ("--damping", mu, *(("--fe-modes", modes) if modes else ()), *fe_extra(ctx, model))
                     widest, band = (g_domain(ctx, model, d, *extra, "--domain-support", s) for s in ("widest", "band"))
                     row += [widest, pct((band - widest) / widest, 2)]
+                    if abs(band - widest) > SUPPORT_TOL[model] * abs(widest):
+                        off.append((model, d, mu, modes, (band - widest) / widest))
                 rows.append(row)
         headers = ["model", "δ"]
         for mu, modes in cases:
@@ -2057,6 +2061,16 @@ def section_uncertainty(ctx):
         md.append(table(headers, rows))
         md.append(reproduce("err", "--model", "fe-vonly", "--err", "domain", "--detachment", g.seed_deltas[0],
                             "--amplitude", A_REF, "--damping", 0, "--fe-modes", 48, "--domain-support", "band"))
+        verdicts.append(check(
+            "The domain G does not depend on θ's support beyond the mesh error, damped or not, with 12 or 48 modes",
+            "|band/widest − 1| ≤ " + ", ".join(f"{f(100 * t)} % ({m})" for m, t in SUPPORT_TOL.items()),
+            ("off for " + "; ".join(f"{m} δ = {d}, μ = {mu}{f', {n} modes' if n else ''}: {pct(r, 2)}" for m, d, mu, n, r in off))
+            if off else f"{len(rows) * len(cases)} of {len(rows) * len(cases)} within",
+            not off,
+            "a G-θ integral of fields that satisfy the equations of motion does not depend on θ; the terms by which "
+            "the modal fields do not are subtracted (docs/MODEL.md (D3), (D4)); (D2) alone was off by −6.8 … +3.4 %",
+            repro("err", "--model", off[0][0] if off else "fe", "--err", "domain", "--detachment", off[0][1] if off else g.seed_deltas[0],
+                  "--amplitude", A_REF, "--domain-support", "band")))
     md.append(note(ctx, "uncertainty"))
     conv = [m for m in FE_MODELS if m in worst]
     seed = [m for m in worst if m not in FE_MODELS]
