@@ -105,6 +105,20 @@ fn the_centripetal_family_adds_to_the_release_rate_without_cross_terms() {
     }
 }
 
+/// fe with an isotropic S2 of S1's own material and a clamped wall: one homogeneous body, in which
+/// C4 is a fictitious line (δ = 0.236, the energy-derivative G).
+fn homogeneous_clamped_body() -> Inputs {
+    use vitreous::params::{DetachedLaw, DetachedWall, ReleaseRate};
+    Inputs {
+        model: ModelKind::Fe,
+        detachment: 0.236,
+        detached_law: DetachedLaw::Isotropic,
+        detached_wall: DetachedWall::Clamped,
+        release_rate: ReleaseRate::Domain,
+        ..Default::default()
+    }
+}
+
 #[test]
 fn a_free_mode_of_a_homogeneous_clamped_body_releases_nothing() {
     // fe with an isotropic S2 of S1's material and a clamped wall is one homogeneous body: C4 is a
@@ -113,19 +127,10 @@ fn a_free_mode_of_a_homogeneous_clamped_body_releases_nothing() {
     // with the mesh, on either support of θ. This checks the finite elements' strain and inertia
     // forms (A, I) and θ on a case the compliance test (static) does not reach. Measured: G/ω² ≤
     // 2e-3 at h = 0.06, falling 7–9× at h = 0.03 (order ≈ 3).
-    use vitreous::params::{DetachedLaw, DetachedWall, ReleaseRate};
     use vitreous::saccade::FrameMotion;
     let at_rest = FrameMotion { duration: 1.0, acceleration: [0.0; 4], velocity: [0.0; 5], centripetal: [0.0; 9] };
     let per_mode = |h: f64, support: DomainSupport| -> Vec<f64> {
-        let inputs = Inputs {
-            model: ModelKind::Fe,
-            detachment: 0.236,
-            detached_law: DetachedLaw::Isotropic,
-            detached_wall: DetachedWall::Clamped,
-            release_rate: ReleaseRate::Domain,
-            mesh_size: h,
-            ..Default::default()
-        };
+        let inputs = Inputs { mesh_size: h, ..homogeneous_clamped_body() };
         let solver = Solver::new(&inputs).unwrap();
         let basis = &solver.basis;
         let probe = DomainProbe::new(basis, support).unwrap();
@@ -153,19 +158,9 @@ fn the_forced_response_of_a_homogeneous_clamped_body_releases_nothing() {
     // 0.04: the viscous work's support term, D3) and 3.9e-3 undamped with 12 modes (the load the
     // truncated modes leave out, D4). With both subtracted, G is its support-independent limit and
     // the fictitious line C4 releases nothing, to the discretisation, damped or not.
-    use vitreous::params::{DetachedLaw, DetachedWall, ReleaseRate};
     for (damping, bound) in [(Inputs::default().damping, 1e-5), (0.0, 2e-4)] {
         for support in [DomainSupport::Widest, DomainSupport::Band] {
-            let inputs = Inputs {
-                model: ModelKind::Fe,
-                detachment: 0.236,
-                detached_law: DetachedLaw::Isotropic,
-                detached_wall: DetachedWall::Clamped,
-                release_rate: ReleaseRate::Domain,
-                domain_support: support,
-                damping,
-                ..Default::default()
-            };
+            let inputs = Inputs { domain_support: support, damping, ..homogeneous_clamped_body() };
             let g_max = Solver::new(&inputs).unwrap().energy_release(30.0).unwrap().g_max;
             assert!(g_max.abs() < bound, "μ = {damping}, {support:?}: G_max = {g_max:e}");
         }
