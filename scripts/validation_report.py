@@ -1301,6 +1301,15 @@ SEED_MODELS = ("constrained", "vonly", "full")
 FIXTURE_TOL = 1e-3  # |ω_FE,finest / ω_fixture − 1| for the independent scikit-fem references
 SETTLED_TOL = 5e-3  # issue 11's 0.5 % (the locking target at the default mesh)
 ZERO_TOL = 1e-4  # a homogeneous body's G (exactly 0) against the shear law's G
+
+
+def is_homogeneous_body(law):
+    """With the defaults (G2 = G1, one ν, the clamped wall) an isotropic S2 makes the section one
+    homogeneous body: C4 is a fictitious line and G = 0 exactly, so relative steps, spreads and
+    rates of its G are rounding, not convergence."""
+    return law == "isotropic"
+
+
 # The band support against the widest at the default mesh: fe's hat spans few cells at δ = 0.136
 # (+1.2 %, +0.31 % at h/2), fe-vonly's fields are smoother (≤ 0.09 %).
 SUPPORT_TOL = {"fe": 1.5e-2, "fe-vonly": 1e-3}
@@ -1637,8 +1646,7 @@ def section_mesh(ctx):
                                 "--mesh-size", hs[-1], "--fe-families", "both"))
             for name, xs, sx in (("ω1 (sym)", ws, s_ws), ("ω1 (anti)", wa, s_wa), ("G_max", gs, s_gs)):
                 res = observed_order(hs, xs)
-                # The homogeneous body's G is zero exactly: its steps are rounding, not convergence.
-                homogeneous = name == "G_max" and law == "isotropic"
+                homogeneous = name == "G_max" and is_homogeneous_body(law)
                 summary.append([model, law, name + (" (exactly 0)" if homogeneous else ""),
                                 monotone_report(xs) if len(xs) > 1 else "—",
                                 f"|G| ≤ {f(max(abs(x) for x in xs[-3:]), 2)}" if homogeneous else order_text(res),
@@ -1693,11 +1701,9 @@ def section_mesh(ctx):
               "--mesh-size", g.mesh_h[-1])))
     # G convergence per law
     conv = {k: v for k, v in g_conv.items() if len(v[2]) >= 3}
-    # An isotropic S2 of S1's own material with the clamped wall is one homogeneous body: C4 is a
-    # fictitious line and G = 0 exactly, so it settles when it is zero against the shear law's G
-    # (a relative spread of values at rounding level means nothing).
+    # The homogeneous body settles when its G is zero against the shear law's.
     zero = {(m, l): max(abs(x) for x in xs[-3:]) / abs(g_conv[(m, "shear")][3][-1])
-            for (m, l), (_, _, _, xs) in conv.items() if l == "isotropic" and (m, "shear") in g_conv}
+            for (m, l), (_, _, _, xs) in conv.items() if is_homogeneous_body(l) and (m, "shear") in g_conv}
     spread3 = {k: (max(xs[-3:]) - min(xs[-3:])) / abs(xs[-1]) for k, (_, _, _, xs) in conv.items()}
     bad = [k for k, (res, _, _, _) in conv.items()
            if (zero[k] > ZERO_TOL if k in zero else res is None and spread3[k] > SETTLED_TOL)]
@@ -1752,8 +1758,7 @@ def section_mesh(ctx):
 
             parts, wbad = [], []
             for c in cases:
-                if c[1] == "isotropic":
-                    # The homogeneous body: G = 0 exactly, so relative rates are rounding.
+                if is_homogeneous_body(c[1]):
                     parts.append(f"{c[0]}/{c[1]}: G = 0 exactly (a homogeneous body), |G| ≤ {f(max(abs(x) for x in cols[c]), 2)}")
                     continue
                 rf = rate(c, fixed[0], fixed[-1]) if len(fixed) >= 2 else None

@@ -612,7 +612,7 @@ impl Mesh {
                 let diameter = diameter(&g);
                 let (chords, bulge) = [(0, 1, 3), (1, 2, 4), (2, 0, 5)].iter().fold((f64::INFINITY, 0.0_f64), |(d, b), &(i, j, m)| {
                     let middle = [0.5 * (g[i][0] + g[j][0]), 0.5 * (g[i][1] + g[j][1])];
-                    (d.min(segment_distance(x, g[i], g[j])), b.max((g[m][0] - middle[0]).hypot(g[m][1] - middle[1])))
+                    (d.min(segment_distance(x, g[i], g[j])), b.max(distance_between(g[m], middle)))
                 });
                 (t, diameter, (chords - bulge) / diameter, (chords + bulge) / diameter)
             })
@@ -667,7 +667,7 @@ const BOUNDARY_GAP: f64 = 0.02;
 
 /// The largest distance between two of a cell's six nodes.
 fn diameter(g: &[[f64; 2]; 6]) -> f64 {
-    g.iter().flat_map(|p| g.iter().map(move |q| (p[0] - q[0]).hypot(p[1] - q[1]))).fold(0.0, f64::max)
+    g.iter().flat_map(|&p| g.iter().map(move |&q| distance_between(p, q))).fold(0.0, f64::max)
 }
 
 /// The distance from `x` to the segment from `a` to `b`.
