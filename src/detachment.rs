@@ -244,12 +244,12 @@ pub struct DomainProbe {
     moving: Vec<usize>,
     /// A per region [S1, S2] over the moving modes.
     strain_forms: [DMatrix<f64>; 2],
+    /// L alone: the static form of the compliance check.
     load_form: Vec<f64>,
-    /// L′ of the centripetal load (zero without it).
-    centripetal_form: Vec<f64>,
-    /// J and J′: the loads' work on the transported modes, ∫ ρ g·(∇q_n θ) dA (D4).
-    load_transport: Vec<f64>,
-    centripetal_transport: Vec<f64>,
+    /// L + J and L′ + J′ (D4): what the loads contribute to the support-independent G; J_n =
+    /// ∫ ρ g·(∇q_n θ) dA is the load's work on the transported modes (J′ with g_c).
+    released_load: Vec<f64>,
+    released_centripetal: Vec<f64>,
     /// D per region [S1, S2]: ∫ ρ d_m·(∇q_n θ) dA with div σ(q_m) = −ρ d_m (D4).
     divergence_forms: [DMatrix<f64>; 2],
     tangent_projection: f64,
@@ -365,15 +365,16 @@ impl DomainProbe {
                 mode.omega.powi(2) / participation(&driven[moving[a]]) * (loads[b] - spanned)
             })
         });
-        let [load_transport, centripetal_transport] =
-            [load_transports, centripetal_transports].map(|[attached, detached]| attached.iter().zip(&detached).map(|(x, y)| x + y).collect());
+        let released = |form: &[f64], [attached, detached]: &[Vec<f64>; 2]| -> Vec<f64> {
+            form.iter().zip(attached.iter().zip(detached)).map(|(l, (x, y))| l + (x + y)).collect()
+        };
+        let (released_load, released_centripetal) = (released(&load_form, &load_transports), released(&centripetal_form, &centripetal_transports));
         Ok(Self {
             moving,
             strain_forms,
             load_form,
-            centripetal_form,
-            load_transport,
-            centripetal_transport,
+            released_load,
+            released_centripetal,
             divergence_forms,
             tangent_projection: eye.wall_tangent_projection(),
         })
@@ -398,7 +399,7 @@ impl DomainProbe {
             }
         }
         for a in 0..eta.len() {
-            total += (acceleration * (self.load_form[a] + self.load_transport[a]) - centripetal * (self.centripetal_form[a] + self.centripetal_transport[a])) * eta[a];
+            total += (acceleration * self.released_load[a] - centripetal * self.released_centripetal[a]) * eta[a];
         }
         self.tangent_projection * total
     }
