@@ -6,7 +6,7 @@ use vitreous::fe::model::kernel_dimension;
 use vitreous::geometry::Eye;
 use vitreous::params::{DetachedWall, Inputs, Metric};
 
-fn dense(m: &faer::sparse::SparseColMat<usize, f64>) -> DMatrix<f64> {
+fn dense(m: faer::sparse::SparseColMatRef<'_, usize, f64>) -> DMatrix<f64> {
     let n = m.nrows();
     let mut d = DMatrix::zeros(n, n);
     let r = m.as_ref();
@@ -30,8 +30,8 @@ fn main() {
     let dofs = DofMap::new(&mesh, Representation::Cartesian, Family::Excited, wall);
     let kernel = kernel_dimension(&mesh, &dofs, wall);
     let sys = assemble(&mesh, &material, dofs).unwrap();
-    let k = dense(&sys.stiffness[0]) + dense(&sys.stiffness[1]);
-    let m = dense(&sys.mass);
+    let k = dense(sys.stiffness()[0]) + dense(sys.stiffness()[1]);
+    let m = dense(sys.mass());
     let l = m.clone().cholesky().unwrap().l();
     let li = l.clone().try_inverse().unwrap();
     let a = &li * &k * li.transpose();

@@ -18,11 +18,11 @@ fn main() {
     let t = Instant::now();
     let dofs = DofMap::new(&mesh, Representation::Cartesian, Family::Excited, DetachedWall::Clamped);
     let sys = assemble(&mesh, &material, dofs).unwrap();
-    println!("assembly {:.3} s: {} dofs, nnz K {}", t.elapsed().as_secs_f64(), sys.dofs.count, sys.stiffness[0].compute_nnz() + sys.stiffness[1].compute_nnz());
+    println!("assembly {:.3} s: {} dofs, nnz K {}", t.elapsed().as_secs_f64(), sys.dofs.count, sys.stiffness()[0].compute_nnz() + sys.stiffness()[1].compute_nnz());
     let mut entries = Vec::new();
-    for m in &sys.stiffness { let r = m.as_ref(); for j in 0..r.ncols() { for k in r.symbolic().col_ptr()[j]..r.symbolic().col_ptr()[j+1] { entries.push(faer::sparse::Triplet::new(r.symbolic().row_idx()[k], j, r.val()[k])); } } }
+    for r in sys.stiffness() { for j in 0..r.ncols() { for k in r.symbolic().col_ptr()[j]..r.symbolic().col_ptr()[j+1] { entries.push(faer::sparse::Triplet::new(r.symbolic().row_idx()[k], j, r.val()[k])); } } }
     let k = faer::sparse::SparseColMat::try_new_from_triplets(sys.dofs.count, sys.dofs.count, &entries).unwrap();
     let t = Instant::now();
-    let pairs = lowest_modes(&[&k], &sys.mass, 24, 0.05, law == DetachedLaw::Shear, None).unwrap();
+    let pairs = lowest_modes(&[k.as_ref()], sys.mass(), 24, 0.05, law == DetachedLaw::Shear, None).unwrap();
     println!("eigen {:.3} s: ω1 {:.6}", t.elapsed().as_secs_f64(), pairs.values[0].sqrt());
 }

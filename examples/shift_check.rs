@@ -13,7 +13,7 @@ fn main() {
     let dofs = DofMap::new(&mesh, Representation::Cartesian, Family::Excited, DetachedWall::Clamped);
     let sys = assemble(&mesh, &material, dofs).unwrap();
     for s in [0.02, 0.05, 0.1, 0.3, 1.0] {
-        match lowest_modes(&[&sys.stiffness[0], &sys.stiffness[1]], &sys.mass, 8, s, true, None) {
+        match lowest_modes(&sys.stiffness(), sys.mass(), 8, s, true, None) {
             Ok(p) => println!("s = {s}: {:?}", p.values.iter().map(|l| (l * 1e5).round() / 1e5).collect::<Vec<_>>()),
             Err(e) => println!("s = {s}: {e}"),
         }

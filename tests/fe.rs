@@ -121,7 +121,7 @@ fn dense_spectrum(delta: f64, h: f64, wall: DetachedWall) -> (Vec<f64>, usize) {
     let dofs = DofMap::new(&mesh, Representation::Cartesian, Family::Excited, wall);
     let kernel = kernel_dimension(&mesh, &dofs, wall);
     let system = assemble(&mesh, &material, dofs).unwrap();
-    let dense = |m: &faer::sparse::SparseColMat<usize, f64>| {
+    let dense = |m: faer::sparse::SparseColMatRef<'_, usize, f64>| {
         let n = m.nrows();
         let mut d = DMatrix::zeros(n, n);
         for j in 0..n {
@@ -133,8 +133,8 @@ fn dense_spectrum(delta: f64, h: f64, wall: DetachedWall) -> (Vec<f64>, usize) {
         }
         d
     };
-    let k = dense(&system.stiffness[0]) + dense(&system.stiffness[1]);
-    let l = dense(&system.mass).cholesky().unwrap().l();
+    let k = dense(system.stiffness()[0]) + dense(system.stiffness()[1]);
+    let l = dense(system.mass()).cholesky().unwrap().l();
     let li = l.try_inverse().unwrap();
     let a = &li * k * li.transpose();
     let mut values: Vec<f64> = ((&a + a.transpose()) * 0.5).symmetric_eigenvalues().iter().copied().collect();
@@ -167,7 +167,7 @@ fn fe_modes_are_mass_orthonormal_eigenvectors() {
         let system = assemble(&mesh, &solver.basis.material, DofMap::new(&mesh, representation, Family::Excited, DetachedWall::Free)).unwrap();
         let modes = &solver.basis.modes;
         for (a, ma) in modes.iter().enumerate() {
-            let (ka, mass_a) = ([0, 1].map(|s| symmetric_product(&system.stiffness[s], &ma.coefficients)), symmetric_product(&system.mass, &ma.coefficients));
+            let (ka, mass_a) = (system.stiffness().map(|k| symmetric_product(k, &ma.coefficients)), symmetric_product(system.mass(), &ma.coefficients));
             let energy: f64 = (0..2).map(|s| 2.0 * ka[s].iter().zip(&ma.coefficients).map(|(x, y)| x * y).sum::<f64>()).sum();
             // 1e-6: the incompressible penalty (λ = 1e6 G)
             // makes K's entries large, and a product with K loses up to about 1e-6 to rounding

@@ -12,7 +12,7 @@
 
 use std::sync::Arc;
 
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMat, Triplet};
 use nalgebra::{DMatrix, Matrix3};
 
 use crate::error::{Result, VitreousError};
@@ -109,7 +109,8 @@ impl DofMap {
 }
 
 /// The pieces of one triangle at one quadrature point: weight (area included), position and,
-/// per local dof, (u, v) and the strains (ε_rr, ε_φφ, γ).
+/// per local dof (the first `local` entries, in fixed arrays: no allocation per point), (u, v)
+/// and the strains (ε_rr, ε_φφ, γ).
 pub(crate) struct PointKinematics {
     pub weight: f64,
     pub x: [f64; 2],
@@ -117,8 +118,9 @@ pub(crate) struct PointKinematics {
     pub barycentric: [f64; 3],
     /// The six shape functions' values.
     pub shape: [f64; 6],
-    pub uv: Vec<(TrialValue, TrialValue)>,
-    pub strain: Vec<[f64; 3]>,
+    pub local: usize,
+    pub uv: [(TrialValue, TrialValue); MAX_LOCAL],
+    pub strain: [[f64; 3]; MAX_LOCAL],
 }
 
 /// Kinematics of every local dof of triangle `t` at every quadrature point.
@@ -130,16 +132,17 @@ pub(crate) fn kinematics(mesh: &Mesh, t: usize, representation: Representation) 
         .map(|(xi, eta, w)| {
             let p = element::map(&geometry, xi, eta).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
             let frame = PolarFrame::at(p.x);
-            let mut uv = Vec::with_capacity(6 * kinds.len());
-            let mut strain = Vec::with_capacity(6 * kinds.len());
+            let mut uv = [(TrialValue::default(), TrialValue::default()); MAX_LOCAL];
+            let mut strain = [[0.0; 3]; MAX_LOCAL];
             for a in 0..6 {
-                for &kind in kinds {
+                for (c, &kind) in kinds.iter().enumerate() {
                     let (u, v) = polar_kinematics(kind, &frame, p.values[a], p.gradients[a]);
-                    strain.push(strains(frame.r, &u, &v));
-                    uv.push((u, v));
+                    let l = a * kinds.len() + c;
+                    strain[l] = strains(frame.r, &u, &v);
+                    uv[l] = (u, v);
                 }
             }
-            Ok(PointKinematics { weight: w * p.det, x: p.x, barycentric: [1.0 - xi - eta, xi, eta], shape: p.values, uv, strain })
+            Ok(PointKinematics { weight: w * p.det, x: p.x, barycentric: [1.0 - xi - eta, xi, eta], shape: p.values, local: 6 * kinds.len(), uv, strain })
         })
         .collect()
 }
@@ -147,7 +150,7 @@ pub(crate) fn kinematics(mesh: &Mesh, t: usize, representation: Representation) 
 /// The L2 projections onto P1 of one triangle: the P1 mass matrix M_p and M_p⁻¹ B for the trace
 /// and for γ (3 × local dofs), so that Π q = Σ_p (M_p⁻¹ B d)_p ψ_p.
 pub(crate) fn projections(points: &[PointKinematics]) -> Result<(DMatrix<f64>, [DMatrix<f64>; 2])> {
-    let local = points[0].strain.len();
+    let local = points[0].local;
     let mut mass = Matrix3::<f64>::zeros();
     let mut trace = DMatrix::<f64>::zeros(3, local);
     let mut shear = DMatrix::<f64>::zeros(3, local);
@@ -156,7 +159,7 @@ pub(crate) fn projections(points: &[PointKinematics]) -> Result<(DMatrix<f64>, [
             for j in 0..3 {
                 mass[(i, j)] += q.weight * q.barycentric[i] * q.barycentric[j];
             }
-            for (a, e) in q.strain.iter().enumerate() {
+            for (a, e) in q.strain[..local].iter().enumerate() {
                 trace[(i, a)] += q.weight * q.barycentric[i] * (e[0] + e[1]);
                 shear[(i, a)] += q.weight * q.barycentric[i] * e[2];
             }
@@ -174,9 +177,11 @@ pub type Projections = [DMatrix<f64>; 2];
 #[derive(Debug, Clone)]
 pub struct System {
     pub dofs: DofMap,
-    /// Strain energy of S1 (K1) and of S2 (K2), lower triangles.
-    pub stiffness: [SparseColMat<usize, f64>; 2],
-    pub mass: SparseColMat<usize, f64>,
+    /// The lower triangle's pattern, which K1, K2 and M share (one copy: at h = 0.03 each copy of
+    /// it is 10 MB, a tenth of the browser's memory budget).
+    pattern: SymbolicSparseColMat<usize>,
+    /// The values of K1 (strain energy of S1), K2 (of S2) and M on the pattern.
+    values: [Vec<f64>; 3],
     /// P_a = ∫ ρ g·w_a dA over the half section (the modal force is −P ü_o).
     pub load: Vec<f64>,
     /// C_a = ∫ ρ g_c·w_a dA of the centripetal load where the eye's load keeps it (else zeros).
@@ -186,6 +191,18 @@ pub struct System {
     /// The projections of every triangle (the same for both families: the shapes' evaluation
     /// reads them, computed once here).
     pub projections: Arc<Vec<Projections>>,
+}
+
+impl System {
+    /// K1 and K2 (lower triangles).
+    pub fn stiffness(&self) -> [SparseColMatRef<'_, usize, f64>; 2] {
+        [0, 1].map(|k| SparseColMatRef::new(self.pattern.as_ref(), &self.values[k]))
+    }
+
+    /// M (lower triangle).
+    pub fn mass(&self) -> SparseColMatRef<'_, usize, f64> {
+        SparseColMatRef::new(self.pattern.as_ref(), &self.values[2])
+    }
 }
 
 /// Local dofs of a triangle at most: six nodes, two components.
@@ -258,16 +275,15 @@ impl Pattern {
         start + self.row_idx[start..self.col_ptr[col + 1]].binary_search(&row).expect("every element coupling is in the pattern")
     }
 
-    fn matrix(&self, values: Vec<f64>) -> SparseColMat<usize, f64> {
+    fn symbolic(self) -> SymbolicSparseColMat<usize> {
         let n = self.col_ptr.len() - 1;
-        let symbolic = faer::sparse::SymbolicSparseColMat::new_checked(n, n, self.col_ptr.clone(), None, self.row_idx.clone());
-        SparseColMat::new(symbolic, values)
+        SymbolicSparseColMat::new_checked(n, n, self.col_ptr, None, self.row_idx)
     }
 }
 
 /// Σ factor · matrix of sparse matrices of one size: a sum of values where they share one pattern
 /// (the assembled K1, K2, M), else merged from triplets.
-pub fn linear_combination(parts: &[(&SparseColMat<usize, f64>, f64)]) -> Result<SparseColMat<usize, f64>> {
+pub fn linear_combination(parts: &[(SparseColMatRef<'_, usize, f64>, f64)]) -> Result<SparseColMat<usize, f64>> {
     let first = parts[0].0;
     let shared = parts.iter().all(|(m, _)| m.symbolic().col_ptr() == first.symbolic().col_ptr() && m.symbolic().row_idx() == first.symbolic().row_idx());
     if shared {
@@ -378,7 +394,7 @@ pub fn assemble(mesh: &Mesh, material: &Material, dofs: DofMap) -> Result<System
         triangle_projections.push(pair);
     }
     let [k1, k2] = k_values;
-    Ok(System { stiffness: [pattern.matrix(k1), pattern.matrix(k2)], mass: pattern.matrix(m_values), load: p, centripetal_load, dofs, projected_shear_triangles, projections: Arc::new(triangle_projections) })
+    Ok(System { pattern: pattern.symbolic(), values: [k1, k2, m_values], load: p, centripetal_load, dofs, projected_shear_triangles, projections: Arc::new(triangle_projections) })
 }
 
 /// A symmetric sparse matrix for repeated products y = A x: both triangles in compressed columns,
@@ -393,7 +409,7 @@ pub struct Symmetric {
 impl Symmetric {
     /// From the lower triangle, without its stored zeros (half of the mass matrix's entries in
     /// the Cartesian representation: it couples no two different components).
-    pub fn from_lower(lower: &SparseColMat<usize, f64>) -> Self {
+    pub fn from_lower(lower: SparseColMatRef<'_, usize, f64>) -> Self {
         let n = lower.ncols();
         let a = lower.as_ref();
         // Count the entries of every column of the full matrix, then fill.
@@ -447,18 +463,50 @@ impl Symmetric {
     }
 }
 
-/// xᵀ A x for a symmetric A stored as its lower triangle (one pass over it, no conversion).
-pub fn quadratic_form(lower: &SparseColMat<usize, f64>, x: &[f64]) -> f64 {
+/// xᵀ A x for a symmetric A stored as its lower triangle (one pass over it, no conversion): per
+/// column j, x_j (2 Σ_i a_ij x_i − a_jj x_j). faer keeps each column's rows sorted, so the
+/// diagonal, where stored, is the column's first entry (no test per entry: this runs for every
+/// Ritz vector and stiffness part).
+pub fn quadratic_form(lower: SparseColMatRef<'_, usize, f64>, x: &[f64]) -> f64 {
     let (col_ptr, row_idx, values) = (lower.symbolic().col_ptr(), lower.symbolic().row_idx(), lower.val());
-    (0..lower.ncols())
-        .map(|j| {
-            let below: f64 = (col_ptr[j]..col_ptr[j + 1]).map(|k| if row_idx[k] == j { 0.5 } else { 1.0 } * values[k] * x[row_idx[k]]).sum();
-            2.0 * x[j] * below
+    x.iter()
+        .zip(col_ptr.windows(2))
+        .enumerate()
+        .map(|(j, (&xj, range))| {
+            let (rows, column) = (&row_idx[range[0]..range[1]], &values[range[0]..range[1]]);
+            let all: f64 = rows.iter().zip(column).map(|(&i, &a)| a * x[i]).sum();
+            let diagonal = if rows.first() == Some(&j) { column[0] * xj } else { 0.0 };
+            xj * (2.0 * all - diagonal)
         })
         .sum()
 }
 
 /// y = A x for a symmetric matrix stored as its lower triangle (one product; for many, [`Symmetric`]).
-pub fn symmetric_product(lower: &SparseColMat<usize, f64>, x: &[f64]) -> Vec<f64> {
+pub fn symmetric_product(lower: SparseColMatRef<'_, usize, f64>, x: &[f64]) -> Vec<f64> {
     Symmetric::from_lower(lower).apply(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A symmetric matrix's lower triangle with a missing diagonal entry, off-diagonal couplings of
+    /// both signs, and entries given in unsorted order.
+    fn lower_triangle() -> SparseColMat<usize, f64> {
+        let entries = [(3, 0, 0.5), (0, 0, 2.0), (2, 1, -1.5), (1, 0, 0.25), (3, 3, 4.0), (2, 2, 3.0), (3, 2, -0.75)].map(|(i, j, v)| Triplet::new(i, j, v));
+        SparseColMat::try_new_from_triplets(4, 4, &entries).unwrap()
+    }
+
+    #[test]
+    fn the_quadratic_form_is_x_dot_a_x() {
+        let lower = lower_triangle();
+        let x = [0.3, -1.2, 0.7, 2.1];
+        // The full matrix written out (row 1 has no diagonal entry).
+        let full = [[2.0, 0.25, 0.0, 0.5], [0.25, 0.0, -1.5, 0.0], [0.0, -1.5, 3.0, -0.75], [0.5, 0.0, -0.75, 4.0]];
+        let expected: f64 = (0..4).map(|i| (0..4).map(|j| x[i] * full[i][j] * x[j]).sum::<f64>()).sum();
+        assert!((quadratic_form(lower.as_ref(), &x) - expected).abs() <= 1e-14 * expected.abs(), "{} vs {expected}", quadratic_form(lower.as_ref(), &x));
+        let product = symmetric_product(lower.as_ref(), &x);
+        let from_product: f64 = x.iter().zip(&product).map(|(a, b)| a * b).sum();
+        assert!((from_product - expected).abs() <= 1e-14 * expected.abs());
+    }
 }

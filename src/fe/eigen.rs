@@ -13,7 +13,7 @@
 //! Ritz values. The shift s is chosen far below λ1 (fe/model.rs).
 
 use faer::linalg::solvers::Solve;
-use faer::sparse::SparseColMat;
+use faer::sparse::SparseColMatRef;
 use faer::sparse::linalg::solvers::Llt;
 use faer::{MatMut, Side};
 use nalgebra::{DMatrix, SymmetricEigen};
@@ -84,8 +84,8 @@ fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
 /// of the other family, λ = 0.58–1 at δ = 0.236–0.53, below s onto the rising branch of λ/(λ + s)²,
 /// where they were taken for near-kernel deformations and the basis was refused.)
 pub fn lowest_modes(
-    stiffness: &[&SparseColMat<usize, f64>],
-    mass: &SparseColMat<usize, f64>,
+    stiffness: &[SparseColMatRef<'_, usize, f64>],
+    mass: SparseColMatRef<'_, usize, f64>,
     count: usize,
     shift: f64,
     null_space: bool,
@@ -123,8 +123,8 @@ const NEAR_KERNEL: f64 = 0.1;
 
 /// T or T′ over one Cholesky factor of K + sM.
 struct ShiftInvert<'a> {
-    stiffness: &'a [&'a SparseColMat<usize, f64>],
-    mass: &'a SparseColMat<usize, f64>,
+    stiffness: &'a [SparseColMatRef<'a, usize, f64>],
+    mass: SparseColMatRef<'a, usize, f64>,
     mass_operator: Symmetric,
     factor: Llt<usize, f64>,
     shift: f64,
@@ -132,8 +132,8 @@ struct ShiftInvert<'a> {
 }
 
 impl<'a> ShiftInvert<'a> {
-    fn new(stiffness: &'a [&'a SparseColMat<usize, f64>], mass: &'a SparseColMat<usize, f64>, shift: f64, null_space: bool) -> Result<Self> {
-        let factor = linear_combination(&stiffness.iter().map(|k| (*k, 1.0)).chain([(mass, shift)]).collect::<Vec<_>>())?
+    fn new(stiffness: &'a [SparseColMatRef<'a, usize, f64>], mass: SparseColMatRef<'a, usize, f64>, shift: f64, null_space: bool) -> Result<Self> {
+        let factor = linear_combination(&stiffness.iter().map(|&k| (k, 1.0)).chain([(mass, shift)]).collect::<Vec<_>>())?
             .sp_cholesky(Side::Lower)
             .map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
         Ok(Self { stiffness, mass, mass_operator: Symmetric::from_lower(mass), factor, shift, null_space })
@@ -169,7 +169,7 @@ impl<'a> ShiftInvert<'a> {
 
     /// xᵀK_s x for each part of the stiffness.
     fn energies(&self, x: &[f64]) -> Vec<f64> {
-        self.stiffness.iter().map(|k| quadratic_form(k, x)).collect()
+        self.stiffness.iter().map(|&k| quadratic_form(k, x)).collect()
     }
 
     /// The static correction of `load` (see [`lowest_modes`]), M-orthogonal to `modes`.
@@ -279,7 +279,7 @@ impl<'a> ShiftInvert<'a> {
                             "the finite-element eigensolver did not converge {count} modes within {limit} Lanczos vectors; ask for fewer modes"
                         )));
                     }
-                    return ritz_pairs(&|x| self.energies(x), self.mass, &basis, &eigen, wanted, self.shift, self.null_space);
+                    return ritz_pairs(&|x| self.energies(x), self.mass, basis, &eigen, wanted, self.shift, self.null_space);
                 }
             }
             if b == 0.0 {
@@ -300,27 +300,29 @@ impl<'a> ShiftInvert<'a> {
 /// leaked into the Krylov space would have λ ≈ 0 and fail this).
 fn ritz_pairs(
     energies: &dyn Fn(&[f64]) -> Vec<f64>,
-    mass: &SparseColMat<usize, f64>,
-    basis: &[Vec<f64>],
+    mass: SparseColMatRef<'_, usize, f64>,
+    mut basis: Vec<Vec<f64>>,
     eigen: &SymmetricEigen<f64, nalgebra::Dyn>,
     wanted: &[usize],
     shift: f64,
     null_space: bool,
 ) -> Result<Eigenpairs> {
     // X = V S as dense products of row blocks of V (the basis is read once, not once per Ritz
-    // vector, and no copy of the whole basis is made).
+    // vector), each block's rows of X written over the same rows of the first basis vectors once
+    // the block is read: the Ritz vectors take no memory beyond the basis, whose size is the peak
+    // of a fine mesh.
     let n = basis[0].len();
     let s = DMatrix::from_fn(basis.len(), wanted.len(), |k, i| eigen.eigenvectors[(k, wanted[i])]);
-    let mut ritz = vec![vec![0.0; n]; wanted.len()];
     for first in (0..n).step_by(RITZ_BLOCK) {
         let rows = RITZ_BLOCK.min(n - first);
         let block = DMatrix::from_fn(rows, basis.len(), |row, k| basis[k][first + row]) * &s;
-        for (x, column) in ritz.iter_mut().zip(block.as_slice().chunks_exact(rows)) {
+        for (x, column) in basis.iter_mut().zip(block.as_slice().chunks_exact(rows)) {
             x[first..first + rows].copy_from_slice(column);
         }
     }
+    basis.truncate(wanted.len());
     let mut pairs: Vec<RitzVector> = Vec::with_capacity(wanted.len());
-    for (mut x, &i) in ritz.into_iter().zip(wanted) {
+    for (mut x, &i) in basis.into_iter().zip(wanted) {
         let (mut parts, xmx) = (energies(&x), quadratic_form(mass, &x));
         parts.iter_mut().for_each(|e| *e /= xmx);
         let lambda: f64 = parts.iter().sum();
@@ -354,7 +356,7 @@ const RITZ_BLOCK: usize = 4096;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use faer::sparse::Triplet;
+    use faer::sparse::{SparseColMat, Triplet};
 
     /// The 1D Laplacian on n interior points of (0, π) with lumped unit mass: λ_k = (2 − 2cos(kh))/h².
     fn laplacian(n: usize) -> (SparseColMat<usize, f64>, SparseColMat<usize, f64>) {
@@ -376,14 +378,14 @@ mod tests {
         let n = 400;
         let (k, m) = laplacian(n);
         let h = std::f64::consts::PI / (n + 1) as f64;
-        let pairs = lowest_modes(&[&k], &m, 12, 1e-3, false, None).unwrap();
+        let pairs = lowest_modes(&[k.as_ref()], m.as_ref(), 12, 1e-3, false, None).unwrap();
         for (i, &l) in pairs.values.iter().enumerate() {
             let exact = (2.0 - 2.0 * ((i + 1) as f64 * h).cos()) / (h * h);
             assert!((l - exact).abs() <= 1e-9 * exact, "λ{i} = {l} vs {exact}");
         }
         for (i, x) in pairs.vectors.iter().enumerate() {
             for (j, y) in pairs.vectors.iter().enumerate() {
-                let mxy = dot(x, &crate::fe::assembly::symmetric_product(&m, y));
+                let mxy = dot(x, &crate::fe::assembly::symmetric_product(m.as_ref(), y));
                 assert!((mxy - f64::from(u8::from(i == j))).abs() < 1e-9);
             }
         }
@@ -415,7 +417,7 @@ mod tests {
         // A 50-dimensional null space below the Laplacian's spectrum.
         let n = 300;
         let (stiffness, mass) = laplacian_and(n, &[0.0; 50]);
-        let pairs = lowest_modes(&[&stiffness], &mass, 8, 1e-3, true, None).unwrap();
+        let pairs = lowest_modes(&[stiffness.as_ref()], mass.as_ref(), 8, 1e-3, true, None).unwrap();
         for (i, &l) in pairs.values.iter().enumerate() {
             let exact = laplacian_eigenvalue(n, i + 1);
             assert!((l - exact).abs() <= 1e-8 * exact, "λ{i} = {l} vs {exact}");
@@ -432,7 +434,7 @@ mod tests {
         let mut load = vec![0.0; n + 5];
         load[n + 3] = 1.0;
         load[n / 2] = 1.0;
-        let pairs = lowest_modes(&[&stiffness], &mass, 7, 0.3, true, Some(&load)).unwrap();
+        let pairs = lowest_modes(&[stiffness.as_ref()], mass.as_ref(), 7, 0.3, true, Some(&load)).unwrap();
         let expected: Vec<f64> = std::iter::once(0.6).chain((1..=6).map(|k| laplacian_eigenvalue(n, k))).collect();
         assert_eq!(pairs.values.len(), 7);
         for (l, e) in pairs.values.iter().zip(&expected) {

@@ -59,7 +59,13 @@ pub struct MeshCounts {
 /// the whole of C4 and the wall, which stiffen the nearly incompressible S1 and left the
 /// free-wall ω1 1–2 % high at the default mesh.
 const GRADE_TO_O: f64 = 1.3;
-const GRADE_RINGS_TO_C4: f64 = 1.2;
+/// The rings' grading towards C4, where S1 meets the soft detached region and the stresses of S1
+/// change fastest across the rings. Measured (fe, 20°, default mesh h = 0.06 against h = 0.03 and
+/// 0.02): 1.35 instead of 1.2 takes G_max's mesh error at δ = 0.086 / 0.136 from +1.7 / +1.0 % to
+/// +1.0 / +0.35 % and the free-wall ω1's (isotropic S2, δ = 0.236, scikit-fem reference) from
+/// 5.9e-4 to 2.8e-4 (of ω1 = 2.136), both still falling monotonically with h. 1.5 does better at h = 0.06 but
+/// not on finer meshes: both errors rise again from h = 0.045 to 0.02 (a pre-asymptotic hump).
+const GRADE_RINGS_TO_C4: f64 = 1.35;
 const GRADE_TO_WALL: f64 = 1.1;
 const GRADE_RAYS_TO_C4: f64 = 1.3;
 /// Cells along the axis ray per mesh size: S2's lowest modes of the shear-only law converge

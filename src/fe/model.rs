@@ -94,7 +94,7 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
         let system = assemble(&mesh, &material, dofs.clone())?;
         let count = problem.fe.modes.min(dofs.count.saturating_sub(1)).max(1);
         let load = Some(driving_load(&system)).filter(|l| l.iter().any(|&x| x != 0.0));
-        let pairs = lowest_modes(&[&system.stiffness[0], &system.stiffness[1]], &system.mass, count, shift, null_space, load)?;
+        let pairs = lowest_modes(&system.stiffness(), system.mass(), count, shift, null_space, load)?;
         blocks.push((dofs, offset));
         solved.push((system, pairs, offset));
         offset += blocks.last().map_or(0, |b| b.0.count);
@@ -171,7 +171,7 @@ pub fn static_response(problem: &Problem, mesh: Mesh, acceleration: f64) -> Resu
     let mesh = Arc::new(mesh);
     let dofs = DofMap::new(&mesh, representation, Family::Excited, problem.detached_wall);
     let system = assemble(&mesh, &problem.material, dofs.clone())?;
-    let stiffness = linear_combination(&[(&system.stiffness[0], 1.0), (&system.stiffness[1], 1.0)])?;
+    let stiffness = linear_combination(&system.stiffness().map(|k| (k, 1.0)))?;
     let factor = stiffness
         .sp_cholesky(faer::Side::Lower)
         .map_err(|e| VitreousError::NonConvergence(format!("the static problem is singular ({e:?}): a shear-only detached region has no static equilibrium under this load")))?;
