@@ -46,7 +46,9 @@ static ALLOCATOR: Counting = Counting;
 /// adds the allocator's slack to the heap: measured at h = 0.03, 179.5 MB here and 147 MiB (154 MB)
 /// of wasm memory in a fresh instance, against 221.5 MB and 205 MiB before the domain probe's
 /// shapes were streamed (its 150 k quadrature points held 14 displacements each, ≈ 160 MB at
-/// once) and the Krylov basis stopped keeping M V.
+/// once) and the Krylov basis stopped keeping M V. The rings' grading towards C4 (fe/mesh.rs)
+/// added 13 % dofs at h = 0.03 (110 k) and took the count to 212.9 MB; one shared copy of the
+/// matrices' pattern and the Ritz vectors written over the Krylov basis brought it to 181.6 MB.
 const BUDGET_BYTES: usize = 190_000_000;
 
 #[test]

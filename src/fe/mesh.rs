@@ -5,8 +5,8 @@
 //!
 //! - S1 (r ≤ Rd): rings r_i with nodes at φ = t_j φw(r_i); the rings are graded towards O on
 //!   [0, d0] (d0, the eye centre, is a ring: the printed load turns there), uniform on [d0, r_c]
-//!   and mildly graded towards Rd on [r_c, Rd]; t_j is mildly graded towards the wall (t = 1); a
-//!   fan closes O.
+//!   and graded towards Rd on [r_c, Rd] ([`GRADE_RINGS_TO_C4`]); t_j is mildly graded towards
+//!   the wall (t = 1); a fan closes O.
 //! - S2 (r ≥ Rd): straight rays φ_j = t_j φa from the C4 nodes to the wall, graded towards C4,
 //!   each with cells in proportion to its length (the rays shorten to nothing at a), the strips
 //!   between neighbouring rays zipped by the position along them; the ray through a has length
@@ -54,7 +54,7 @@ pub struct MeshCounts {
 }
 
 /// Grading exponents: t^p clusters nodes near t = 0. The rings and the angular lines are graded
-/// only mildly: the singularity at a is resolved by local bisection ([`refinement_plan`]), and
+/// moderately: the singularity at a is resolved by local bisection ([`refinement_plan`]), and
 /// strong tensor grading there (the geometric layers of earlier meshes) made thin cells along
 /// the whole of C4 and the wall, which stiffen the nearly incompressible S1 and left the
 /// free-wall ω1 1–2 % high at the default mesh.
