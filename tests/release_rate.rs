@@ -175,7 +175,8 @@ fn the_fe_release_rate_does_not_depend_on_the_support() {
     // Band against widest at A = 20°: (D2) alone −6.8 / +0.7 / +1.5 % (fe-vonly) and −1.6 / −1.5 /
     // +0.2 % (fe) at δ = 0.136 / 0.236 / 0.436, not shrinking with the mesh; with (D3) fe-vonly
     // ≤ 0.6 % and fe still −1.9 %; with (D3) and (D4) fe-vonly ≤ 0.01 % and fe +1.2 / +0.25 /
-    // +0.3 %, a mesh error (δ = 0.136: +0.31 % at h = 0.03).
+    // +0.3 %, a mesh error (δ = 0.136: +0.31 % at h = 0.03); with the rings graded towards C4 as
+    // now (fe/mesh.rs), fe +0.57 / +0.11 / +0.22 % (δ = 0.136: +0.11 % at h = 0.03).
     use vitreous::params::ReleaseRate;
     let spread = |model, detachment, mesh_size| {
         let g = |domain_support| {
