@@ -54,6 +54,14 @@ impl FeSpace {
     /// and four allocations per point). Each family's part is mirrored with its parities where the
     /// point is the mirror image.
     fn displacements(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]]) -> Vec<Displacement> {
+        let mut out = vec![Displacement::default(); vectors.len()];
+        self.displacements_into(sited, point, vectors, &mut out);
+        out
+    }
+
+    /// [`Self::displacements`] into `out` (one per vector), without allocating: a field grid's
+    /// repeat and the domain probe call it once per point.
+    fn displacements_into(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]], out: &mut [Displacement]) {
         let projection = &self.projections[sited.triangle];
         let kinds = self.representation.kinds();
         let per_node = kinds.len();
@@ -67,58 +75,52 @@ impl FeSpace {
                 *value = column[0] * barycentric[0] + column[1] * barycentric[1] + column[2] * barycentric[2];
             }
         }
-        // Per family, the coefficient index of each local dof (None where a condition fixes it).
-        let slots: Vec<(Family, [Option<usize>; MAX_LOCAL])> = self
-            .families
-            .iter()
-            .map(|(dofs, offset)| {
-                let mut slot = [None; MAX_LOCAL];
-                for (a, &node) in nodes.iter().enumerate() {
-                    for component in 0..per_node {
-                        slot[a * per_node + component] = dofs.index[node * per_node + component].map(|k| offset + k);
+        // Per family (at most the two), the coefficient index of each local dof (None where a
+        // condition fixes it).
+        let mut slots = [(Family::Excited, [None; MAX_LOCAL]); 2];
+        for ((dofs, offset), (family, slot)) in self.families.iter().zip(slots.iter_mut()) {
+            *family = dofs.family;
+            for (a, &node) in nodes.iter().enumerate() {
+                for component in 0..per_node {
+                    slot[a * per_node + component] = dofs.index[node * per_node + component].map(|k| offset + k);
+                }
+            }
+        }
+        let slots = &slots[..self.families.len()];
+        for (c, total) in vectors.iter().zip(out.iter_mut()) {
+            *total = Displacement::default();
+            for (family, slot) in slots {
+                let mut local = [0.0; MAX_LOCAL];
+                for (value, k) in local.iter_mut().zip(slot) {
+                    if let Some(k) = k {
+                        *value = c[*k];
                     }
                 }
-                (dofs.family, slot)
-            })
-            .collect();
-        vectors
-            .iter()
-            .map(|c| {
-                let mut total = Displacement::default();
-                for (family, slot) in &slots {
-                    let mut local = [0.0; MAX_LOCAL];
-                    for (value, k) in local.iter_mut().zip(slot) {
-                        if let Some(k) = k {
-                            *value = c[*k];
-                        }
-                    }
-                    if local.iter().all(|&x| x == 0.0) {
-                        continue;
-                    }
-                    let mut d = Displacement::default();
-                    for (component, &kind) in kinds.iter().enumerate() {
-                        let (mut n, mut gradient) = (0.0, [0.0; 2]);
-                        for a in 0..6 {
-                            let x = local[a * per_node + component];
-                            n += x * point.values[a];
-                            gradient[0] += x * point.gradients[a][0];
-                            gradient[1] += x * point.gradients[a][1];
-                        }
-                        let (u, v) = polar_kinematics(kind, &frame, n, gradient);
-                        d.u.add_scaled(&u, 1.0);
-                        d.v.add_scaled(&v, 1.0);
-                    }
-                    let e = strains(frame.r, &d.u, &d.v);
-                    let combined = |row: &[f64; MAX_LOCAL]| row.iter().zip(&local).map(|(p, x)| p * x).sum::<f64>();
-                    d.projection = [combined(&projected[0]) - (e[0] + e[1]), combined(&projected[1]) - e[2]];
-                    if sited.mirrored {
-                        mirror(&mut d, *family);
-                    }
-                    total.add_scaled(&d, 1.0);
+                if local.iter().all(|&x| x == 0.0) {
+                    continue;
                 }
-                total
-            })
-            .collect()
+                let mut d = Displacement::default();
+                for (component, &kind) in kinds.iter().enumerate() {
+                    let (mut n, mut gradient) = (0.0, [0.0; 2]);
+                    for a in 0..6 {
+                        let x = local[a * per_node + component];
+                        n += x * point.values[a];
+                        gradient[0] += x * point.gradients[a][0];
+                        gradient[1] += x * point.gradients[a][1];
+                    }
+                    let (u, v) = polar_kinematics(kind, &frame, n, gradient);
+                    d.u.add_scaled(&u, 1.0);
+                    d.v.add_scaled(&v, 1.0);
+                }
+                let e = strains(frame.r, &d.u, &d.v);
+                let combined = |row: &[f64; MAX_LOCAL]| row.iter().zip(&local).map(|(p, x)| p * x).sum::<f64>();
+                d.projection = [combined(&projected[0]) - (e[0] + e[1]), combined(&projected[1]) - e[2]];
+                if sited.mirrored {
+                    mirror(&mut d, *family);
+                }
+                total.add_scaled(&d, 1.0);
+            }
+        }
     }
 }
 
@@ -185,6 +187,7 @@ impl ShapeSpace for FeSpace {
             (1.0 - (beyond / self.extension_width).max(-beyond / inner)).max(0.0)
         };
         let theta: Vec<[f64; 2]> = mesh.nodes.iter().zip(&mesh.theta).map(|(x, t)| [hat(*x) * t[0], hat(*x) * t[1]]).collect();
+        let mut shapes = vec![Displacement::default(); vectors.len()];
         for (t, tri) in mesh.triangles.iter().enumerate() {
             if tri.nodes.iter().all(|&n| theta[n] == [0.0, 0.0]) {
                 continue;
@@ -204,7 +207,7 @@ impl ShapeSpace for FeSpace {
                 let r = point.x[0].hypot(point.x[1]);
                 let phi = point.x[1].atan2(point.x[0]);
                 let s = mesh.eye.angle_scale(r).s;
-                let shapes = self.displacements(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, vectors);
+                self.displacements_into(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, vectors, &mut shapes);
                 let at = Location { r, mapped_angle: phi * s, region: tri.region };
                 visit(&ExtensionPoint { at, weight: w * point.det, theta: th, grad_theta: grad }, &shapes);
             }
@@ -226,8 +229,9 @@ struct FePlan {
 
 impl EvaluationPlan for FePlan {
     fn for_each(&self, a: &[f64], b: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement)) {
+        let mut both = [Displacement::default(), Displacement::default()];
         for (k, (sited, point)) in self.points.iter().enumerate() {
-            let both = self.space.displacements(sited, point, &[a, b]);
+            self.space.displacements_into(sited, point, &[a, b], &mut both);
             visit(k, &both[0], &both[1]);
         }
     }
