@@ -178,7 +178,7 @@ pub type Projections = [DMatrix<f64>; 2];
 pub struct System {
     pub dofs: DofMap,
     /// The lower triangle's pattern, which K1, K2 and M share (one copy: at h = 0.03 each copy of
-    /// it is 10 MB, a tenth of the browser's memory budget).
+    /// it is 10 MB, a twentieth of the browser's memory budget).
     pattern: SymbolicSparseColMat<usize>,
     /// The values of K1 (strain energy of S1), K2 (of S2) and M on the pattern.
     values: [Vec<f64>; 3],
