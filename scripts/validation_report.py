@@ -1311,7 +1311,8 @@ def is_homogeneous_body(law):
 
 
 # The band support against the widest at the default mesh: fe's hat spans few cells at δ = 0.136
-# (+1.2 %, +0.31 % at h/2), fe-vonly's fields are smoother (≤ 0.09 %).
+# (+0.57 %, +0.11 % at h/2; +1.2 % before the rings were graded towards C4), fe-vonly's fields are
+# smoother (≤ 0.09 %).
 SUPPORT_TOL = {"fe": 1.5e-2, "fe-vonly": 1e-3}
 
 
