@@ -47,25 +47,60 @@ impl FeSpace {
     }
 
     /// The displacement at a sited point of each coefficient vector of `vectors`, with its
-    /// projections. Everything is linear in the coefficients, so each vector's local nodal values
-    /// are combined first — per component one value and gradient, one polar transformation, one
-    /// product with the projections — instead of transforming each local dof's shape function
-    /// (a field grid's point evaluates two vectors; with 12 local dofs that was 12 transformations
-    /// and four allocations per point). Each family's part is mirrored with its parities where the
-    /// point is the mirror image.
+    /// projections (see [`Self::evaluate_gathered`]).
     fn displacements(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]]) -> Vec<Displacement> {
         let mut out = vec![Displacement::default(); vectors.len()];
-        self.displacements_into(sited, point, vectors, &mut out);
+        let mut gathered = Gathered::default();
+        self.gather(sited.triangle, vectors, &mut gathered);
+        self.evaluate_gathered(&gathered, sited, point, &mut out);
         out
     }
 
-    /// [`Self::displacements`] into `out` (one per vector), without allocating: a field grid's
-    /// repeat and the domain probe call it once per point.
-    fn displacements_into(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]], out: &mut [Displacement]) {
-        let projection = &self.projections[sited.triangle];
+    /// The local coefficients of each vector of `vectors` on `triangle`, into `into`: read once
+    /// for all the points in one triangle (the domain probe's twelve quadrature points, a field
+    /// grid's neighbouring points), not once per point.
+    fn gather(&self, triangle: usize, vectors: &[&[f64]], into: &mut Gathered) {
+        let per_node = self.representation.kinds().len();
+        let nodes = self.mesh.triangles[triangle].nodes;
+        // Per family (at most the two), the coefficient index of each local dof (None where a
+        // condition fixes it).
+        let mut slots = [[None; MAX_LOCAL]; 2];
+        for ((dofs, offset), slot) in self.families.iter().zip(slots.iter_mut()) {
+            for (a, &node) in nodes.iter().enumerate() {
+                for component in 0..per_node {
+                    slot[a * per_node + component] = dofs.index[node * per_node + component].map(|k| offset + k);
+                }
+            }
+        }
+        into.triangle = triangle;
+        into.locals.clear();
+        into.locals.extend(vectors.iter().map(|c| {
+            std::array::from_fn(|f| {
+                if f >= self.families.len() {
+                    return None;
+                }
+                let slot = &slots[f];
+                let mut local = [0.0; MAX_LOCAL];
+                for (value, k) in local.iter_mut().zip(slot) {
+                    if let Some(k) = k {
+                        *value = c[*k];
+                    }
+                }
+                local.iter().any(|&x| x != 0.0).then_some(local)
+            })
+        }));
+    }
+
+    /// The displacement at a sited point (in the triangle `gathered` was read on) of each
+    /// gathered vector, with its projections. Everything is linear in the coefficients, so each
+    /// vector's local nodal values are combined first — per component one value and gradient,
+    /// one polar transformation, one product with the projections — instead of transforming each
+    /// local dof's shape function. Each family's part is mirrored with its parities where the
+    /// point is the mirror image.
+    fn evaluate_gathered(&self, gathered: &Gathered, sited: &Sited, point: &element::MappedPoint, out: &mut [Displacement]) {
+        let projection = &self.projections[gathered.triangle];
         let kinds = self.representation.kinds();
         let per_node = kinds.len();
-        let nodes = self.mesh.triangles[sited.triangle].nodes;
         let barycentric = [1.0 - sited.xi[0] - sited.xi[1], sited.xi[0], sited.xi[1]];
         let frame = PolarFrame::at(point.x);
         // Π tr ε and Π γ at the point per unit local dof: Σ_p ψ_p (M_p⁻¹B)_pl (column-major 3 × local).
@@ -75,30 +110,10 @@ impl FeSpace {
                 *value = column[0] * barycentric[0] + column[1] * barycentric[1] + column[2] * barycentric[2];
             }
         }
-        // Per family (at most the two), the coefficient index of each local dof (None where a
-        // condition fixes it).
-        let mut slots = [(Family::Excited, [None; MAX_LOCAL]); 2];
-        for ((dofs, offset), (family, slot)) in self.families.iter().zip(slots.iter_mut()) {
-            *family = dofs.family;
-            for (a, &node) in nodes.iter().enumerate() {
-                for component in 0..per_node {
-                    slot[a * per_node + component] = dofs.index[node * per_node + component].map(|k| offset + k);
-                }
-            }
-        }
-        let slots = &slots[..self.families.len()];
-        for (c, total) in vectors.iter().zip(out.iter_mut()) {
+        for (families, total) in gathered.locals.iter().zip(out.iter_mut()) {
             *total = Displacement::default();
-            for (family, slot) in slots {
-                let mut local = [0.0; MAX_LOCAL];
-                for (value, k) in local.iter_mut().zip(slot) {
-                    if let Some(k) = k {
-                        *value = c[*k];
-                    }
-                }
-                if local.iter().all(|&x| x == 0.0) {
-                    continue;
-                }
+            for ((dofs, _), local) in self.families.iter().zip(families) {
+                let Some(local) = local else { continue };
                 let mut d = Displacement::default();
                 for (component, &kind) in kinds.iter().enumerate() {
                     let (mut n, mut gradient) = (0.0, [0.0; 2]);
@@ -113,15 +128,24 @@ impl FeSpace {
                     d.v.add_scaled(&v, 1.0);
                 }
                 let e = strains(frame.r, &d.u, &d.v);
-                let combined = |row: &[f64; MAX_LOCAL]| row.iter().zip(&local).map(|(p, x)| p * x).sum::<f64>();
+                let combined = |row: &[f64; MAX_LOCAL]| row.iter().zip(local).map(|(p, x)| p * x).sum::<f64>();
                 d.projection = [combined(&projected[0]) - (e[0] + e[1]), combined(&projected[1]) - e[2]];
                 if sited.mirrored {
-                    mirror(&mut d, *family);
+                    mirror(&mut d, dofs.family);
                 }
                 total.add_scaled(&d, 1.0);
             }
         }
     }
+}
+
+/// One triangle's local coefficients of a set of vectors ([`FeSpace::gather`]): per vector, per
+/// computed family, its local dofs' values (zero where a condition fixes one), None where they
+/// all vanish.
+#[derive(Debug, Clone, Default)]
+struct Gathered {
+    triangle: usize,
+    locals: Vec<[Option<[f64; MAX_LOCAL]>; 2]>,
 }
 
 /// The field at (r, −φ) of a family's shape from its value at (r, φ): u and v with the family's
@@ -188,10 +212,12 @@ impl ShapeSpace for FeSpace {
         };
         let theta: Vec<[f64; 2]> = mesh.nodes.iter().zip(&mesh.theta).map(|(x, t)| [hat(*x) * t[0], hat(*x) * t[1]]).collect();
         let mut shapes = vec![Displacement::default(); vectors.len()];
+        let mut gathered = Gathered::default();
         for (t, tri) in mesh.triangles.iter().enumerate() {
             if tri.nodes.iter().all(|&n| theta[n] == [0.0, 0.0]) {
                 continue;
             }
+            self.gather(t, vectors, &mut gathered);
             for (xi, eta, w) in element::quadrature() {
                 let point = mesh.map(t, [xi, eta]).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
                 let mut th = [0.0; 2];
@@ -207,7 +233,7 @@ impl ShapeSpace for FeSpace {
                 let r = point.x[0].hypot(point.x[1]);
                 let phi = point.x[1].atan2(point.x[0]);
                 let s = mesh.eye.angle_scale(r).s;
-                self.displacements_into(&Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, vectors, &mut shapes);
+                self.evaluate_gathered(&gathered, &Sited { triangle: t, xi: [xi, eta], mirrored: false }, &point, &mut shapes);
                 let at = Location { r, mapped_angle: phi * s, region: tri.region };
                 visit(&ExtensionPoint { at, weight: w * point.det, theta: th, grad_theta: grad }, &shapes);
             }
@@ -230,8 +256,13 @@ struct FePlan {
 impl EvaluationPlan for FePlan {
     fn for_each(&self, a: &[f64], b: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement)) {
         let mut both = [Displacement::default(), Displacement::default()];
+        let mut gathered = Gathered::default();
         for (k, (sited, point)) in self.points.iter().enumerate() {
-            self.space.displacements_into(sited, point, &[a, b], &mut both);
+            // Neighbouring points of a grid row often share a triangle.
+            if k == 0 || gathered.triangle != sited.triangle {
+                self.space.gather(sited.triangle, &[a, b], &mut gathered);
+            }
+            self.space.evaluate_gathered(&gathered, sited, point, &mut both);
             visit(k, &both[0], &both[1]);
         }
     }
