@@ -127,7 +127,7 @@ pub(crate) struct PointKinematics {
 pub(crate) fn kinematics(mesh: &Mesh, t: usize, representation: Representation) -> Result<Vec<PointKinematics>> {
     let geometry = mesh.geometry(t);
     let kinds = representation.kinds();
-    element::quadrature()
+    element::quadrature(element::Rule::Degree6)
         .into_iter()
         .map(|(xi, eta, w)| {
             let p = element::map(&geometry, xi, eta).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;

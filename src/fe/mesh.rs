@@ -481,7 +481,7 @@ impl Mesh {
             .collect();
         for t in &triangles {
             let p: [[f64; 2]; 6] = t.nodes.map(|n| nodes[n]);
-            for &(xi, eta, _) in &element::quadrature() {
+            for &(xi, eta, _) in &element::quadrature(element::Rule::Degree6) {
                 if !element::map(&p, xi, eta).is_some_and(|m| m.det > 0.0) {
                     return Err(VitreousError::NonConvergence("the finite-element mesh has an inverted cell; use a smaller mesh size".into()));
                 }
@@ -760,7 +760,7 @@ mod tests {
                     let s2: f64 = rule.iter().map(|&(r, w)| w * r * m.eye.wall_angle(r)).sum();
                     let mut area = [0.0; 2];
                     for (t, tri) in m.triangles.iter().enumerate() {
-                        for &(xi, eta, w) in &element::quadrature() {
+                        for &(xi, eta, w) in &element::quadrature(element::Rule::Degree6) {
                             area[usize::from(tri.region == Region::Detached)] += w * m.map(t, [xi, eta]).unwrap().det;
                         }
                     }

@@ -57,8 +57,8 @@ impl FeSpace {
     }
 
     /// The local coefficients of each vector of `vectors` on `triangle`, into `into`: read once
-    /// for all the points in one triangle (the domain probe's twelve quadrature points, a field
-    /// grid's neighbouring points), not once per point.
+    /// for all the points in one triangle (the domain probe's quadrature points, a field grid's
+    /// neighbouring points), not once per point.
     fn gather(&self, triangle: usize, vectors: &[&[f64]], into: &mut Gathered) {
         let per_node = self.representation.kinds().len();
         let nodes = self.mesh.triangles[triangle].nodes;
@@ -213,12 +213,13 @@ impl ShapeSpace for FeSpace {
         let theta: Vec<[f64; 2]> = mesh.nodes.iter().zip(&mesh.theta).map(|(x, t)| [hat(*x) * t[0], hat(*x) * t[1]]).collect();
         let mut shapes = vec![Displacement::default(); vectors.len()];
         let mut gathered = Gathered::default();
+        let rule = element::quadrature(element::Rule::Degree4);
         for (t, tri) in mesh.triangles.iter().enumerate() {
             if tri.nodes.iter().all(|&n| theta[n] == [0.0, 0.0]) {
                 continue;
             }
             self.gather(t, vectors, &mut gathered);
-            for (xi, eta, w) in element::quadrature() {
+            for &(xi, eta, w) in &rule {
                 let point = mesh.map(t, [xi, eta]).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
                 let mut th = [0.0; 2];
                 let mut grad = [[0.0; 2]; 2];
