@@ -178,9 +178,11 @@ fn strain_change(d: &Displacement, r: f64, e_r: [f64; 2], e_phi: [f64; 2], theta
 
 /// Σ_r x_r y_rᵀ over rows r (x_r, y_r: one value per mode), gathered in blocks of rows and
 /// summed by one matrix product per block (the domain probe's forms: count² updates per
-/// quadrature point otherwise, the larger part of a finite-element basis's cost).
+/// quadrature point otherwise, the larger part of a finite-element basis's cost). X is kept
+/// transposed (a column per row r) so that the block's product X Y is a plain product, which
+/// nalgebra hands to matrixmultiply (its transposed product gemm_tr is a loop of dot products).
 struct OuterSum {
-    x: DMatrix<f64>,
+    x_transposed: DMatrix<f64>,
     y: DMatrix<f64>,
     rows: usize,
     sum: DMatrix<f64>,
@@ -190,12 +192,12 @@ impl OuterSum {
     const BLOCK: usize = 512;
 
     fn new(count: usize) -> Self {
-        Self { x: DMatrix::zeros(Self::BLOCK, count), y: DMatrix::zeros(Self::BLOCK, count), rows: 0, sum: DMatrix::zeros(count, count) }
+        Self { x_transposed: DMatrix::zeros(count, Self::BLOCK), y: DMatrix::zeros(Self::BLOCK, count), rows: 0, sum: DMatrix::zeros(count, count) }
     }
 
     fn push(&mut self, x: impl Fn(usize) -> f64, y: impl Fn(usize) -> f64) {
         for a in 0..self.sum.ncols() {
-            self.x[(self.rows, a)] = x(a);
+            self.x_transposed[(a, self.rows)] = x(a);
             self.y[(self.rows, a)] = y(a);
         }
         self.rows += 1;
@@ -206,7 +208,7 @@ impl OuterSum {
 
     fn flush(&mut self) {
         let rows = self.rows;
-        self.sum.gemm_tr(1.0, &self.x.rows(0, rows), &self.y.rows(0, rows), 1.0);
+        self.sum.gemm(1.0, &self.x_transposed.columns(0, rows), &self.y.rows(0, rows), 1.0);
         self.rows = 0;
     }
 
@@ -270,6 +272,9 @@ impl DomainProbe {
         let mut centripetal_form = vec![0.0; count];
         let mut load_transports = [vec![0.0; count], vec![0.0; count]];
         let mut centripetal_transports = [vec![0.0; count], vec![0.0; count]];
+        // Per mode at one point (reused from point to point): σ, the strain factor of A per unit σ,
+        // w [½ ε div θ + dε], and ρ w ∇q θ of u and v.
+        let (mut sigma, mut strain_factor, mut transport) = (Vec::with_capacity(count), Vec::with_capacity(count), Vec::with_capacity(count));
         let coverage = basis.shapes.extension(&vectors, support, &mut |point, shapes| {
             let at = point.at;
             let r = at.r;
@@ -292,19 +297,14 @@ impl DomainProbe {
             };
             let (g, dg) = along_theta(&|r, phi| eye.load_at(r, phi));
             let centripetal = eye.keeps_centripetal().then(|| along_theta(&|r, phi| eye.centripetal_at(r, phi).unwrap_or_default()));
-            let gradients: Vec<[[f64; 2]; 2]> = shapes.iter().map(|d| [gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi)]).collect();
-            let sigma: Vec<[f64; 3]> = shapes.iter().map(|d| stress(m, at.region, &d.strain(r))).collect();
-            // The strain factor of A per unit σ: w [½ ε div θ + dε].
-            let strain_factor: Vec<[f64; 3]> = shapes
-                .iter()
-                .zip(&gradients)
-                .map(|(d, &[gu, gv])| {
-                    let (eps, deps) = (d.strains(r), strain_change(d, r, e_r, e_phi, theta, &grad, gu, gv));
-                    [0, 1, 2].map(|k| w * (0.5 * eps[k] * div + deps[k]))
-                })
-                .collect();
-            // ρ w ∇q θ of u and v.
-            let transport: Vec<[f64; 2]> = gradients.iter().map(|[gu, gv]| [gu, gv].map(|g| rho * w * (g[0] * theta[0] + g[1] * theta[1]))).collect();
+            (sigma.clear(), strain_factor.clear(), transport.clear());
+            for d in shapes {
+                let (gu, gv) = (gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi));
+                sigma.push(stress(m, at.region, &d.strain(r)));
+                let (eps, deps) = (d.strains(r), strain_change(d, r, e_r, e_phi, theta, &grad, gu, gv));
+                strain_factor.push([0, 1, 2].map(|k| w * (0.5 * eps[k] * div + deps[k])));
+                transport.push([gu, gv].map(|g| rho * w * (g[0] * theta[0] + g[1] * theta[1])));
+            }
             for a in 0..count {
                 let (ua, va) = (shapes[a].u.value, shapes[a].v.value);
                 load_form[a] += w * rho * ((g.0 * ua + g.1 * va) * div + dg.0 * ua + dg.1 * va);
