@@ -297,7 +297,9 @@ impl DomainProbe {
             };
             let (g, dg) = along_theta(&|r, phi| eye.load_at(r, phi));
             let centripetal = eye.keeps_centripetal().then(|| along_theta(&|r, phi| eye.centripetal_at(r, phi).unwrap_or_default()));
-            (sigma.clear(), strain_factor.clear(), transport.clear());
+            sigma.clear();
+            strain_factor.clear();
+            transport.clear();
             for d in shapes {
                 let (gu, gv) = (gradient(&d.u, r, e_r, e_phi), gradient(&d.v, r, e_r, e_phi));
                 sigma.push(stress(m, at.region, &d.strain(r)));

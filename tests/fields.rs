@@ -2,14 +2,22 @@
 //! shapes, the attached wall and the lens plane do not move, and λ exists only with the constraint.
 
 use vitreous::fields::{FieldGrid, Quantity};
-use vitreous::params::{Inputs, ModelKind};
+use vitreous::modal::total_stress;
+use vitreous::params::{FeFamilies, Inputs, LoadField, ModelKind};
 use vitreous::solver::Solver;
 use vitreous::trial::{elastic_stress, strains};
 
+/// The seed models' grid against the mode shapes' own strains; the finite-element grid (a table of
+/// unit-coefficient terms per point, fe/space.rs) against the shapes evaluated point by point
+/// (each mode's local values combined first), over both halves and, under the centripetal load,
+/// both symmetry families.
 #[test]
 fn grid_values_equal_direct_superposition_of_mode_shapes() {
-    for model in [ModelKind::Constrained, ModelKind::Full] {
-        let solver = Solver::new(&Inputs { model, ..Default::default() }).unwrap();
+    let fe_both = Inputs { model: ModelKind::Fe, fe_families: FeFamilies::Both, load: LoadField::RotationCentripetal, ..Default::default() };
+    let cases = [ModelKind::Constrained, ModelKind::Full, ModelKind::Fe, ModelKind::FeVonly].map(|model| Inputs { model, ..Default::default() });
+    for inputs in cases.into_iter().chain([fe_both]) {
+        let model = inputs.model;
+        let solver = Solver::new(&inputs).unwrap();
         let response = solver.response(20.0).unwrap();
         let t = 0.2;
         let states = response.states(t);
@@ -31,9 +39,13 @@ fn grid_values_equal_direct_superposition_of_mode_shapes() {
                     d.add_scaled(shape, s.displacement);
                     rate.add_scaled(shape, s.velocity);
                 }
-                let mu = vitreous::trial::damping(&solver.basis.material, region);
-                let (e, er) = (strains(r, &d.u, &d.v), strains(r, &rate.u, &rate.v));
-                let direct = elastic_stress(&solver.basis.material, region, [0, 1, 2].map(|c| e[c] + mu * er[c]))[1];
+                let direct = if matches!(model, ModelKind::Fe | ModelKind::FeVonly) {
+                    total_stress(&solver.basis.material, region, r, &d, &rate)[1]
+                } else {
+                    let mu = vitreous::trial::damping(&solver.basis.material, region);
+                    let (e, er) = (strains(r, &d.u, &d.v), strains(r, &rate.u, &rate.v));
+                    elastic_stress(&solver.basis.material, region, [0, 1, 2].map(|c| e[c] + mu * er[c]))[1]
+                };
                 let node = i * nphi + k;
                 assert!((v[node] - d.v.value).abs() <= 1e-12 * scale_v, "{model:?} v at ({i}, {k})");
                 assert!((sigma[node] - direct).abs() <= 1e-10 * scale_s, "{model:?} σφφ at ({i}, {k}): {} vs {direct}", sigma[node]);

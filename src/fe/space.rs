@@ -60,19 +60,7 @@ impl FeSpace {
     /// for all the points in one triangle (the domain probe's quadrature points, a field grid's
     /// neighbouring points), not once per point.
     fn gather(&self, triangle: usize, vectors: &[&[f64]], into: &mut Gathered) {
-        let per_node = self.representation.kinds().len();
-        let nodes = self.mesh.triangles[triangle].nodes;
-        // Per family (at most the two), the coefficient index of each local dof (None where a
-        // condition fixes it).
-        let mut slots = [[None; MAX_LOCAL]; 2];
-        for ((dofs, offset), slot) in self.families.iter().zip(slots.iter_mut()) {
-            for (a, &node) in nodes.iter().enumerate() {
-                for component in 0..per_node {
-                    slot[a * per_node + component] = dofs.index[node * per_node + component].map(|k| offset + k);
-                }
-            }
-        }
-        into.triangle = triangle;
+        let slots = self.local_slots(triangle);
         into.locals.clear();
         into.locals.extend(vectors.iter().map(|c| {
             std::array::from_fn(|f| {
@@ -91,52 +79,105 @@ impl FeSpace {
         }));
     }
 
-    /// The displacement at a sited point (in the triangle `gathered` was read on) of each
-    /// gathered vector, with its projections. Everything is linear in the coefficients, so each
-    /// vector's local nodal values are combined first — per component one value and gradient,
-    /// one polar transformation, one product with the projections — instead of transforming each
-    /// local dof's shape function. Each family's part is mirrored with its parities where the
-    /// point is the mirror image.
-    fn evaluate_gathered(&self, gathered: &Gathered, sited: &Sited, point: &element::MappedPoint, out: &mut [Displacement]) {
-        let projection = &self.projections[gathered.triangle];
-        let kinds = self.representation.kinds();
-        let per_node = kinds.len();
+    /// What evaluating shapes at a sited point needs of the point alone: its polar frame and Π tr ε,
+    /// Π γ there per unit local dof, Σ_p ψ_p (M_p⁻¹B)_pl.
+    fn point_shapes<'a>(&self, sited: &Sited, point: &'a element::MappedPoint) -> PointShapes<'a> {
         let barycentric = [1.0 - sited.xi[0] - sited.xi[1], sited.xi[0], sited.xi[1]];
-        let frame = PolarFrame::at(point.x);
-        // Π tr ε and Π γ at the point per unit local dof: Σ_p ψ_p (M_p⁻¹B)_pl (column-major 3 × local).
         let mut projected = [[0.0; MAX_LOCAL]; 2];
-        for (row, matrix) in projected.iter_mut().zip(projection) {
+        for (row, matrix) in projected.iter_mut().zip(&self.projections[sited.triangle]) {
+            // Column-major 3 × local.
             for (value, column) in row.iter_mut().zip(matrix.as_slice().chunks_exact(3)) {
                 *value = column[0] * barycentric[0] + column[1] * barycentric[1] + column[2] * barycentric[2];
             }
         }
+        PointShapes { point, frame: PolarFrame::at(point.x), projected, mirrored: sited.mirrored }
+    }
+
+    /// The displacement, with its projections, of one family's local dof values `local` at a
+    /// point. Linear in them, so they are combined first — per component one value and gradient,
+    /// one polar transformation, one product with the projections — instead of transforming each
+    /// local dof's shape function.
+    fn local_displacement(&self, at: &PointShapes, family: Family, local: &[f64; MAX_LOCAL]) -> Displacement {
+        let per_node = self.representation.kinds().len();
+        let nodal = |component: usize| {
+            let (mut n, mut gradient) = (0.0, [0.0; 2]);
+            for a in 0..6 {
+                let x = local[a * per_node + component];
+                n += x * at.point.values[a];
+                gradient[0] += x * at.point.gradients[a][0];
+                gradient[1] += x * at.point.gradients[a][1];
+            }
+            (n, gradient)
+        };
+        let combined = |row: &[f64; MAX_LOCAL]| row.iter().zip(local).map(|(p, x)| p * x).sum::<f64>();
+        self.displacement_from(at, family, nodal, [combined(&at.projected[0]), combined(&at.projected[1])])
+    }
+
+    /// The displacement of a unit value of local dof `l` alone (a plan's term).
+    fn unit_displacement(&self, at: &PointShapes, family: Family, l: usize) -> Displacement {
+        let per_node = self.representation.kinds().len();
+        let (node, own) = (l / per_node, l % per_node);
+        let nodal = |component: usize| if component == own { (at.point.values[node], at.point.gradients[node]) } else { (0.0, [0.0; 2]) };
+        self.displacement_from(at, family, nodal, [at.projected[0][l], at.projected[1][l]])
+    }
+
+    /// The displacement whose Cartesian (or circumferential) components have the value and
+    /// gradient `nodal(component)` at the point and whose projections Π tr ε, Π γ are `projected`:
+    /// polar kinematics, the projections' differences from the strains, mirrored with the family's
+    /// parities where the point is the mirror image.
+    fn displacement_from(&self, at: &PointShapes, family: Family, nodal: impl Fn(usize) -> (f64, [f64; 2]), projected: [f64; 2]) -> Displacement {
+        let mut d = Displacement::default();
+        for (component, &kind) in self.representation.kinds().iter().enumerate() {
+            let (n, gradient) = nodal(component);
+            let (u, v) = polar_kinematics(kind, &at.frame, n, gradient);
+            d.u.add_scaled(&u, 1.0);
+            d.v.add_scaled(&v, 1.0);
+        }
+        let e = strains(at.frame.r, &d.u, &d.v);
+        d.projection = [projected[0] - (e[0] + e[1]), projected[1] - e[2]];
+        if at.mirrored {
+            mirror(&mut d, family);
+        }
+        d
+    }
+
+    /// The displacement at a sited point of each gathered vector (gathered on the point's
+    /// triangle: the caller's to keep), the sum of its families' parts.
+    fn evaluate_gathered(&self, gathered: &Gathered, sited: &Sited, point: &element::MappedPoint, out: &mut [Displacement]) {
+        let at = self.point_shapes(sited, point);
         for (families, total) in gathered.locals.iter().zip(out.iter_mut()) {
             *total = Displacement::default();
             for ((dofs, _), local) in self.families.iter().zip(families) {
-                let Some(local) = local else { continue };
-                let mut d = Displacement::default();
-                for (component, &kind) in kinds.iter().enumerate() {
-                    let (mut n, mut gradient) = (0.0, [0.0; 2]);
-                    for a in 0..6 {
-                        let x = local[a * per_node + component];
-                        n += x * point.values[a];
-                        gradient[0] += x * point.gradients[a][0];
-                        gradient[1] += x * point.gradients[a][1];
-                    }
-                    let (u, v) = polar_kinematics(kind, &frame, n, gradient);
-                    d.u.add_scaled(&u, 1.0);
-                    d.v.add_scaled(&v, 1.0);
+                if let Some(local) = local {
+                    total.add_scaled(&self.local_displacement(&at, dofs.family, local), 1.0);
                 }
-                let e = strains(frame.r, &d.u, &d.v);
-                let combined = |row: &[f64; MAX_LOCAL]| row.iter().zip(local).map(|(p, x)| p * x).sum::<f64>();
-                d.projection = [combined(&projected[0]) - (e[0] + e[1]), combined(&projected[1]) - e[2]];
-                if sited.mirrored {
-                    mirror(&mut d, dofs.family);
-                }
-                total.add_scaled(&d, 1.0);
             }
         }
     }
+
+    /// The coefficient index of each local dof of `triangle`, per computed family (None where a
+    /// condition fixes it).
+    fn local_slots(&self, triangle: usize) -> [[Option<usize>; MAX_LOCAL]; 2] {
+        let per_node = self.representation.kinds().len();
+        let nodes = self.mesh.triangles[triangle].nodes;
+        let mut slots = [[None; MAX_LOCAL]; 2];
+        for ((dofs, offset), slot) in self.families.iter().zip(slots.iter_mut()) {
+            for (a, &node) in nodes.iter().enumerate() {
+                for component in 0..per_node {
+                    slot[a * per_node + component] = dofs.index[node * per_node + component].map(|k| offset + k);
+                }
+            }
+        }
+        slots
+    }
+}
+
+/// The point-dependent part of evaluating shapes ([`FeSpace::point_shapes`]).
+struct PointShapes<'a> {
+    point: &'a element::MappedPoint,
+    frame: PolarFrame,
+    projected: [[f64; MAX_LOCAL]; 2],
+    mirrored: bool,
 }
 
 /// One triangle's local coefficients of a set of vectors ([`FeSpace::gather`]): per vector, per
@@ -144,7 +185,6 @@ impl FeSpace {
 /// all vanish.
 #[derive(Debug, Clone, Default)]
 struct Gathered {
-    triangle: usize,
     locals: Vec<[Option<[f64; MAX_LOCAL]>; 2]>,
 }
 
@@ -184,16 +224,27 @@ impl ShapeSpace for FeSpace {
             .collect()
     }
 
+    /// Every point's displacement is linear in the coefficients: the plan keeps, per point, the
+    /// displacement of a unit value of each free local dof (the table a field grid's repeats sum,
+    /// 12 terms a point, instead of re-evaluating the shapes at every repeat).
     fn plan(&self, locations: &[Location]) -> Result<Box<dyn EvaluationPlan>> {
-        let points = locations
-            .iter()
-            .map(|at| {
-                let sited = self.site(at)?;
-                let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
-                Ok((sited, point))
-            })
-            .collect::<Result<_>>()?;
-        Ok(Box::new(FePlan { space: self.clone(), points }))
+        let mut offsets = Vec::with_capacity(locations.len() + 1);
+        offsets.push(0);
+        let mut terms = Vec::with_capacity(locations.len() * MAX_LOCAL);
+        for at in locations {
+            let sited = self.site(at)?;
+            let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+            let shapes = self.point_shapes(&sited, &point);
+            for ((dofs, _), slot) in self.families.iter().zip(self.local_slots(sited.triangle)) {
+                for (l, k) in slot.iter().enumerate() {
+                    if let Some(k) = *k {
+                        terms.push((k, self.unit_displacement(&shapes, dofs.family, l)));
+                    }
+                }
+            }
+            offsets.push(terms.len());
+        }
+        Ok(Box::new(FePlan { offsets, terms }))
     }
 
     /// Over the half mesh (φ ≥ 0): the mirror half follows from the families' symmetry.
@@ -247,25 +298,24 @@ impl ShapeSpace for FeSpace {
     }
 }
 
-/// A field grid's points sited in the mesh.
+/// A field grid's points as sums of unit-coefficient terms ([`FeSpace::plan`]).
 #[derive(Debug)]
 struct FePlan {
-    space: FeSpace,
-    points: Vec<(Sited, element::MappedPoint)>,
+    /// Point k's terms are `terms[offsets[k]..offsets[k + 1]]`.
+    offsets: Vec<usize>,
+    /// (coefficient index, the displacement of a unit value of it at the point).
+    terms: Vec<(usize, Displacement)>,
 }
 
 impl EvaluationPlan for FePlan {
     fn for_each(&self, a: &[f64], b: &[f64], visit: &mut dyn FnMut(usize, &Displacement, &Displacement)) {
-        let mut both = [Displacement::default(), Displacement::default()];
-        let mut gathered = Gathered::default();
-        for (k, (sited, point)) in self.points.iter().enumerate() {
-            // Neighbouring points of a grid row often share a triangle.
-            if k == 0 || gathered.triangle != sited.triangle {
-                self.space.gather(sited.triangle, &[a, b], &mut gathered);
+        for (k, range) in self.offsets.windows(2).enumerate() {
+            let (mut da, mut db) = (Displacement::default(), Displacement::default());
+            for (i, unit) in &self.terms[range[0]..range[1]] {
+                da.add_scaled(unit, a[*i]);
+                db.add_scaled(unit, b[*i]);
             }
-            self.space.evaluate_gathered(&gathered, sited, point, &mut both);
-            visit(k, &both[0], &both[1]);
+            visit(k, &da, &db);
         }
     }
 }
-
