@@ -36,9 +36,10 @@ pub const NODES: [[f64; 2]; 6] = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.5, 0.0]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Rule {
     /// 6 points, exact to degree 4: the domain release rate's forms (strain times strain times
-    /// ∇θ, degree 3 on a straight cell). Measured against the degree-6 rule: G_max moves by at
-    /// most 1.4e-7 of itself (h = 0.06 and 0.03, δ = 0.036–0.436), four orders below the mesh's
-    /// error, for half the probe's work.
+    /// ∇θ, degree 3 on a straight cell). Measured against the degree-6 rule: G_max at 20° moves
+    /// by at most 1.4e-7 of itself (fe, h = 0.06 and 0.03, δ = 0.036–0.436), and over the shipped
+    /// threshold tables (fe, fe-vonly; 30 δ × 9 amplitudes) by at most 2.3e-5 of a row's largest
+    /// G, two orders or more below the mesh's error, for half the probe's work.
     Degree4,
     /// 12 points, exact to degree 6: the assembly and the mesh's checks.
     Degree6,
