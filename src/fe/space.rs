@@ -57,8 +57,8 @@ impl FeSpace {
     }
 
     /// The local coefficients of each vector of `vectors` on `triangle`, into `into`: read once
-    /// for all the points in one triangle (the domain probe's quadrature points, a field grid's
-    /// neighbouring points), not once per point.
+    /// for all the points in one triangle (the domain probe's quadrature points), not once per
+    /// point.
     fn gather(&self, triangle: usize, vectors: &[&[f64]], into: &mut Gathered) {
         let slots = self.local_slots(triangle);
         into.locals.clear();
