@@ -238,11 +238,13 @@ mod tests {
                 }
             }
             // One degree more is not exact (the rule is what it says, no better).
-            let beyond: f64 = (0..=degree + 1).map(|a| {
-                let b = degree + 1 - a;
-                let q: f64 = points.iter().map(|&(x, y, w)| w * x.powi(a as i32) * y.powi(b as i32)).sum();
-                (q - fact(a) * fact(b) / fact(a + b + 2)).abs()
-            }).fold(0.0, f64::max);
+            let beyond: f64 = (0..=degree + 1)
+                .map(|a| {
+                    let b = degree + 1 - a;
+                    let q: f64 = points.iter().map(|&(x, y, w)| w * x.powi(a as i32) * y.powi(b as i32)).sum();
+                    (q - fact(a) * fact(b) / fact(a + b + 2)).abs()
+                })
+                .fold(0.0, f64::max);
             assert!(beyond > 1e-8, "{rule:?} is exact to degree {}", degree + 1);
         }
     }

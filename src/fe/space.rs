@@ -46,6 +46,17 @@ impl FeSpace {
         Ok(Sited { triangle, xi, mirrored: y < 0.0 })
     }
 
+    /// The element map of `triangle` at reference point `xi`.
+    fn mapped(&self, triangle: usize, xi: [f64; 2]) -> Result<element::MappedPoint> {
+        self.mesh.map(triangle, xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))
+    }
+
+    /// A location sited in the mesh, with the element map there.
+    fn sited_point(&self, at: &Location) -> Result<(Sited, element::MappedPoint)> {
+        let sited = self.site(at)?;
+        Ok((sited, self.mapped(sited.triangle, sited.xi)?))
+    }
+
     /// The displacement at a sited point of each coefficient vector of `vectors`, with its
     /// projections (see [`Self::evaluate_gathered`]).
     fn displacements(&self, sited: &Sited, point: &element::MappedPoint, vectors: &[&[f64]]) -> Vec<Displacement> {
@@ -217,8 +228,7 @@ impl ShapeSpace for FeSpace {
         locations
             .iter()
             .map(|at| {
-                let sited = self.site(at)?;
-                let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+                let (sited, point) = self.sited_point(at)?;
                 Ok(self.displacements(&sited, &point, vectors))
             })
             .collect()
@@ -232,8 +242,7 @@ impl ShapeSpace for FeSpace {
         offsets.push(0);
         let mut terms = Vec::with_capacity(locations.len() * MAX_LOCAL);
         for at in locations {
-            let sited = self.site(at)?;
-            let point = self.mesh.map(sited.triangle, sited.xi).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+            let (sited, point) = self.sited_point(at)?;
             let shapes = self.point_shapes(&sited, &point);
             for ((dofs, _), slot) in self.families.iter().zip(self.local_slots(sited.triangle)) {
                 for (l, k) in slot.iter().enumerate() {
@@ -271,7 +280,7 @@ impl ShapeSpace for FeSpace {
             }
             self.gather(t, vectors, &mut gathered);
             for &(xi, eta, w) in &rule {
-                let point = mesh.map(t, [xi, eta]).ok_or_else(|| VitreousError::NonConvergence("degenerate finite element".into()))?;
+                let point = self.mapped(t, [xi, eta])?;
                 let mut th = [0.0; 2];
                 let mut grad = [[0.0; 2]; 2];
                 for (a, &n) in tri.nodes.iter().enumerate() {
