@@ -85,7 +85,9 @@ export class EyeView {
     }
     this.updateBar();
     this.plotEl.setAttribute('aria-label', `Eye section, heat map of ${content.label}${content.unit === '1' ? ' (normalised mode shape)' : ' in ' + content.unit}; range ${val(f.min, f)} to ${val(f.max, f)}. Arrow keys move a probe.`);
-    if (!this.probe) this.readout.textContent = this.defaultReadout();
+    // A field refreshed under the cursor reads out its new value there (the default text when the
+    // cursor is off the plot), instead of dropping the read-out while the pointer rests on it.
+    if (!this.probe) this.hover(this.u);
   }
 
   get unitText() { return this.c.unit === '1' ? '' : ' ' + this.c.unit; }
