@@ -1,6 +1,6 @@
 //! The lowest modes of K x = λ M x (K positive semi-definite, M positive definite, both sparse
 //! and stored as lower triangles) by shift-invert Lanczos with full reorthogonalisation in the
-//! M inner product, over a sparse Cholesky factor of K + sM (faer, AMD-ordered, supernodal).
+//! M inner product, over a sparse Cholesky factor of K + sM (fe/cholesky.rs).
 //!
 //! | operator                 | eigenvalues        | used when                                    |
 //! |--------------------------|--------------------|----------------------------------------------|
@@ -12,14 +12,12 @@
 //! a null space of hundreds of dimensions costs two solves a step instead of hundreds of spurious
 //! Ritz values. The shift s is chosen far below λ1 (fe/model.rs).
 
-use faer::linalg::solvers::Solve;
 use faer::sparse::SparseColMatRef;
-use faer::sparse::linalg::solvers::Llt;
-use faer::{MatMut, Side};
 use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::error::{Result, VitreousError};
 use crate::fe::assembly::{Symmetric, linear_combination, quadratic_form};
+use crate::fe::cholesky::Cholesky;
 
 /// Eigenvalues (ascending) and M-orthonormal eigenvectors, and the static correction if asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -126,24 +124,20 @@ struct ShiftInvert<'a> {
     stiffness: &'a [SparseColMatRef<'a, usize, f64>],
     mass: SparseColMatRef<'a, usize, f64>,
     mass_operator: Symmetric,
-    factor: Llt<usize, f64>,
+    factor: Cholesky,
     shift: f64,
     null_space: bool,
 }
 
 impl<'a> ShiftInvert<'a> {
     fn new(stiffness: &'a [SparseColMatRef<'a, usize, f64>], mass: SparseColMatRef<'a, usize, f64>, shift: f64, null_space: bool) -> Result<Self> {
-        let factor = linear_combination(&stiffness.iter().map(|&k| (k, 1.0)).chain([(mass, shift)]).collect::<Vec<_>>())?
-            .sp_cholesky(Side::Lower)
-            .map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
+        let shifted = linear_combination(&stiffness.iter().map(|&k| (k, 1.0)).chain([(mass, shift)]).collect::<Vec<_>>())?;
+        let factor = Cholesky::new(shifted).map_err(|e| VitreousError::NonConvergence(format!("the finite-element matrix K + sM is not positive definite ({e:?})")))?;
         Ok(Self { stiffness, mass, mass_operator: Symmetric::from_lower(mass), factor, shift, null_space })
     }
 
     fn solve(&self, rhs: &[f64]) -> Vec<f64> {
-        let mut x = rhs.to_vec();
-        let n = x.len();
-        self.factor.solve_in_place(MatMut::from_column_major_slice_mut(&mut x, n, 1));
-        x
+        self.factor.solve(rhs)
     }
 
     fn m_times(&self, x: &[f64]) -> Vec<f64> {

@@ -6,12 +6,14 @@
 //!   towards O and a; Alfeld-split), point location, and θ = ∂X/∂Rd.
 //! - `assembly.rs`: dofs and boundary conditions per symmetry family; sparse K1, K2, M and the
 //!   load in the mixed Scott–Vogelius form.
+//! - `cholesky.rs`: the sparse Cholesky factor (factored supernodally, solved column by column).
 //! - `eigen.rs`: shift-invert Lanczos over a sparse Cholesky factor, skipping a null space.
 //! - `space.rs`: the finite-element shapes as a `ShapeSpace` (evaluation, plans, the extension).
 //! - `model.rs`: the basis: mesh → matrices → modes (and the shear-only law's kernel count).
 
 pub mod assembly;
 pub mod bisection;
+pub mod cholesky;
 pub mod eigen;
 pub mod element;
 pub mod mesh;

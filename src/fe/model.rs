@@ -4,6 +4,7 @@ use std::sync::Arc;
 
 use crate::error::{Result, VitreousError};
 use crate::fe::assembly::{DofMap, Family, Representation, System, assemble, linear_combination};
+use crate::fe::cholesky::Cholesky;
 use crate::fe::eigen::lowest_modes;
 use crate::fe::mesh::Mesh;
 use crate::fe::space::FeSpace;
@@ -172,13 +173,9 @@ pub fn static_response(problem: &Problem, mesh: Mesh, acceleration: f64) -> Resu
     let dofs = DofMap::new(&mesh, representation, Family::Excited, problem.detached_wall);
     let system = assemble(&mesh, &problem.material, dofs.clone())?;
     let stiffness = linear_combination(&system.stiffness().map(|k| (k, 1.0)))?;
-    let factor = stiffness
-        .sp_cholesky(faer::Side::Lower)
-        .map_err(|e| VitreousError::NonConvergence(format!("the static problem is singular ({e:?}): a shear-only detached region has no static equilibrium under this load")))?;
+    let factor = Cholesky::new(stiffness).map_err(|e| VitreousError::NonConvergence(format!("the static problem is singular ({e:?}): a shear-only detached region has no static equilibrium under this load")))?;
     let force: Vec<f64> = system.load.iter().map(|p| -acceleration * p).collect();
-    let mut d = force.clone();
-    use faer::linalg::solvers::Solve;
-    factor.solve_in_place(faer::MatMut::from_column_major_slice_mut(&mut d, dofs.count, 1));
+    let d = factor.solve(&force);
     let energy = -force.iter().zip(&d).map(|(f, x)| f * x).sum::<f64>();
     let extension_width = extension_width(&eye);
     let shapes = FeSpace { mesh, representation, families: vec![(dofs, 0)], extension_width, projections: system.projections.clone() };

@@ -56,9 +56,9 @@ test('the field canvas shows the eye outline and a non-uniform field', async () 
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5, { steps: 5 });
   // The read-out follows the cursor in a frame or two; a loaded machine may take longer than a
   // fixed wait (a 100 ms wait failed once under load), so wait for it, then check it.
-  await page.waitForFunction(() => /x = .* mm, y = .* mm/.test(document.querySelector('#eye-views .readout')?.textContent ?? ''), null, { timeout: 5000 }).catch(() => {});
-  const txt = await page.$eval('#eye-views .readout', e => e.textContent);
-  assert.match(txt, /x = .* mm, y = .* mm/);
+  const readout = /x = .* mm, y = .* mm/;
+  await page.waitForFunction(source => new RegExp(source).test(document.querySelector('#eye-views .readout')?.textContent ?? ''), readout.source, { timeout: 5000 }).catch(() => {});
+  assert.match(await page.$eval('#eye-views .readout', e => e.textContent), readout);
   await (await page.$('#card-eye')).screenshot({ path: `${process.env.E2E_SCREENSHOTS || 'target/e2e-screenshots'}/02-eye-section.png` });
   noProblems(problems, 'field');
   await page.close();
