@@ -54,23 +54,30 @@ impl Cholesky {
             Some(perm) => (perm.arrays().0.to_vec(), perm.arrays().1.to_vec()),
             None => ((0..n).collect(), (0..n).collect()),
         };
-        // Counted first: growing the vectors would hold two copies at once.
-        let nnz: usize = columns(supernodes, &supernodal).map(Iterator::count).sum();
+        // L's entries are compacted within the supernodal values (each lands at or before where
+        // it is read), so only its row indices are new memory: the copy is the peak of a fine
+        // mesh. Counted first, as growing the indices would hold two copies of them at once.
+        let kept = |values: &[f64], k: usize, p: usize| k == 0 || values[p] != 0.0;
+        let nnz: usize = entries(supernodes).map(|column| column.enumerate().filter(|&(k, (_, p))| kept(&supernodal, k, p)).count()).sum();
         // faer's indices stop at the signed maximum of their type.
         if i32::try_from(nnz.max(n)).is_err() {
             return Err(LltError::Generic(faer::sparse::FaerError::IndexOverflow));
         }
         let mut col_ptr = Vec::with_capacity(n + 1);
         col_ptr.push(0);
-        let (mut row_idx, mut values) = (Vec::with_capacity(nnz), Vec::with_capacity(nnz));
-        for column in columns(supernodes, &supernodal) {
-            for (i, v) in column {
-                row_idx.push(i as u32);
-                values.push(v);
+        let mut row_idx = Vec::with_capacity(nnz);
+        let mut values = supernodal;
+        for column in entries(supernodes) {
+            for (k, (i, p)) in column.enumerate() {
+                if kept(&values, k, p) {
+                    values[row_idx.len()] = values[p];
+                    row_idx.push(i as u32);
+                }
             }
             col_ptr.push(row_idx.len() as u32);
         }
-        drop(supernodal);
+        values.truncate(nnz);
+        values.shrink_to_fit();
         let structure = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
         Ok(Self { forward, inverse, lower: SparseColMat::new(structure, values) })
     }
@@ -91,18 +98,18 @@ impl Cholesky {
     }
 }
 
-/// The entries (row, value) of each column of L in turn, diagonal first, from the supernodal
-/// `values`. Supernode s holds its columns as one dense column-major block (the diagonal
-/// block's rows, then the rows of its pattern); its zero padding is left out.
-fn columns<'a>(supernodes: &'a SymbolicSupernodalCholesky<usize>, values: &'a [f64]) -> impl Iterator<Item = impl Iterator<Item = (usize, f64)> + 'a> + 'a {
+/// For each column of L in turn, its structural entries (row, position in the supernodal
+/// values), diagonal first. Supernode s holds its columns as one dense column-major block: the
+/// diagonal block's rows, then the rows of its pattern.
+fn entries(supernodes: &SymbolicSupernodalCholesky<usize>) -> impl Iterator<Item = impl Iterator<Item = (usize, usize)> + '_> + '_ {
     let (begin, end, offsets) = (supernodes.supernode_begin(), supernodes.supernode_end(), supernodes.col_ptr_for_val());
     (0..supernodes.n_supernodes()).flat_map(move |s| {
         let (first, width) = (begin[s], end[s] - begin[s]);
         let pattern = supernodes.supernode(s).pattern();
-        let block = &values[offsets[s]..offsets[s + 1]];
-        block.chunks_exact(width + pattern.len()).enumerate().map(move |(j, column)| {
-            let below = (j + 1..width).map(move |i| first + i).chain(pattern.iter().copied());
-            std::iter::once((first + j, column[j])).chain(below.zip(column[j + 1..].iter().copied()).filter(|&(_, v)| v != 0.0))
+        let rows = width + pattern.len();
+        (0..width).map(move |j| {
+            let column = offsets[s] + j * rows;
+            (j..width).map(move |i| first + i).chain(pattern.iter().copied()).zip(column + j..column + rows)
         })
     })
 }
