@@ -5,10 +5,11 @@
 //! supernodal symbolic and numeric factorisation take 252 M instructions against 422 M for its
 //! simplicial one (dense kernels; 10–17 ms against 25–40 ms), but its supernodal solve with one
 //! right-hand side is 1.5–3× slower than the simplicial solve (dense kernels on supernodes of a
-//! few columns). Copied into compressed columns (21 M instructions), L is solved by faer's sparse
-//! triangular solves, the simplicial solve's own kernels (16–17 M instructions a solve, alike).
-//! Supernodes are not relaxed: faer's default zero padding saves 38 M of those instructions but
-//! holds 29 % more values beside L's copy during the conversion, the peak of a fine mesh's memory.
+//! few columns). Compacted into compressed columns (21 M instructions), L is solved by faer's
+//! sparse triangular solves, the simplicial solve's own kernels (16–17 M instructions a solve,
+//! alike). Supernodes are not relaxed: faer's default zero padding saves 38 M of those
+//! instructions but holds 29 % more values while the factor is made (with L copied rather than
+//! compacted, the native peak at h = 0.03 went from 182 to 231 MB).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
@@ -32,8 +33,7 @@ pub struct Cholesky {
 
 impl Cholesky {
     /// Factors the symmetric matrix whose lower triangle is `lower`; an error if it is not
-    /// numerically positive definite. Takes the matrix to free it before L is copied out (on a
-    /// fine mesh the peak of the basis's memory is here).
+    /// numerically positive definite. Takes the matrix, to free it before L is compacted.
     pub fn new(lower: SparseColMat<usize, f64>) -> Result<Self, LltError> {
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
@@ -55,8 +55,8 @@ impl Cholesky {
             None => ((0..n).collect(), (0..n).collect()),
         };
         // L's entries are compacted within the supernodal values (each lands at or before where
-        // it is read), so only its row indices are new memory: the copy is the peak of a fine
-        // mesh. Counted first, as growing the indices would hold two copies of them at once.
+        // it is read), so only its row indices are new memory; counted first, as growing them
+        // would hold two copies at once.
         let kept = |values: &[f64], k: usize, p: usize| k == 0 || values[p] != 0.0;
         let nnz: usize = entries(supernodes).map(|column| column.enumerate().filter(|&(k, (_, p))| kept(&supernodal, k, p)).count()).sum();
         // faer's indices stop at the signed maximum of their type.
