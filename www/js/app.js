@@ -50,7 +50,7 @@ export class App {
     this.sweeps = new Sweeps({
       module, range: inp => v.detachmentRange(inp), stats: this.stats, inputsFor: (m, inp) => this.inputsFor(m, inp),
       onRows: () => this.drawSweepsSoon(),
-      onDone: () => { this.perf.sweepMs = this.sweeps.ms; drawSweepCharts(this); this.renderCard(); this.refitPresentSoon(); },
+      onDone: () => { this.perf.sweepMs = this.sweeps.ms; this.drawSweepsNow(); this.renderCard(); this.refitPresentSoon(); },
       onProgression: () => { this.progressionText(); this.charts.threshold.redrawOverlay(); this.renderCard(); },
     });
     /** what is on screen */
@@ -303,7 +303,7 @@ export class App {
       // the card's text follows in the next task (computeAnswers), outside the redraw budget
       if (first) this.renderCard();
       const sw = this.sweeps;
-      if (solverChanged || sw.drawnVersion !== sw.version || sw.drawnPrefix !== energyPrefix(this).unit) drawSweepCharts(this);
+      if (solverChanged || sw.drawnVersion !== sw.version || sw.drawnPrefix !== energyPrefix(this).unit) this.drawSweepsNow();
       else {  // the frequencies do not depend on A
         this.charts.gmax.redrawOverlay();
         const y = this.charts.threshold.u && this.charts.threshold.u.scales.y;
@@ -434,7 +434,15 @@ export class App {
 
   drawSweepsSoon() {
     if (this.sweepTimer) return;
-    this.sweepTimer = window.setTimeout(() => { this.sweepTimer = 0; drawSweepCharts(this); }, 120);
+    this.sweepTimer = window.setTimeout(() => this.drawSweepsNow(), 120);
+  }
+
+  /** Draws the sweep charts now; a draw still pending from drawSweepsSoon would only repeat it
+   * (and, fired after the sweep is done, repaint charts whose data did not change). */
+  drawSweepsNow() {
+    window.clearTimeout(this.sweepTimer);
+    this.sweepTimer = 0;
+    drawSweepCharts(this);
   }
 
   // ---------------------------------------------------------------- the eye section
@@ -714,7 +722,7 @@ export class App {
     $('hold').addEventListener('change', e => { v.hold = e.target.checked; this.cur.heldLimits = null; v.held = null; this.schedule(LEVEL.TIME); });
     $('robust').addEventListener('change', e => { v.robust = e.target.checked; this.cur.heldLimits = null; v.held = null; this.schedule(LEVEL.TIME); });
     $('family').addEventListener('change', e => { v.family = e.target.checked; this.schedule(LEVEL.AMPLITUDE); });
-    $('big').addEventListener('change', e => { v.big = e.target.checked; this.applyTheme(); this.schedule(LEVEL.AMPLITUDE); drawSweepCharts(this); });
+    $('big').addEventListener('change', e => { v.big = e.target.checked; this.applyTheme(); this.schedule(LEVEL.AMPLITUDE); this.drawSweepsNow(); });
     $('explain').addEventListener('change', e => { v.explain = e.target.checked; this.applyTheme(); this.writeUrl(); });
     $('modal-model').addEventListener('change', e => { v.modalModel = e.target.value; drawModal(this); this.writeUrl(); });
     $('adv-fields').addEventListener('input', e => {
@@ -736,8 +744,8 @@ export class App {
       $('err-sweep').textContent = ''; e.target.classList.remove('invalid');
       v.sweepN = n; this.writeUrl(); this.sweeps.schedule(this.cur.inputs, this.cur.models, n, v.freqSym !== 'all');
     });
-    $('freq-count').addEventListener('input', e => { const n = Number(e.target.value); if (Number.isInteger(n) && n >= 1 && n <= 64) { v.freqCount = n; drawSweepCharts(this); this.charts.freq.redrawOverlay(); this.writeUrl(); } });
-    $('freq-sym').addEventListener('change', e => { v.freqSym = e.target.value; drawSweepCharts(this); this.writeUrl(); this.sweeps.schedule(this.cur.inputs, this.cur.models, v.sweepN, v.freqSym !== 'all'); });
+    $('freq-count').addEventListener('input', e => { const n = Number(e.target.value); if (Number.isInteger(n) && n >= 1 && n <= 64) { v.freqCount = n; this.drawSweepsNow(); this.charts.freq.redrawOverlay(); this.writeUrl(); } });
+    $('freq-sym').addEventListener('change', e => { v.freqSym = e.target.value; this.drawSweepsNow(); this.writeUrl(); this.sweeps.schedule(this.cur.inputs, this.cur.models, v.sweepN, v.freqSym !== 'all'); });
     $('sweep-run').addEventListener('click', () => this.sweeps.start(this.cur.inputs, this.cur.models, v.sweepN, v.freqSym !== 'all'));
     $('sweep-cancel').addEventListener('click', () => this.sweeps.cancel('cancelled'));
     $('build-cancel').addEventListener('click', () => { this.compute.cancelBuilds(); this.busy(''); });
@@ -786,7 +794,7 @@ export class App {
       else if (k === 'Escape' && !document.fullscreenElement) this.setPresent(false);
     });
     let rt = 0;
-    window.addEventListener('resize', () => { clearTimeout(rt); rt = window.setTimeout(() => { const n = theme.narrow; this.applyTheme(); if (v.present) this.applyPresent(true); if (n !== theme.narrow && this.cur.ok) { this.schedule(LEVEL.AMPLITUDE); drawSweepCharts(this); } }, 150); });
+    window.addEventListener('resize', () => { clearTimeout(rt); rt = window.setTimeout(() => { const n = theme.narrow; this.applyTheme(); if (v.present) this.applyPresent(true); if (n !== theme.narrow && this.cur.ok) { this.schedule(LEVEL.AMPLITUDE); this.drawSweepsNow(); } }, 150); });
   }
 
   resetAll() {
@@ -826,7 +834,7 @@ export class App {
     for (const c of CARDS) $('card-' + c).classList.toggle('current', on && c === fig);
     this.fitPresent();
     if (this.cur.ok) {
-      this.schedule(LEVEL.AMPLITUDE); drawSweepCharts(this); for (const c of Object.values(this.charts)) c.resize();
+      this.schedule(LEVEL.AMPLITUDE); this.drawSweepsNow(); for (const c of Object.values(this.charts)) c.resize();
       this.refitPresentSoon();
     }
   }
