@@ -72,16 +72,16 @@ fn js_boundary_builds_a_solver_and_reports_bad_fields() {
     let modes = solver.modes().unwrap();
     let count = js_sys::Reflect::get(&modes, &"count".into()).unwrap().as_f64().unwrap();
     assert_eq!(count, 18.0);
-    let field = solver.field(20.0, 0.03, JsValue::from("sigma_phiphi"), 17.0, 13.0).unwrap();
+    let field = solver.field(JsValue::from(20.0), JsValue::from(0.03), JsValue::from("sigma_phiphi"), JsValue::from(17.0), JsValue::from(13.0)).unwrap();
     let values: js_sys::Float64Array = js_sys::Reflect::get(&field, &"values".into()).unwrap().into();
     assert_eq!(values.length(), 17 * 13);
     // Node positions are shared by the fields of one grid, and follow a new grid size.
     let get = |o: &JsValue, k: &str| js_sys::Reflect::get(o, &k.into()).unwrap();
-    let later = solver.field(20.0, 0.05, JsValue::from("v"), 17.0, 13.0).unwrap();
+    let later = solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("v"), JsValue::from(17.0), JsValue::from(13.0)).unwrap();
     assert!(js_sys::Object::is(&get(&field, "x_mm"), &get(&later, "x_mm")), "same x_mm array for the same grid");
-    let mode = solver.mode_field(0.0, JsValue::from("v"), 17.0, 13.0).unwrap();
+    let mode = solver.mode_field(JsValue::from(0.0), JsValue::from("v"), JsValue::from(17.0), JsValue::from(13.0)).unwrap();
     assert!(js_sys::Object::is(&get(&field, "y_mm"), &get(&mode, "y_mm")), "same y_mm array for a mode shape on that grid");
-    let finer = solver.field(20.0, 0.05, JsValue::from("v"), 21.0, 13.0).unwrap();
+    let finer = solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("v"), JsValue::from(21.0), JsValue::from(13.0)).unwrap();
     let x: js_sys::Float64Array = get(&finer, "x_mm").into();
     assert_eq!(x.length(), 21 * 13, "a new grid size brings new positions");
     let first: js_sys::Float64Array = get(&field, "x_mm").into();
@@ -122,7 +122,7 @@ fn wasm_reports_equal_the_cli_field_by_field() {
         let tol = |path: &str| if path.contains("time_of_max") { 1e-6 } else { tol };
         common::compare_json(&what, cli, &to_json(wasm), &tol, &mut failures);
     };
-    let saccade = WasmSolver::new(js(&serde_json::json!({}))).unwrap().saccade(20.0).unwrap();
+    let saccade = WasmSolver::new(js(&serde_json::json!({}))).unwrap().saccade(JsValue::from(20.0)).unwrap();
     check("saccade".into(), &r["saccade_report"], &saccade, 1e-12);
     for case in r["reports"].as_array().unwrap() {
         let inputs = &case["inputs"];
@@ -131,7 +131,7 @@ fn wasm_reports_equal_the_cli_field_by_field() {
         let tol = if inputs["model"].as_str().is_some_and(|m| m.starts_with("fe")) { 1e-7 } else { 1e-9 };
         let solver = WasmSolver::new(js(inputs)).unwrap();
         check(format!("{inputs} modes"), &case["modes"], &solver.modes().unwrap(), tol);
-        check(format!("{inputs} err"), &case["err"], &solver.energy_release(20.0).unwrap(), tol);
+        check(format!("{inputs} err"), &case["err"], &solver.energy_release(JsValue::from(20.0)).unwrap(), tol);
         // The CLI prints every quantity of one frame under `fields`; the wasm frame is one quantity.
         let mut frame = case["fields"].clone();
         let quantity = frame["fields"]["sigma_rphi"].clone();
@@ -140,9 +140,9 @@ fn wasm_reports_equal_the_cli_field_by_field() {
             frame.remove(context);
         }
         frame.extend(quantity.as_object().unwrap().clone());
-        check(format!("{inputs} field"), &Value::Object(frame.clone()), &solver.field(20.0, 0.03, JsValue::from("sigma_rphi"), 9.0, 7.0).unwrap(), tol);
-        check(format!("{inputs} traction"), &case["traction"], &solver.traction(20.0, 9.0, 5.0).unwrap(), tol);
-        let row = js_threshold_row(js(inputs), 0.236, list(&[15.0, 20.0, 25.0])).unwrap();
+        check(format!("{inputs} field"), &Value::Object(frame.clone()), &solver.field(JsValue::from(20.0), JsValue::from(0.03), JsValue::from("sigma_rphi"), JsValue::from(9.0), JsValue::from(7.0)).unwrap(), tol);
+        check(format!("{inputs} traction"), &case["traction"], &solver.traction(JsValue::from(20.0), JsValue::from(9.0), JsValue::from(5.0)).unwrap(), tol);
+        let row = js_threshold_row(js(inputs), JsValue::from(0.236), list(&[15.0, 20.0, 25.0])).unwrap();
         check(format!("{inputs} threshold row"), &case["threshold"]["rows"][0], &row, tol);
     }
     assert!(failures.is_empty(), "wasm and CLI reports differ:\n{}", failures.join("\n"));
@@ -193,42 +193,53 @@ fn every_export_refuses_hostile_values_with_an_error_naming_the_key() {
     // The solver's methods: a number as the quantity, fractional, negative and huge counts.
     let solver = WasmSolver::new(object(&[])).unwrap();
     for (what, result, key) in [
-        ("quantity 5", solver.field(20.0, 0.05, JsValue::from(5), 9.0, 9.0), "quantity"),
-        ("quantity null", solver.field(20.0, 0.05, JsValue::NULL, 9.0, 9.0), "quantity"),
-        ("quantity name", solver.field(20.0, 0.05, JsValue::from("sigma"), 9.0, 9.0), "quantity"),
-        ("nr 2.5", solver.field(20.0, 0.05, JsValue::from("v"), 2.5, 9.0), "nr"),
-        ("nr −1", solver.field(20.0, 0.05, JsValue::from("v"), -1.0, 9.0), "nr"),
-        ("nphi NaN", solver.field(20.0, 0.05, JsValue::from("v"), 9.0, f64::NAN), "nphi"),
-        ("mode −1", solver.mode_field(-1.0, JsValue::from("v"), 9.0, 9.0), "mode_index"),
-        ("amplitude NaN", solver.energy_release(f64::NAN), "amplitude_deg"),
-        ("amplitude 80", solver.energy_release(80.0), "amplitude_deg"),
+        ("quantity 5", solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from(5), JsValue::from(9.0), JsValue::from(9.0)), "quantity"),
+        ("quantity null", solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::NULL, JsValue::from(9.0), JsValue::from(9.0)), "quantity"),
+        ("quantity name", solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("sigma"), JsValue::from(9.0), JsValue::from(9.0)), "quantity"),
+        ("nr 2.5", solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("v"), JsValue::from(2.5), JsValue::from(9.0)), "nr"),
+        ("nr −1", solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("v"), JsValue::from(-1.0), JsValue::from(9.0)), "nr"),
+        ("nphi NaN", solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("v"), JsValue::from(9.0), JsValue::from(f64::NAN)), "nphi"),
+        ("mode −1", solver.mode_field(JsValue::from(-1.0), JsValue::from("v"), JsValue::from(9.0), JsValue::from(9.0)), "mode_index"),
+        ("amplitude NaN", solver.energy_release(JsValue::from(f64::NAN)), "amplitude_deg"),
+        ("amplitude 80", solver.energy_release(JsValue::from(80.0)), "amplitude_deg"),
+        // Scalars that are not numbers: the glue of an f64 parameter threw a TypeError for a BigInt
+        // and coerced a string; each is now an Error under its parameter's name.
+        ("amplitude 20n", solver.energy_release(js_sys::BigInt::from(20).into()), "amplitude_deg"),
+        ("amplitude '20'", solver.saccade(JsValue::from("20")), "amplitude_deg"),
+        ("amplitude undefined", solver.response(JsValue::UNDEFINED), "amplitude_deg"),
+        ("time 1n", solver.field(JsValue::from(20.0), js_sys::BigInt::from(1).into(), JsValue::from("v"), JsValue::from(9.0), JsValue::from(9.0)), "time_s"),
+        ("nr 9n", solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("v"), js_sys::BigInt::from(9).into(), JsValue::from(9.0)), "nr"),
+        ("points null", solver.traction(JsValue::from(20.0), JsValue::NULL, JsValue::from(5.0)), "points"),
+        ("samples 5n", solver.traction(JsValue::from(20.0), JsValue::from(9.0), js_sys::BigInt::from(5).into()), "samples"),
+        ("mode '0'", solver.mode_field(JsValue::from("0"), JsValue::from("v"), JsValue::from(9.0), JsValue::from(9.0)), "mode_index"),
+        ("detachment 1n", js_threshold_row(object(&[]), js_sys::BigInt::from(1).into(), list(&[20.0])), "detachment"),
     ] {
         let e = result.err().unwrap_or_else(|| panic!("{what} refused"));
         assert!(e.is_instance_of::<js_sys::Error>(), "{what}: an Error");
         assert_eq!(field_of(&e).as_deref(), Some(key), "{what}: {}", message_of(&e));
     }
-    assert!(solver.mode_field(1e6, JsValue::from("v"), 9.0, 9.0).is_err(), "a mode index past the last mode is refused");
-    assert!(solver.field(20.0, 0.05, JsValue::from("v"), 1e9, 1e9).is_err(), "a huge grid is refused");
+    assert!(solver.mode_field(JsValue::from(1e6), JsValue::from("v"), JsValue::from(9.0), JsValue::from(9.0)).is_err(), "a mode index past the last mode is refused");
+    assert!(solver.field(JsValue::from(20.0), JsValue::from(0.05), JsValue::from("v"), JsValue::from(1e9), JsValue::from(1e9)).is_err(), "a huge grid is refused");
     // Free functions: lengths, lists and geometry.
     assert!(js_threshold_stability(list(&[0.1, 0.2, 0.3]), list(&[20.0])).is_err(), "unequal lists are an error, not a trap");
-    assert!(js_threshold_row(object(&[]), 0.236, list(&[20.0; 100_000])).is_err(), "a list past its cap is refused");
+    assert!(js_threshold_row(object(&[]), JsValue::from(0.236), list(&[20.0; 100_000])).is_err(), "a list past its cap is refused");
     // A row's cost is bounded: more amplitudes than one call takes are refused with the cap named.
-    let long = js_threshold_row(object(&[]), 0.236, list(&[20.0; vitreous::app::wasm::MAX_ROW_AMPLITUDES + 1])).unwrap_err();
+    let long = js_threshold_row(object(&[]), JsValue::from(0.236), list(&[20.0; vitreous::app::wasm::MAX_ROW_AMPLITUDES + 1])).unwrap_err();
     let message = js_sys::Reflect::get(&long, &"message".into()).unwrap().as_string().unwrap();
     assert!(message.contains(&vitreous::app::wasm::MAX_ROW_AMPLITUDES.to_string()) && message.contains("split"), "{message}");
-    assert!(js_threshold_row(object(&[]), f64::NAN, list(&[20.0])).is_err(), "a NaN detachment is refused");
+    assert!(js_threshold_row(object(&[]), JsValue::from(f64::NAN), list(&[20.0])).is_err(), "a NaN detachment is refused");
     // Lists: the cap is checked before the copy (the instance's memory does not grow for a refused
     // list of 2²² doubles), every entry must be a number, and a non-list names its argument.
     let memory = || wasm_bindgen::memory().unchecked_into::<js_sys::WebAssembly::Memory>().buffer().unchecked_into::<js_sys::ArrayBuffer>().byte_length();
     let huge = js_sys::Float64Array::new_with_length(1 << 22);
     let before = memory();
-    let refused = js_threshold_row(object(&[]), 0.236, huge.into()).unwrap_err();
+    let refused = js_threshold_row(object(&[]), JsValue::from(0.236), huge.into()).unwrap_err();
     assert!(memory() == before, "a refused list grew the memory from {before} to {}", memory());
     assert_eq!(js_sys::Reflect::get(&refused, &"field".into()).unwrap().as_string().as_deref(), Some("amplitudes"));
     let mixed = js_sys::Array::of2(&20.0.into(), &js_sys::BigInt::from(3).into());
     let field_in = |e: JsValue| js_sys::Reflect::get(&e, &"field".into()).unwrap().as_string();
-    assert_eq!(field_in(js_threshold_row(object(&[]), 0.236, mixed.into()).unwrap_err()).as_deref(), Some("amplitudes"), "a BigInt entry");
-    assert_eq!(field_in(js_threshold_row(object(&[]), 0.236, JsValue::from(20.0)).unwrap_err()).as_deref(), Some("amplitudes"), "a number for a list");
+    assert_eq!(field_in(js_threshold_row(object(&[]), JsValue::from(0.236), mixed.into()).unwrap_err()).as_deref(), Some("amplitudes"), "a BigInt entry");
+    assert_eq!(field_in(js_threshold_row(object(&[]), JsValue::from(0.236), JsValue::from(20.0)).unwrap_err()).as_deref(), Some("amplitudes"), "a number for a list");
     assert_eq!(field_in(js_threshold_stability(JsValue::from("0.1"), list(&[20.0])).unwrap_err()).as_deref(), Some("detachments"), "a string for a list");
     assert_eq!(field_in(WasmSolver::new(object(&[("damping", js_sys::BigInt::from(1).into())])).err().unwrap()).as_deref(), Some("damping"), "a BigInt input");
     let range = js_detachment_range(object(&[("eye_radius_mm", (-1.0).into())])).expect_err("a negative eye radius is refused");

@@ -202,20 +202,21 @@ impl WasmSolver {
 
     /// The saccade profile sampled over twice its duration.
     #[wasm_bindgen(unchecked_return_type = "SaccadeReport")]
-    pub fn saccade(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
-        to_js(&SaccadeReport::new(&self.inner.saccade(amplitude_deg).map_err(js_error)?))
+    pub fn saccade(&self, #[wasm_bindgen(unchecked_param_type = "number")] amplitude_deg: JsValue) -> Result<JsValue, JsValue> {
+        to_js(&SaccadeReport::new(&self.inner.saccade(number("amplitude_deg", &amplitude_deg)?).map_err(js_error)?))
     }
 
     /// Modal coordinates η(t), mode-major.
     #[wasm_bindgen(unchecked_return_type = "ResponseReport")]
-    pub fn response(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
-        let response = self.inner.response(amplitude_deg).map_err(js_error)?;
+    pub fn response(&self, #[wasm_bindgen(unchecked_param_type = "number")] amplitude_deg: JsValue) -> Result<JsValue, JsValue> {
+        let response = self.inner.response(number("amplitude_deg", &amplitude_deg)?).map_err(js_error)?;
         to_js(&ResponseReport::new(&self.inner, &response))
     }
 
     /// G(t), its maximum and the critical level 4γ.
     #[wasm_bindgen(js_name = energyRelease, unchecked_return_type = "EnergyReleaseReport")]
-    pub fn energy_release(&self, amplitude_deg: f64) -> Result<JsValue, JsValue> {
+    pub fn energy_release(&self, #[wasm_bindgen(unchecked_param_type = "number")] amplitude_deg: JsValue) -> Result<JsValue, JsValue> {
+        let amplitude_deg = number("amplitude_deg", &amplitude_deg)?;
         let report = EnergyReleaseReport::new(&self.inner, amplitude_deg).map_err(js_error)?;
         // web-sys's job: the answer's caveats (the same text the CLI prints to stderr) in the console.
         for caveat in solver::caveats(&self.inner.inputs, amplitude_deg) {
@@ -235,10 +236,10 @@ impl WasmSolver {
         Ok(std::cell::Ref::map(self.grid.borrow(), |c| c.as_ref().expect("grid just built")))
     }
 
-    fn frame(&self, snapshot: Snapshot, quantity: JsValue, nr: f64, nphi: f64) -> Result<JsValue, JsValue> {
+    fn frame(&self, snapshot: Snapshot, quantity: JsValue, nr: JsValue, nphi: JsValue) -> Result<JsValue, JsValue> {
         let quantity = quantity.as_string().ok_or_else(|| js_error(VitreousError::invalid("quantity", format!("must be a quantity name such as \"v\" (got {})", describe(&quantity)))))?;
         let quantity = Quantity::parse(&quantity).map_err(js_error)?;
-        let cached = self.grid(whole_number("nr", nr)?, whole_number("nphi", nphi)?)?;
+        let cached = self.grid(whole_number("nr", &nr)?, whole_number("nphi", &nphi)?)?;
         let frame = to_js(&field_frame(&self.inner, &cached.grid, snapshot, quantity).map_err(js_error)?)?;
         let _ = Reflect::set(&frame, &"x_mm".into(), &cached.x_mm);
         let _ = Reflect::set(&frame, &"y_mm".into(), &cached.y_mm);
@@ -247,33 +248,55 @@ impl WasmSolver {
 
     /// A field at time `time_s` of the saccade of amplitude `amplitude_deg`.
     #[wasm_bindgen(unchecked_return_type = "FieldFrameWithPositions")]
-    pub fn field(&self, amplitude_deg: f64, time_s: f64, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: JsValue, nr: f64, nphi: f64) -> Result<JsValue, JsValue> {
-        self.frame(Snapshot::Response { amplitude_deg, time_s }, quantity, nr, nphi)
+    pub fn field(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] amplitude_deg: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] time_s: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] nr: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] nphi: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let snapshot = Snapshot::Response { amplitude_deg: number("amplitude_deg", &amplitude_deg)?, time_s: number("time_s", &time_s)? };
+        self.frame(snapshot, quantity, nr, nphi)
     }
 
     /// The normal and shear traction of the gel on the retina at `points` wall points and `samples`
     /// instants of the saccade of amplitude `amplitude_deg` and the decay after it.
     #[wasm_bindgen(unchecked_return_type = "TractionReport")]
-    pub fn traction(&self, amplitude_deg: f64, points: f64, samples: f64) -> Result<JsValue, JsValue> {
-        let report = TractionReport::new(&self.inner, amplitude_deg, whole_number("points", points)?, whole_number("samples", samples)?).map_err(js_error)?;
+    pub fn traction(&self, #[wasm_bindgen(unchecked_param_type = "number")] amplitude_deg: JsValue, #[wasm_bindgen(unchecked_param_type = "number")] points: JsValue, #[wasm_bindgen(unchecked_param_type = "number")] samples: JsValue) -> Result<JsValue, JsValue> {
+        let report = TractionReport::new(&self.inner, number("amplitude_deg", &amplitude_deg)?, whole_number("points", &points)?, whole_number("samples", &samples)?).map_err(js_error)?;
         to_js(&report)
     }
 
     /// Mode `mode_index`'s shape (η = 1), normalised to a largest magnitude of 1.
     #[wasm_bindgen(js_name = modeField, unchecked_return_type = "FieldFrameWithPositions")]
-    pub fn mode_field(&self, mode_index: f64, #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: JsValue, nr: f64, nphi: f64) -> Result<JsValue, JsValue> {
-        self.frame(Snapshot::Mode { index: whole_number("mode_index", mode_index)? }, quantity, nr, nphi)
+    pub fn mode_field(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] mode_index: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Quantity")] quantity: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] nr: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] nphi: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        self.frame(Snapshot::Mode { index: whole_number("mode_index", &mode_index)? }, quantity, nr, nphi)
     }
 }
 
 /// A JS number that must be a whole number ≥ 0 (counts, indices): JS would otherwise truncate
 /// 2.5 and wrap −1 to 4294967295 on the way into a usize.
-fn whole_number(field: &'static str, value: f64) -> Result<usize, JsValue> {
+fn whole_number(field: &'static str, value: &JsValue) -> Result<usize, JsValue> {
+    let value = number(field, value)?;
     if value.is_finite() && value >= 0.0 && value.fract() == 0.0 && value <= 1e9 {
         Ok(value as usize)
     } else {
         Err(js_error(VitreousError::invalid(field, format!("must be a whole number ≥ 0 (got {})", crate::choice::number_text(value)))))
     }
+}
+
+/// A JS number, anything else (a BigInt, a string, undefined …) refused under `field`: a parameter
+/// typed f64 would leave the conversion to the glue, which throws a TypeError naming no input for a
+/// BigInt and turns a string into NaN or a number silently. Range checks are the callee's.
+fn number(field: &'static str, value: &JsValue) -> Result<f64, JsValue> {
+    value.as_f64().ok_or_else(|| js_error(VitreousError::invalid(field, format!("must be a number (got {})", describe(value)))))
 }
 
 /// A short description of a JS value for messages.
@@ -321,9 +344,10 @@ fn number_list(field: &'static str, value: &JsValue, nan_allowed: bool, most: us
 #[wasm_bindgen(js_name = thresholdRow, unchecked_return_type = "ThresholdRowReport")]
 pub fn js_threshold_row(
     #[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue,
-    detachment: f64,
+    #[wasm_bindgen(unchecked_param_type = "number")] detachment: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number[] | Float64Array")] amplitudes_deg: JsValue,
 ) -> Result<JsValue, JsValue> {
+    let detachment = number("detachment", &detachment)?;
     let amplitudes_deg = number_list("amplitudes", &amplitudes_deg, false, MAX_ROW_AMPLITUDES)?;
     let inputs = parse_inputs(inputs)?;
     let problem = inputs.problem().map_err(js_error)?;

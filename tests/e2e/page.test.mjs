@@ -40,6 +40,19 @@ test('once every answer is in, no busy indicator is left and nothing is dimmed',
   await page.close();
 });
 
+test('inputs the converged model refuses give the seed’s verdict with the refusal, not a busy word', async () => {
+  // ?d0=9.9: the lens distance is outside the mesh's 30–70 % of R̄, the seed's models still answer;
+  // the headline read "Computing the converged model… — Finite elements: lens_distance_mm: …" for ever
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&d0=9.9');
+  await settled(page);
+  const headline = await page.evaluate(() => ({ text: window.vitreousTest.headline(), pending: document.getElementById('headline').classList.contains('pending') }));
+  assert.ok(!headline.pending, `the headline is not pending: ${headline.text}`);
+  assert.match(headline.text, /^(Grows|Does not grow|Uncertain)/, headline.text);
+  assert.match(headline.text, /cannot answer: lens_distance_mm: .*lens distance from 3\.3 to 7\.7 mm/, headline.text);
+  noProblems(problems, 'refused converged model');
+  await page.close();
+});
+
 test('Ḡ₂ follows Ḡ₁ unless given, in a link and in the controls, as on the command line', async () => {
   // the CLI: `--shear-modulus 20` alone gives Ḡ₂ = 20 (tests/cli.rs); a link with G1 alone, the same
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&G1=20');

@@ -115,22 +115,28 @@ export function renderResultCard(el, o) {
     lead = grows(a) ? 'Grows' : 'Does not grow';
     leadClass = grows(a) ? 'grows' : 'safe';
     sub = `${mm.toFixed(2)} mm at ${fmt(A, 3)}°: ${bondCondition(e)}. ${label(a.model)}; the seed’s models below.`;
-  } else if (conv.length) {
+  } else if (conv.some(a => a.status === 'pending')) {
     lead = 'Computing the converged model…';
     leadClass = 'pending';
-    sub = conv.map(a => `${label(a.model)}: ${esc(a.stage || a.error || 'waiting')}`).join('; ');
-  } else if (ok.length && ok.every(a => grows(a) === grows(ok[0]))) {
-    lead = grows(ok[0]) ? 'Grows' : 'Does not grow';
-    leadClass = grows(ok[0]) ? 'grows' : 'safe';
-    sub = `all ${ok.length} models agree. None of them is ${term('converged')} yet, so treat the size of the margin with care.`;
-  } else if (ok.length) {
-    const yes = ok.filter(grows).map(a => label(a.model)), no = ok.filter(a => !grows(a)).map(a => label(a.model));
-    lead = 'Uncertain: the models disagree';
-    leadClass = 'uncertain';
-    sub = `${yes.join(' and ')} ${yes.length > 1 ? 'say' : 'says'} it grows; ${no.join(' and ')} ${no.length > 1 ? 'say' : 'says'} it does not. No ${term('converged')} model is in this build yet to settle it: see <button type="button" class="linklike" data-open="believe">Which model should I believe?</button>`;
+    sub = conv.filter(a => a.status === 'pending').map(a => `${label(a.model)}: ${esc(a.stage || 'waiting')}`).join('; ');
   } else {
-    lead = answers.some(a => a.status === 'pending') ? 'Computing…' : 'No answer';
-    leadClass = 'pending';
+    // No converged answer and none coming (refused inputs, or no converged model in this build): the
+    // seed's models speak, and the converged model's refusal is said first, as a refusal.
+    const refused = conv.filter(a => a.status === 'error').map(a => `${label(a.model)} cannot answer: ${esc(a.error)} `).join('');
+    if (ok.length && ok.every(a => grows(a) === grows(ok[0]))) {
+      lead = grows(ok[0]) ? 'Grows' : 'Does not grow';
+      leadClass = grows(ok[0]) ? 'grows' : 'safe';
+      sub = `${refused}${refused ? 'The seed’s' : 'All'} ${ok.length} models agree. None of them is ${term('converged')}, so treat the size of the margin with care.`;
+    } else if (ok.length) {
+      const yes = ok.filter(grows).map(a => label(a.model)), no = ok.filter(a => !grows(a)).map(a => label(a.model));
+      lead = 'Uncertain: the models disagree';
+      leadClass = 'uncertain';
+      sub = `${refused}${yes.join(' and ')} ${yes.length > 1 ? 'say' : 'says'} it grows; ${no.join(' and ')} ${no.length > 1 ? 'say' : 'says'} it does not. No ${term('converged')} answer settles it here: see <button type="button" class="linklike" data-open="believe">Which model should I believe?</button>`;
+    } else {
+      lead = answers.some(a => a.status === 'pending') ? 'Computing…' : 'No answer';
+      leadClass = 'pending';
+      sub = refused;
+    }
   }
   const runaway = (convOk[0] || ok[0]) && (convOk[0] || ok[0]).runaway;
   const gammaFree = runaway === true
