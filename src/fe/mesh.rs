@@ -149,16 +149,24 @@ impl NodeTags {
 #[derive(Debug, Clone)]
 pub struct Mesh {
     pub eye: Eye,
-    pub counts: MeshCounts,
-    /// The cells of each ray and the refinement towards a, as made on this mesh's own eye or
-    /// replayed from another's.
-    pub layout: Layout,
+    pub shape: Shape,
     pub nodes: Vec<[f64; 2]>,
     pub tags: Vec<NodeTags>,
     pub triangles: Vec<Triangle>,
     /// θ = ∂X/∂Rd at every node.
     pub theta: Vec<[f64; 2]>,
     locator: Locator,
+}
+
+/// What a mesh covers.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// The eye's half section: S1 and S2 with cell counts `counts` and the cells of each ray and
+    /// the refinement towards a (`layout`), as made on this mesh's own eye or replayed from another's.
+    Eye { counts: MeshCounts, layout: Layout },
+    /// The validation disc of [`Mesh::disc`]: the whole disc |P − C| ≤ 1, one region, held on all
+    /// of its wall.
+    Disc,
 }
 
 /// r of the wall at polar angle φ about O: r² − 2 r d0 cos φ + d0² = 1.
@@ -468,7 +476,10 @@ impl Mesh {
     /// The same cells on another eye (another δ): the same counts and refinement, so the node
     /// positions move smoothly (two static solutions a small step apart, the compliance method).
     pub fn moved(&self, eye: &Eye) -> Result<Self> {
-        Self::with_layout(eye, self.counts, self.layout.clone())
+        match &self.shape {
+            Shape::Eye { counts, layout } => Self::with_layout(eye, *counts, layout.clone()),
+            Shape::Disc => Err(VitreousError::invalid("detachment", "the validation disc has no detachment to move")),
+        }
     }
 
     fn with_layout(eye: &Eye, counts: MeshCounts, layout: Layout) -> Result<Self> {
@@ -498,16 +509,74 @@ impl Mesh {
                 }
             }
         }
-        for t in &triangles {
-            let p: [[f64; 2]; 6] = t.nodes.map(|n| nodes[n]);
-            for &(xi, eta, _) in &element::quadrature(element::Rule::Degree6) {
-                if !element::map(&p, xi, eta).is_some_and(|m| m.det > 0.0) {
-                    return Err(VitreousError::NonConvergence("the finite-element mesh has an inverted cell; use a smaller mesh size".into()));
+        check_orientation(&nodes, &triangles)?;
+        let locator = Locator::new(&nodes, &triangles);
+        Ok(Self { eye: *eye, shape: Shape::Eye { counts, layout }, nodes, tags, triangles, theta, locator })
+    }
+
+    /// The validation disc (docs/VALIDATION.md, "Against measurements and exact solutions"): the
+    /// upper half of the whole disc |P − C| ≤ 1 about the eye centre C of `eye`, one homogeneous
+    /// region (S1's material) held on all of its wall — no lens plane, no detachment — with
+    /// edges of about `h`. Under the eye's rotation load its only moving modes are the torsional
+    /// ones, v = J₁(j_n ρ) about C with J₁(j_n) = 0, and its wall shear has a closed form
+    /// (tests/disc.rs against tests/fixtures/disc/). θ is zero: it has no detachment to extend.
+    ///
+    /// Rings ρ_i = i/n about C, each with ⌈πρ_i/h⌉ (≥ 2) equal arcs, neighbouring rings zipped
+    /// by angle; a fan closes C; wall edges have their midpoints on the wall.
+    pub fn disc(eye: &Eye, h: f64) -> Result<Self> {
+        if !(h.is_finite() && h > 0.0 && h <= 0.5) {
+            return Err(VitreousError::invalid("mesh_size", format!("the validation disc needs a mesh size in (0, 0.5] (got {h})")));
+        }
+        let c = eye.lens_distance;
+        let rings = (1.0 / h).ceil() as usize;
+        let arcs = |i: usize| ((std::f64::consts::PI * i as f64 / (rings as f64 * h)).ceil() as usize).max(2);
+        let mut points = vec![[c, 0.0]];
+        // first[i]: the index of ring i's vertex at angle 0 (ring 0 is C alone).
+        let mut first = vec![0];
+        for i in 1..=rings {
+            first.push(points.len());
+            let rho = i as f64 / rings as f64;
+            points.extend((0..=arcs(i)).map(|k| {
+                let angle = std::f64::consts::PI * k as f64 / arcs(i) as f64;
+                [c + rho * angle.cos(), rho * angle.sin()]
+            }));
+        }
+        let mut cells = Vec::new();
+        for i in 1..=rings {
+            let (outer, m_out) = (first[i], arcs(i));
+            if i == 1 {
+                cells.extend((0..m_out).map(|k| ([0, outer + k, outer + k + 1], Region::Attached)));
+                continue;
+            }
+            let (inner, m_in) = (first[i - 1], arcs(i - 1));
+            let (mut a, mut b) = (0, 0);
+            while a < m_in || b < m_out {
+                // Advance on the ring whose next vertex comes first in angle.
+                if b < m_out && (a == m_in || (b + 1) as f64 / m_out as f64 <= (a + 1) as f64 / m_in as f64) {
+                    cells.push(([inner + a, outer + b, outer + b + 1], Region::Attached));
+                    b += 1;
+                } else {
+                    cells.push(([inner + a, outer + b, inner + a + 1], Region::Attached));
+                    a += 1;
                 }
             }
         }
+        let on_wall = |k: usize| k >= first[rings];
+        let (nodes, triangles) = alfeld_split(points, &cells, |i, j, p, q| {
+            let shape = if on_wall(i) && on_wall(j) { EdgeShape::Wall } else { EdgeShape::Chord };
+            halfway(eye, shape, p, q)
+        });
+        let tags = nodes
+            .iter()
+            .map(|x| {
+                let wall = ((x[0] - c).hypot(x[1]) - 1.0).abs() < 1e-10;
+                NodeTags { lens_plane: false, wall, axis: x[1].abs() < 1e-12, attached: wall, in_attached: true, in_detached: false }
+            })
+            .collect();
+        check_orientation(&nodes, &triangles)?;
         let locator = Locator::new(&nodes, &triangles);
-        Ok(Self { eye: *eye, counts, layout, nodes, tags, triangles, theta, locator })
+        let theta = vec![[0.0; 2]; nodes.len()];
+        Ok(Self { eye: *eye, shape: Shape::Disc, nodes, tags, triangles, theta, locator })
     }
 
     /// The mesh for target edge length `h`: [`MeshCounts::for_size`], refined where that leaves an
@@ -545,48 +614,8 @@ impl Mesh {
             }
             cells.refine(k, &place)?;
         }
-        let live: Vec<Cell> = cells.cells().map(|(_, c)| *c).collect();
-        let mut nodes = cells.points.clone();
-        let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
-        let mut triangles = Vec::with_capacity(3 * live.len());
-        for m in &live {
-            let v = m.vertices;
-            let mut mid = [0usize; 3];
-            for (e, (i, j)) in [(0, 1), (1, 2), (2, 0)].into_iter().enumerate() {
-                let key = (v[i].min(v[j]), v[i].max(v[j]));
-                mid[e] = *edges.entry(key).or_insert_with(|| {
-                    nodes.push(halfway(eye, cells.shape(v[i], v[j]), nodes[v[i]], nodes[v[j]]));
-                    nodes.len() - 1
-                });
-            }
-            let geometry: [[f64; 2]; 6] = [nodes[v[0]], nodes[v[1]], nodes[v[2]], nodes[mid[0]], nodes[mid[1]], nodes[mid[2]]];
-            let at = |xi: f64, eta: f64| {
-                let (n, _) = element::shape(xi, eta);
-                let mut x = [0.0; 2];
-                for a in 0..6 {
-                    x[0] += n[a] * geometry[a][0];
-                    x[1] += n[a] * geometry[a][1];
-                }
-                x
-            };
-            let third = 1.0 / 3.0;
-            let centroid = nodes.len();
-            nodes.push(at(third, third));
-            // Midpoints of the vertex–centroid edges, in the macro element's map.
-            let reference = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
-            let spokes: Vec<usize> = reference
-                .iter()
-                .map(|r| {
-                    nodes.push(at(0.5 * (r[0] + third), 0.5 * (r[1] + third)));
-                    nodes.len() - 1
-                })
-                .collect();
-            for k in 0..3 {
-                let l = (k + 1) % 3;
-                triangles.push(Triangle { nodes: [v[k], v[l], centroid, mid[k], spokes[l], spokes[k]], region: m.region });
-            }
-        }
-        Ok((nodes, triangles))
+        let live: Vec<([usize; 3], Region)> = cells.cells().map(|(_, c)| (c.vertices, c.region)).collect();
+        Ok(alfeld_split(cells.points.clone(), &live, |i, j, p, q| halfway(eye, cells.shape(i, j), p, q)))
     }
 
     /// The six node positions of triangle `t`.
@@ -689,6 +718,66 @@ impl Mesh {
     pub fn map(&self, t: usize, xi: [f64; 2]) -> Option<MappedPoint> {
         element::map(&self.geometry(t), xi[0], xi[1])
     }
+}
+
+/// An error unless every cell's map has a positive Jacobian at every quadrature point.
+fn check_orientation(nodes: &[[f64; 2]], triangles: &[Triangle]) -> Result<()> {
+    for t in triangles {
+        let p: [[f64; 2]; 6] = t.nodes.map(|n| nodes[n]);
+        for &(xi, eta, _) in &element::quadrature(element::Rule::Degree6) {
+            if !element::map(&p, xi, eta).is_some_and(|m| m.det > 0.0) {
+                return Err(VitreousError::NonConvergence("the finite-element mesh has an inverted cell; use a smaller mesh size".into()));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The P2 triangles of straight or curved macro cells (`cells`: vertices and region over
+/// `points`) with every cell split at its centroid (Alfeld split, for the Scott–Vogelius pair):
+/// `midpoint(i, j, p, q)` places the node halfway along the edge between vertices i and j (at p
+/// and q), on the curve that edge follows. Nodes are numbered in the order of `cells`.
+fn alfeld_split(points: Vec<[f64; 2]>, cells: &[([usize; 3], Region)], midpoint: impl Fn(usize, usize, [f64; 2], [f64; 2]) -> [f64; 2]) -> (Vec<[f64; 2]>, Vec<Triangle>) {
+    let mut nodes = points;
+    let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
+    let mut triangles = Vec::with_capacity(3 * cells.len());
+    for &(v, region) in cells {
+        let mut mid = [0usize; 3];
+        for (e, (i, j)) in [(0, 1), (1, 2), (2, 0)].into_iter().enumerate() {
+            let key = (v[i].min(v[j]), v[i].max(v[j]));
+            mid[e] = *edges.entry(key).or_insert_with(|| {
+                nodes.push(midpoint(v[i], v[j], nodes[v[i]], nodes[v[j]]));
+                nodes.len() - 1
+            });
+        }
+        let geometry: [[f64; 2]; 6] = [nodes[v[0]], nodes[v[1]], nodes[v[2]], nodes[mid[0]], nodes[mid[1]], nodes[mid[2]]];
+        let at = |xi: f64, eta: f64| {
+            let (n, _) = element::shape(xi, eta);
+            let mut x = [0.0; 2];
+            for a in 0..6 {
+                x[0] += n[a] * geometry[a][0];
+                x[1] += n[a] * geometry[a][1];
+            }
+            x
+        };
+        let third = 1.0 / 3.0;
+        let centroid = nodes.len();
+        nodes.push(at(third, third));
+        // Midpoints of the vertex–centroid edges, in the macro element's map.
+        let reference = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+        let spokes: Vec<usize> = reference
+            .iter()
+            .map(|r| {
+                nodes.push(at(0.5 * (r[0] + third), 0.5 * (r[1] + third)));
+                nodes.len() - 1
+            })
+            .collect();
+        for k in 0..3 {
+            let l = (k + 1) % 3;
+            triangles.push(Triangle { nodes: [v[k], v[l], centroid, mid[k], spokes[l], spokes[k]], region });
+        }
+    }
+    (nodes, triangles)
 }
 
 /// How far a point on the true boundary may lie outside the P2 boundary and still be located (in
