@@ -203,7 +203,7 @@ fn the_cli_never_panics_or_hangs_on_random_flags() {
     let mut rng = Rng(seed() ^ 0xC11);
     let runs = (cases() / 300).max(100);
     let specs: Vec<_> = inputs().iter().filter(|s| !s.flag.is_empty()).collect();
-    let commands = ["modes", "err", "saccade", "fields", "catalog", "threshold", "progression", "traction", "bogus"];
+    let commands = ["modes", "err", "saccade", "fields", "catalog", "threshold", "progression", "traction", "disc", "bogus"];
     // What a refusal may name: the catalog's inputs and the commands' own arguments.
     let known: Vec<&str> = inputs().iter().map(|s| s.key).chain(["detachments", "amplitudes", "step", "time_ms", "quantity", "nr", "nphi", "points", "samples", "basis", "uncertainty", "inputs"]).collect();
     let mut failures = Vec::new();

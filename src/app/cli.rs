@@ -14,7 +14,7 @@ use crate::error::{Result, VitreousError};
 use crate::outputs::fields::{FieldGrid, Quantity};
 use crate::app::inputs::Inputs;
 use crate::app::report::{
-    EnergyReleaseReport, FieldSnapshot, GridPositions, ModeTable, SaccadeReport, SideTractionPeaks, Snapshot, ThresholdRowReport, ThresholdTable, TractionReport, Uncertainty,
+    DiscReport, EnergyReleaseReport, FieldSnapshot, GridPositions, ModeTable, SaccadeReport, SideTractionPeaks, Snapshot, ThresholdRowReport, ThresholdTable, TractionReport, Uncertainty,
     field_frame,
 };
 use crate::physics::saccade::Saccade;
@@ -217,6 +217,21 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+    /// The validation disc: a homogeneous Kelvin–Voigt disc held on its whole wall and turned by
+    /// the saccade, its torsional modes and wall shear (the fe model's elements, for comparison
+    /// with the closed form; docs/VALIDATION.md). Needs --model fe --load rotation; the
+    /// detachment, lens plane and detached-region inputs do not apply
+    Disc {
+        #[arg(long, default_value = "20", allow_hyphen_values = true, help = input("amplitude_deg").label)]
+        amplitude: String,
+        /// Instants over the saccade and twice its duration after it (1–2000)
+        #[arg(long, default_value_t = 90)]
+        samples: usize,
+        #[command(flatten)]
+        model: ModelInputs,
+        #[arg(long)]
+        json: bool,
+    },
     /// Fields on a polar grid of the true eye shape
     Fields {
         #[arg(long, default_value = "0.236", allow_hyphen_values = true, help = input("detachment").help)]
@@ -401,6 +416,26 @@ fn run(cli: Cli) -> Result<String> {
             let mut progress = Progress::new("progression", quiet);
             let p = progression_with(&model.inputs(&detachment, &amplitude)?, step, &mut |d| progress.step(&format!("δ = {d:.4} computed (steps of {step})")))?;
             Ok(if json { to_json(&p) } else { format!("{:?} at δ = {:.4} after {:?}", p.reason, p.stopped_at, p.detachment) })
+        }
+        Command::Disc { amplitude, samples, model, json } => {
+            let inputs = model.inputs(&Inputs::default().detachment.to_string(), &amplitude)?;
+            let report = DiscReport::new(&inputs, samples)?;
+            Ok(if json {
+                to_json(&report)
+            } else {
+                let (t0, pa) = (report.time_scale_s, report.modulus_pa);
+                let hz = |w: &f64| format!("{:.4}", w / (2.0 * std::f64::consts::PI * t0));
+                format!(
+                    "validation disc, h = {}, {} modes: torsional frequencies {} Hz (ω T0 = {}); wall-shear peak at the pole under {}°: {:+.4e} Pa at t = {:.4} s",
+                    report.mesh_size,
+                    report.fe_modes,
+                    report.torsional_omega.iter().map(hz).collect::<Vec<_>>().join(", "),
+                    report.torsional_omega.iter().map(|w| format!("{w:.6}")).collect::<Vec<_>>().join(", "),
+                    report.amplitude_deg,
+                    report.peak_shear * pa,
+                    report.peak_time * t0
+                )
+            })
         }
         Command::Traction { detachment, amplitude, points, samples, model, json, csv } => {
             let inputs = model.inputs(&detachment, &amplitude)?;

@@ -13,7 +13,8 @@ use crate::outputs::fields::{FieldGrid, Quantity};
 use crate::physics::geometry::Eye;
 use crate::modal::{Dominant, ModalResponse};
 use crate::numerics::oscillator::State;
-use crate::params::{ModelKind, ReleaseRate};
+use crate::outputs::disc::ValidationDisc;
+use crate::params::{ModelKind, Problem, ReleaseRate};
 use crate::physics::saccade::Saccade;
 use crate::app::catalog::{InputSpec, inputs};
 use crate::app::inputs::Inputs;
@@ -367,6 +368,73 @@ pub struct TractionReport {
 
 /// What the traction compares with (the report's `note`).
 pub const TRACTION_NOTE: &str = "σ_nn is the stress pulling the retina off the eye wall and σ_nt the stress sliding it along the wall: they compare with an adhesive strength (a stress, Pa). Peel forces per width (N/m) and adhesion energies (J/m²) compare with the energy release rate G and the critical bond energy γ_cr, not with a traction. At a and b themselves the stress is singular (the corner between the bonded and the detached retina): as is the lens corner, where the wall meets the lens plane: the peaks are sought at least 0.5 mm from both, and the profile next to them grows as the mesh is refined there.";
+
+/// The validation disc's answers (`vitreous disc`, docs/VALIDATION.md): its torsional modes and
+/// the wall shear under one saccade, nondimensional (lengths R̄, moduli Ḡ_ref, time T0), for
+/// comparison with the closed form (tests/fixtures/disc/gen_disc.py).
+#[derive(Debug, Clone, Serialize)]
+pub struct DiscReport {
+    pub mesh_size: f64,
+    pub fe_modes: usize,
+    pub amplitude_deg: f64,
+    pub time_scale_s: f64,
+    pub modulus_pa: f64,
+    /// ω T0 of each torsional mode, ascending, and its participation |P|.
+    pub torsional_omega: Vec<f64>,
+    pub torsional_participation: Vec<f64>,
+    /// The static correction's ω T0 (one oscillator for the modes left out).
+    pub static_correction_omega: Option<f64>,
+    /// t_k/T0 = 3 (ts/T0) (k − ½)/samples, k = 1 … samples: the saccade and twice its duration
+    /// after it, never at the jumps of the law's acceleration (t = 0, ts).
+    pub times: Samples,
+    /// σ_nt/Ḡ_ref at the posterior pole and at the wall point 90° from it about the eye centre.
+    pub pole_shear: Samples,
+    pub side_shear: Samples,
+    /// The largest |σ_nt| at the pole (signed, over Ḡ_ref) and its time (over T0).
+    pub peak_shear: f64,
+    pub peak_time: f64,
+}
+
+/// Most instants a disc history takes.
+pub const MAX_DISC_SAMPLES: usize = 2000;
+
+impl DiscReport {
+    /// The disc of checked `inputs` under their saccade.
+    pub fn new(inputs: &Inputs, samples: usize) -> Result<Self> {
+        let problem = crate::app::solver::check(inputs)?;
+        let disc = ValidationDisc::new(&problem)?;
+        Self::of(&disc, &problem, &Saccade::new(inputs.amplitude_deg, inputs.peak_velocity_deg_s)?, samples)
+    }
+
+    /// `disc` (of `problem`) under `saccade`, at `samples` instants.
+    pub fn of(disc: &ValidationDisc, problem: &Problem, saccade: &Saccade, samples: usize) -> Result<Self> {
+        if !(1..=MAX_DISC_SAMPLES).contains(&samples) {
+            return Err(VitreousError::invalid("samples", format!("give from 1 to {MAX_DISC_SAMPLES} instants (got {samples})")));
+        }
+        let frame = saccade.frame_motion(problem.scales.time_s, problem.lens_distance);
+        let window = 3.0 * frame.duration;
+        let response = ModalResponse::new(&disc.basis, frame);
+        let times: Vec<f64> = (1..=samples).map(|k| window * (k as f64 - 0.5) / samples as f64).collect();
+        let history = |psi: f64| times.iter().map(|&t| disc.wall_shear(&response, psi, t)).collect::<Result<Vec<f64>>>();
+        let (peak_shear, peak_time) = disc.peak_shear(&response, window)?;
+        let torsional = disc.torsional_modes();
+        Ok(Self {
+            mesh_size: problem.fe.mesh_size,
+            fe_modes: problem.fe.modes,
+            amplitude_deg: saccade.amplitude_deg,
+            time_scale_s: problem.scales.time_s,
+            modulus_pa: problem.scales.modulus_pa,
+            torsional_omega: torsional.iter().map(|m| m.omega).collect(),
+            torsional_participation: torsional.iter().map(|m| m.participation.abs()).collect(),
+            static_correction_omega: disc.basis.modes.iter().find(|m| m.static_correction).map(|m| m.omega),
+            pole_shear: history(0.0)?.into(),
+            side_shear: history(std::f64::consts::FRAC_PI_2)?.into(),
+            times: times.into(),
+            peak_shear,
+            peak_time,
+        })
+    }
+}
 
 impl TractionReport {
     pub fn new(solver: &Solver, amplitude_deg: f64, points: usize, samples: usize) -> Result<Self> {
