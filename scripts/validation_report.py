@@ -50,6 +50,19 @@ NOTES = os.path.join(ROOT, "docs", "validation-notes.md")
 FE_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "fe", "fe_constrained.json")
 ELASTIC_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "fe", "fe_elastic.json")
 ROOTS_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "constrained_roots.json")
+DISC_FIXTURE = os.path.join(ROOT, "tests", "fixtures", "disc", "disc.json")
+
+# Measurements the report sets the answers beside (each cited where it is used; MODEL.md lists them).
+# Hopf, Liesenfeld, Schmidtmann, Ashayer & Pitz 2018, "Age dependent normative data of vertical and
+# horizontal reflexive saccades" (PubMed Central PMC6143243): 100 healthy participants aged 6-76,
+# video-oculography at 220 Hz, mean (SD) peak velocity of horizontal saccades to 5, 15, 30 deg targets.
+HOPF_2018_HORIZONTAL = [(5.0, 213.0, 29.0), (15.0, 352.0, 50.0), (30.0, 455.0, 67.0)]
+# Kita, Negi, Kawano, Honda & Maegawa 1990, Invest Ophthalmol Vis Sci 31:624: the retina's adhesion to the
+# pigment epithelium in living rabbit eyes, a peel force per length of 0.18 N/m (= J/m^2).
+KITA_1990_BOND_J_M2 = 0.18
+# Nickerson, Park, Kornfield & Karageozian 2008, J Biomech 41:1840-1846: steady-state storage moduli of fresh
+# vitreous (cleated rheometer), five-fold below their values right after dissection.
+NICKERSON_2008 = [("porcine, steady state", 2.8, 0.9, 9), ("bovine, steady state", 7.0, 2.0, 17)]
 
 # Model constants the report's own arithmetic needs (the solver's defaults, MODEL.md §1).
 D0 = 4.8 / 11.0
@@ -2535,6 +2548,125 @@ def section_anomalies(ctx, verdicts):
 
 
 # ================================================================= header and section 1
+def section_exact(ctx):
+    """18: the validation disc against its closed form, the sphere beside it, and the measurements."""
+    g = ctx.g
+    ctx.progress("18: against measurements and exact solutions")
+    md = ["## 18. Against measurements and exact solutions\n"]
+    verdicts = []
+    with open(DISC_FIXTURE) as fh:
+        disc = json.load(fh)
+    exact_w = disc["disc_omegas"]
+    cases = {c["amplitude_deg"]: c for c in disc["cases"]}
+    md.append("### The validation disc against its closed form\n")
+    md.append("`vitreous disc` runs the finite elements of `fe` (P2 Scott–Vogelius, the modal basis with its static "
+              "correction, the modal response) on a homogeneous Kelvin–Voigt disc held on its whole wall and turned by "
+              "the saccade (the rotation load), the 2D analogue of the rotating viscoelastic sphere of David, Smye, "
+              "Dabbs & James 1998 (Phys Med Biol 43:1385). Its closed form (`tests/fixtures/disc/gen_disc.py`, SciPy) "
+              "is exact: torsional modes J₁(j_n ρ) with ω_n = j_n (J₁(j_n) = 0) and participations 2√π/(j_n d0), and "
+              "the wall shear σ_nt(t) = 2G (1 + μ∂t) Σ Q_n(t) with Q̈_n + μ j_n² Q̇_n + j_n² Q_n = ψ̈. Errors relative to "
+              "the closed form; the history's over t ≥ ts/10 (right after the onset, where the law's acceleration "
+              "jumps, the shear rises in a boundary layer at the wall that the mesh resolves last), in units of the "
+              "peak; A = 20°.\n")
+    settings = [(0.12, 12), (0.06, 12), (0.06, 40), (0.03, 80)] if not ctx.g is QUICK else [(0.06, 12), (0.03, 80)]
+    rows, final = [], None
+    for h, n in settings:
+        r = ctx.cli("disc", "--model", "fe", "--load", "rotation", "--mesh-size", h, "--fe-modes", n, "--amplitude", 20)
+        c = cases[20.0]
+        errs = [abs(w - j) / j for w, j in zip(r["torsional_omega"], exact_w)]
+        settled = [k for k, t in enumerate(c["times"]) if t >= 0.1 * c["duration"]]
+        hist = max(abs(r["pole_shear"][k] - c["disc_wall_shear"][k]) for k in settled) / abs(c["disc_peak"])
+        peak_err = (r["peak_shear"] - c["disc_peak"]) / c["disc_peak"]
+        alone = c["truncated_basis"].get(str(len(r["torsional_omega"])))
+        rows.append([h, n, len(r["torsional_omega"]), *[sci(e) for e in errs[:4]] + ["—"] * (4 - len(errs[:4])),
+                     pct(peak_err, 3), pct(alone["peak_error"], 3) if alone else "—", f"{f(hist * 100, 2)} %",
+                     f(r["static_correction_omega"], 4)])
+        final = (h, n, errs[:5], peak_err, hist)
+    md.append(table(["h", "modes", "torsional", "ω1", "ω2", "ω3", "ω4", "20° peak", "truncation alone", "history",
+                     "ω of the static correction"], rows))
+    h, n, errs, peak_err, hist = final
+    verdicts.append(check(f"validation disc (h = {h}, {n} modes): five torsional ω against the zeros of J₁", "≤ 1e-4",
+                          sci(max(errs)), len(errs) == 5 and max(errs) <= 1e-4,
+                          "the exact torsional frequencies of the rotating disc",
+                          repro("disc", "--model", "fe", "--load", "rotation", "--mesh-size", h, "--fe-modes", n)))
+    verdicts.append(check(f"validation disc (h = {h}, {n} modes): 20° wall-shear peak against the closed form", "≤ 0.5 %",
+                          pct(peak_err, 3), abs(peak_err) <= 5e-3, "the exact wall shear of the rotating disc",
+                          repro("disc", "--model", "fe", "--load", "rotation", "--mesh-size", h, "--fe-modes", n)))
+    md.append("\n'Truncation alone' is the closed form of the same modal sum (the fixture's `truncated_basis`): the "
+              "torsional modes kept and one oscillator for the rest, at their Rayleigh quotient and carrying their "
+              "static response, as the static correction does. With the default 12 modes the peak's error is that "
+              "truncation, not the mesh (tests/disc.rs: they agree to ≤ 0.2 % at h = 0.03); 40 and 80 modes take it "
+              "below 0.5 %. The frequencies converge like h⁴ (P2).\n")
+    # the sphere and the eye's own section
+    md.append("### A 3D check: the disc, the sphere and the eye's section\n")
+    pa = disc["shear_modulus_pa"]
+    rows = []
+    for a in sorted(cases):
+        c = cases[a]
+        t = ctx.cli("traction", "--model", "fe", "--load", "rotation", "--detached-law", "isotropic",
+                    "--interface-radial", "free", "--amplitude", a, "--points", 181, "--samples", 400)
+        pole = min(range(len(t["arc_mm"])), key=lambda k: abs(t["arc_mm"][k]))
+        eye = max((row[pole] for row in t["shear_pa"]), key=abs)
+        rows.append([a, f(c["disc_peak"] * pa, 4), f(c["sphere_peak"] * pa, 4), f(c["sphere_peak"] / c["disc_peak"], 4),
+                     f(abs(eye), 4), f(abs(eye) / (c["sphere_peak"] * pa), 4)])
+    md.append("The rotating sphere (same material, radius and saccade; torsional modes j₁(k_n r) sin θ with "
+              "j₁(k_n) = 0, wall shear at the equator 2G(1 + μ∂t)Σ Q_n with k_n for j_n; `gen_disc.py`) has the "
+              "section through its equator as the 2D section's plane. Quasi-statically the wall shear is ψ̈/4 on the "
+              "disc and ψ̈/5 on the sphere (Rayleigh's sums Σ j⁻² = 1/8 and 1/10). The eye's own section (fe, the "
+              "homogeneous body — S2 isotropic and equal to S1, C4 free — under the rotation load, the lens plane "
+              "clamped) at its posterior pole: the peak over time of |σ_nt| at the wall point nearest the pole "
+              "(`vitreous traction`, 181 points, 400 instants).\n")
+    md.append(table(["A [°]", "disc peak [Pa]", "sphere peak [Pa]", "sphere / disc", "eye section, pole [Pa]",
+                     "eye section / sphere"], rows))
+    # the saccade law against a measured main sequence
+    md.append("\n### The saccade law against a measured main sequence\n")
+    rows = []
+    for a, v, sd in HOPF_2018_HORIZONTAL:
+        law = ctx.cli("saccade", "--amplitude", a)["peak_velocity_deg_s"]
+        rows.append([a, f(v, 3), f(sd, 2), f(law, 4), f((law - v) / sd, 3)])
+    md.append("Mean (SD) peak velocity of horizontal reflexive saccades of 100 healthy participants aged 6–76 "
+              "(Hopf, Liesenfeld, Schmidtmann, Ashayer & Pitz 2018, PubMed Central PMC6143243; the target step, not "
+              "the saccade's own amplitude) against the law (2.7)–(2.8) with its minimum-jerk profile at that "
+              "amplitude.\n")
+    md.append(table(["A [°]", "measured [°/s]", "SD [°/s]", "the law [°/s]", "(law − measured)/SD"], rows))
+    turn = [(a, ctx.cli("saccade", "--amplitude", a)["peak_velocity_deg_s"]) for a in (40, 45, 50, 55, 60)]
+    md.append("\nAbove 45° the law's peak velocity falls with amplitude (" +
+              ", ".join(f"{f(v, 4)} °/s at {a}°" for a, v in turn) +
+              "), where measured main sequences rise and saturate (Irving, Steinbach, Lillakas, Babu & Hutchings 2006, "
+              "Invest Ophthalmol Vis Sci 47:2478: asymptotic peak velocities from 610 °/s at 14 years to about 345 °/s "
+              "at 80 and above).\n")
+    # the bond energy it would take, against the measured adhesion
+    md.append("### The critical bond energy against a measured adhesion\n")
+    rows, ratios = [], []
+    for d in g.seed_deltas:
+        for a in (10, 20, 30, 50):
+            e = ctx.cli("err", "--model", "fe", "--err", "domain", "--detachment", d, "--amplitude", a)
+            gcr = e["critical_bond_energy_j_m2"]
+            ratios.append(KITA_1990_BOND_J_M2 / gcr)
+            rows.append([d, a, f(gcr * 1e3, 3), f(KITA_1990_BOND_J_M2 / gcr, 3)])
+    md.append("γ_cr = G_max/4 of the converged model (fe, domain release rate, the catalog's defaults) — the bond "
+              f"energy below which the saccade would extend the detachment — against the {KITA_1990_BOND_J_M2} J/m² "
+              "(peel force per length) of the retina's adhesion to the pigment epithelium in living rabbit eyes "
+              "(Kita, Negi, Kawano, Honda & Maegawa 1990, Invest Ophthalmol Vis Sci 31:624). That is another "
+              "interface than the vitreous cortex's bond to the retina, for which no measured energy is known here; "
+              "Creveling, Colter & Coats 2018 (Front Bioeng Biotechnol 6:153) give vitreoretinal peel forces of "
+              "2.95–7.24 mN, not converted for want of the strip width.\n")
+    md.append(table(["δ", "A [°]", "γ_cr [mJ/m²]", "measured / γ_cr"], rows))
+    md.append(f"\nThe measured adhesion is {f(min(ratios), 3)}–{f(max(ratios), 3)} times γ_cr over these inputs.\n")
+    # the moduli against their sources
+    md.append("### The moduli against their sources\n")
+    default_g = ct.cli_catalog()["defaults"]["shear_modulus_pa"]
+    md.append(f"The default Ḡ₁ = {f(default_g, 3)} Pa is the dissertation's, which it attributes to Nickerson et al. "
+              "2008 (G′ = 10 ± 1.9 Pa, G″ = 3.9 ± 0.8 Pa, dissertation §3.4). That paper's abstract (Nickerson, Park, "
+              "Kornfield & Karageozian 2008, J Biomech 41:1840) gives the steady-state storage moduli below, which it "
+              "reports five-fold below their values in the first hour after dissection; the dissertation also cites "
+              "Swindle, Hamilton & Ravi 2008 (G′ = 3.46 ± 0.30 Pa). How the answers move with Ḡ is §8's study.\n")
+    md.append(table(["source", "Ḡ′ [Pa]", "SD [Pa]", "n", "default / source"],
+                    [[name, f(v, 3), f(sd, 2), n, f(default_g / v, 3)] for name, v, sd, n in NICKERSON_2008]))
+    return "\n".join(md), verdicts
+
+
+
 SECTIONS = [  # (number, function, what it checks); section 9 and 11 are built from the verdicts
     (2, section_constrained, "constrained model (Ch. 3): the 18 (n, j) modes at δ = {deltas4}; damping; the "
                              "true-domain Rayleigh-quotient excess of the separable modes; the independent roots of "
@@ -2561,6 +2693,9 @@ SECTIONS = [  # (number, function, what it checks); section 9 and 11 are built f
     (16, section_fe_vs_seed, "finite elements against every seed basis (ω1, domain G_max)."),
     (17, section_uncertainty, "uncertainty of each headline number (ω1, G_max, A_cr) against the converged "
                               "model (scripts/converged_tables.py)."),
+    (18, section_exact, "against measurements and exact solutions: the validation disc against its closed form "
+                        "(tests/fixtures/disc/), the sphere beside it and the eye's section, the saccade law against a "
+                        "measured main sequence, γ_cr against a measured adhesion, the moduli against their sources."),
 ]
 
 

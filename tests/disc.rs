@@ -103,6 +103,26 @@ fn the_disc_wall_shear_follows_the_closed_form() {
     }
 }
 
+/// With the default 12 modes (3 of them torsional) the peak is off by the modal truncation alone:
+/// the closed form of three modes and one static-correction oscillator (at the Rayleigh quotient of
+/// the rest, carrying their static response) is +1.26 % off at 20°; the basis's error matches it
+/// to the mesh's share (≤ 0.2 % of the peak at h = 0.03).
+#[test]
+fn the_default_basis_is_off_by_its_truncation_only() {
+    let problem = problem(0.03, 12);
+    let disc = ValidationDisc::new(&problem).unwrap();
+    let r = report(&problem, &disc, 20.0);
+    let case = &fixture()["cases"][1];
+    let truncated = &case["truncated_basis"][r.torsional_omega.len().to_string()];
+    assert!(truncated.is_object(), "{} torsional modes: no truncation in the fixture", r.torsional_omega.len());
+    let (omega, expected) = (truncated["static_correction_omega"].as_f64().unwrap(), truncated["peak_error"].as_f64().unwrap());
+    let ours = r.peak_shear / case["disc_peak"].as_f64().unwrap() - 1.0;
+    let correction = r.static_correction_omega.unwrap();
+    eprintln!("12 modes: peak {ours:+.4e} against the truncation's {expected:+.4e}; static correction ω {correction:.5} against {omega:.5}");
+    assert!((correction - omega).abs() <= 1e-3 * omega, "the static correction's ω is {correction}, the closed form's {omega}");
+    assert!((ours - expected).abs() <= 2e-3, "the peak is {ours:+.3e} off, the truncation alone {expected:+.3e}");
+}
+
 /// The disc is defined by the fe model under the rotation load: the others are refused by name.
 #[test]
 fn the_disc_refuses_what_does_not_define_it() {

@@ -187,7 +187,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         kind: InputKind::Number { min: 1e-3, max: 1e6 },
         rule: "",
         reason: "",
-        help: "Storage modulus of the attached gel (Nickerson et al.: 10 Pa).",
+        help: "Storage modulus of the attached gel. 10 Pa is the dissertation's, which it attributes to Nickerson et al. 2008 (G′ = 10 ± 1.9 Pa); that paper's abstract gives steady-state 2.8 ± 0.9 Pa (porcine) and 7.0 ± 2.0 Pa (bovine), five-fold higher in the first hour after dissection (Nickerson, Park, Kornfield & Karageozian 2008, J Biomech 41:1840). Swindle, Hamilton & Ravi 2008: 3.46 ± 0.30 Pa (as the dissertation cites them).",
         fitted: None,
         follows: None,
     },
