@@ -2630,7 +2630,9 @@ def section_exact(ctx):
               "amplitude.\n")
     md.append(table(["A [°]", "measured [°/s]", "SD [°/s]", "the law [°/s]", "(law − measured)/SD"], rows))
     turn = [(a, ctx.cli("saccade", "--amplitude", a)["peak_velocity_deg_s"]) for a in (40, 45, 50, 55, 60)]
-    md.append("\nAbove 45° the law's peak velocity falls with amplitude (" +
+    scan = [(round(40 + 0.1 * k, 1), ctx.cli("saccade", "--amplitude", round(40 + 0.1 * k, 1))["peak_velocity_deg_s"]) for k in range(101)]
+    a_top, v_top = max(scan, key=lambda x: x[1])
+    md.append(f"\nBeyond its maximum ({f(v_top, 4)} °/s at {a_top}°, scanned in steps of 0.1°) the law's peak velocity falls with amplitude (" +
               ", ".join(f"{f(v, 4)} °/s at {a}°" for a, v in turn) +
               "), where measured main sequences rise and saturate (Irving, Steinbach, Lillakas, Babu & Hutchings 2006, "
               "Invest Ophthalmol Vis Sci 47:2478: asymptotic peak velocities from 610 °/s at 14 years to about 345 °/s "

@@ -93,3 +93,21 @@ fn the_largest_accepted_amplitude_is_where_the_law_stops_moving_one_way() {
     assert_eq!(refused.field(), Some("amplitude_deg"), "{refused}");
     assert!(refused.to_string().contains("67.4"), "{refused}");
 }
+
+/// The law's peak velocity rises to 523.8 °/s near 46.3° and falls beyond (VALIDATION §18): the
+/// caveat says so from there on with the law's own profile, never below it, and never for a
+/// peak velocity given by the user.
+#[test]
+fn the_caveat_of_a_falling_peak_velocity_starts_at_the_laws_maximum() {
+    use vitreous::app::solver::saccade_caveats;
+    use vitreous::physics::saccade::Saccade;
+    let peak = |a: f64| Saccade::new(a, None).unwrap().peak_velocity_deg_s();
+    let falls = |a: f64| saccade_caveats(a, None).iter().any(|c| c.contains("falls as the amplitude grows"));
+    for a in [10.0, 20.0, 30.0, 40.0, 45.0, 46.0] {
+        assert!(peak(a + 0.5) > peak(a) && !falls(a), "at {a}°: rising, no caveat");
+    }
+    for a in [47.0, 50.0, 55.0, 60.0, 66.0] {
+        assert!(peak(a + 0.5) < peak(a) && falls(a), "at {a}°: falling, the caveat");
+    }
+    assert!(saccade_caveats(55.0, Some(600.0)).iter().all(|c| !c.contains("falls")), "a given peak velocity has no such caveat");
+}

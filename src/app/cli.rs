@@ -440,7 +440,7 @@ fn run(cli: Cli) -> Result<String> {
         Command::Traction { detachment, amplitude, points, samples, model, json, csv } => {
             let inputs = model.inputs(&detachment, &amplitude)?;
             let solver = Solver::new(&inputs)?;
-            for caveat in crate::app::solver::saccade_caveats(inputs.amplitude_deg) {
+            for caveat in crate::app::solver::saccade_caveats(inputs.amplitude_deg, inputs.peak_velocity_deg_s) {
                 eprintln!("warning: {caveat}");
             }
             let report = TractionReport::new(&solver, inputs.amplitude_deg, points, samples)?;

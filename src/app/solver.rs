@@ -150,13 +150,17 @@ pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
 /// on a finite-element mesh (where it does not converge). The CLI prints these to stderr, the wasm
 /// API to the browser console; an empty list when there is nothing to say.
 pub fn caveats(inputs: &Inputs, amplitude_deg: f64) -> Vec<String> {
-    let mut out = saccade_caveats(amplitude_deg);
+    let mut out = saccade_caveats(amplitude_deg, inputs.peak_velocity_deg_s);
     out.extend(release_rate_caveats(inputs));
     out
 }
 
-/// The caveat of an amplitude outside the range the saccade law is fitted on (every answer).
-pub fn saccade_caveats(amplitude_deg: f64) -> Vec<String> {
+/// The caveats of the saccade (every answer): an amplitude outside the range the law is fitted on,
+/// and — with the law's own minimum-jerk profile — an amplitude where its peak velocity falls as the
+/// amplitude grows (beyond its maximum, 523.8 °/s at 46.3°: 478 °/s at 55°), where measured main sequences rise and
+/// saturate (Irving, Steinbach, Lillakas, Babu & Hutchings 2006, Invest Ophthalmol Vis Sci 47:2478;
+/// docs/VALIDATION.md §18).
+pub fn saccade_caveats(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>) -> Vec<String> {
     let mut out = Vec::new();
     if let Some([low, high]) = crate::app::catalog::input("amplitude_deg").fitted
         && (amplitude_deg < low || amplitude_deg > high)
@@ -166,7 +170,26 @@ pub fn saccade_caveats(amplitude_deg: f64) -> Vec<String> {
             crate::choice::number_text(amplitude_deg)
         ));
     }
+    if peak_velocity_deg_s.is_none()
+        && let Some(falls) = law_peak_velocity_falls(amplitude_deg)
+    {
+        out.push(falls);
+    }
     out
+}
+
+/// Where the law's minimum-jerk peak velocity falls with the amplitude at `amplitude_deg` (its
+/// slope over the next half degree is negative), the caveat saying so.
+fn law_peak_velocity_falls(amplitude_deg: f64) -> Option<String> {
+    let step = 0.5;
+    let at = |a: f64| Saccade::new(a, None).ok().map(|s| s.peak_velocity_deg_s());
+    let (here, next) = (at(amplitude_deg)?, at((amplitude_deg + step).min(crate::physics::saccade::LARGEST_AMPLITUDE_DEG))?);
+    (next < here).then(|| {
+        format!(
+            "at A = {}° the law's peak velocity ({here:.0} °/s) falls as the amplitude grows, where measured saccades get faster and saturate (Irving et al. 2006): a larger saccade's load is underestimated; set the peak velocity (--peak-velocity) to choose it",
+            crate::choice::number_text(amplitude_deg)
+        )
+    })
 }
 
 /// The caveats of the release rate chosen (answers that report G).

@@ -40,6 +40,17 @@ test('once every answer is in, no busy indicator is left and nothing is dimmed',
   await page.close();
 });
 
+test('the page says where the saccade law’s peak velocity falls with amplitude, from the solver’s own caveat', async () => {
+  for (const [A, falls] of [[20, false], [47, true]]) {
+    const { page, problems } = await openPage(browser, `${SMALL_SWEEP}&A=${A}`);
+    const warn = await page.evaluate(() => ({ hidden: document.getElementById('amp-warn').hidden, text: document.getElementById('amp-warn').textContent }));
+    assert.equal(!warn.hidden, falls, `A = ${A}°: ${warn.text}`);
+    if (falls) assert.match(warn.text, /peak velocity \(524 °\/s\) falls as the amplitude grows/);
+    noProblems(problems, `amplitude ${A}`);
+    await page.close();
+  }
+});
+
 test('inputs the converged model refuses give the seed’s verdict with the refusal, not a busy word', async () => {
   // ?d0=9.9: the lens distance is outside the mesh's 30–70 % of R̄, the seed's models still answer;
   // the headline read "Computing the converged model… — Finite elements: lens_distance_mm: …" for ever

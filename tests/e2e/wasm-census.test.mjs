@@ -59,14 +59,17 @@ test('every wasm export refuses every hostile argument with an Error naming it',
     ['modeField', ['mode_index', 'quantity', 'nr', 'nphi'], (a) => solver.modeField(...a)],
     ['traction', ['amplitude_deg', 'points', 'samples'], (a) => solver.traction(...a)],
     ['thresholdRow', ['inputs', 'detachment', 'amplitudes'], (a) => api.thresholdRow(...a)],
+    ['saccadeCaveats', ['amplitude_deg', 'peak_velocity_deg_s'], (a) => api.saccadeCaveats(...a)],
   ];
-  const validOf = (key) => (key === 'inputs' ? {} : key === 'amplitudes' ? [20] : valid[key]);
+  const validOf = (key) => (key === 'inputs' ? {} : key === 'amplitudes' ? [20] : key === 'peak_velocity_deg_s' ? null : valid[key]);
+  // null and undefined are this argument's "none" (the law's own profile)
+  const absentAllowed = (key, value) => key === 'peak_velocity_deg_s' && (value === null || value === undefined);
   for (const [name, keys, call] of methods) {
     keys.forEach((key, position) => {
       const hostile = key === 'inputs' ? badInputs : key === 'quantity' ? [...notNumbers, 5, 'sigma', 'V'] : key === 'amplitudes' ? [...notNumbers.filter((v) => !Array.isArray(v)), [1n], ['20'], [NaN], new Array(61).fill(20)] : scalars;
       for (const value of hostile) {
         const args = keys.map((k, i) => (i === position ? value : validOf(k)));
-        const mustRefuse = notNumbers.includes(value) && key !== 'quantity' && key !== 'inputs' && key !== 'amplitudes';
+        const mustRefuse = notNumbers.includes(value) && key !== 'quantity' && key !== 'inputs' && key !== 'amplitudes' && !absentAllowed(key, value);
         probe(`${name}(${key} = ${show(value)})`, key, () => call(args), { mustRefuse });
       }
     });

@@ -431,10 +431,14 @@ export class App {
     const g = this.cur.shown[0].backend.geometry, a = g.point_a;
     return 2 * g.eye_radius_mm * Math.abs(Math.atan2(a.y_mm, a.x_mm - g.lens_distance_mm));
   }
+  /** The saccade's caveats (the solver's own: outside the law's fitted range, or where its peak velocity falls with the amplitude), the first with its glossary entry. */
   fitWarning(A) {
+    if (!Number.isFinite(A)) return '';
+    let notes;
+    try { notes = this.v.saccadeCaveats(A, this.state.inputs.peak_velocity_deg_s ?? null); } catch { return ''; }
+    if (!notes.length) return '';
     const f = this.cat.fitRange();
-    if (A >= f.min && A <= f.max) return '';
-    return `${term('fit', `Outside ${f.min}°–${f.max}°`)}: the saccade law is fitted on ${f.min}°–${f.max}° saccades; at ${fmt(A, 3)}° the page extrapolates it, and the threshold search stays inside ${f.min}°–${f.max}°.`;
+    return `${term('fit', 'Saccade law')}: ${notes.map(esc).join('; ')}${A < f.min || A > f.max ? `; the threshold search stays inside ${f.min}°–${f.max}°` : ''}.`;
   }
 
   progressionText() {
@@ -645,7 +649,7 @@ export class App {
     const A = this.state.inputs.amplitude_deg, w = this.fitWarning(A);
     $('amp-warn').hidden = !w || !Number.isFinite(A);
     $('amp-warn').innerHTML = w;
-    $('amp-range').setAttribute('aria-valuetext', `${A}°${w ? ', outside the fitted 10° to 50°' : ''}`);
+    $('amp-range').setAttribute('aria-valuetext', `${A}°${w ? ', with a caveat on the saccade law' : ''}`);
   }
   applyTheme() {
     const v = this.state.view;
