@@ -40,6 +40,24 @@ test('once every answer is in, no busy indicator is left and nothing is dimmed',
   await page.close();
 });
 
+test('the tractions on the retina are drawn for the shown model, with their peaks named', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&model=fe&load=rotation');
+  await settled(page);
+  const t = await page.evaluate(() => {
+    const c = document.querySelector('#plot-traction canvas');
+    const ctx = c && c.getContext('2d');
+    const px = ctx ? ctx.getImageData(0, 0, c.width, c.height).data : [];
+    let ink = 0; for (let i = 3; i < px.length; i += 4) if (px[i] > 0) ink++;
+    return { text: document.getElementById('traction-peaks').textContent, ink, legend: [...document.querySelectorAll('#plot-traction .u-legend .u-series')].map(e => e.textContent) };
+  });
+  assert.match(t.text, /^Finite elements \(converged\), on the attached retina 0\.5 mm clear of a, b and the lens corners/, t.text);
+  assert.match(t.text, /a’s half: largest pull [\d.]+ Pa at \+[\d.]+ mm \(t = [\d.]+ ms\), largest shear [\d.]+ Pa/, t.text);
+  assert.ok(t.ink > 1000, `the chart has ink (${t.ink} pixels)`);
+  assert.ok(t.legend.some(l => /largest pull σnn/.test(l)) && t.legend.some(l => /largest shear σnt/.test(l)), t.legend.join(' | '));
+  noProblems(problems, 'tractions');
+  await page.close();
+});
+
 test('the page says where the saccade law’s peak velocity falls with amplitude, from the solver’s own caveat', async () => {
   for (const [A, falls] of [[20, false], [47, true]]) {
     const { page, problems } = await openPage(browser, `${SMALL_SWEEP}&A=${A}`);
@@ -413,12 +431,12 @@ test('every plot exports PNG, CSV and JSON', async () => {
   const { readFileSync } = await import('node:fs');
   // Chromium holds back a tab's downloads after about ten in a row, so each card gets a fresh tab.
   let names = null;
-  for (const card of ['eye', 'saccade', 'modal', 'energy', 'freq', 'gmax', 'threshold']) {
+  for (const card of ['eye', 'saccade', 'modal', 'energy', 'traction', 'freq', 'gmax', 'threshold']) {
     const { page, problems } = await openPage(browser, SMALL_SWEEP);
     await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
     if (!names) {
       names = await page.$$eval('[data-export]', els => els.map(e => e.dataset.export));
-      assert.equal(names.length, 28, `export buttons: ${names.length}`);
+      assert.equal(names.length, 32, `export buttons: ${names.length}`);
     }
     for (const kind of ['png', 'svg', 'csv', 'json']) {
       const name = `${card}:${kind}`;

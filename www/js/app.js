@@ -10,7 +10,7 @@ import { Sweeps, rowClass } from './sweeps.js';
 import { theme, fmt } from './charts.js';
 import { EyeView, exportEyeViews } from './eye-view.js';
 import { MAPS } from './colormap.js';
-import { makeCharts, drawSaccade, drawModal, drawEnergy, drawSweepCharts, energyPrefix } from './views.js';
+import { makeCharts, drawSaccade, drawModal, drawEnergy, drawTraction, drawSweepCharts, energyPrefix } from './views.js';
 import { renderResultCard } from './result-card.js';
 import { initGlossary, openGlossary, term } from './glossary.js';
 import { FIGURES, figureQuery } from './gallery-data.js';
@@ -320,7 +320,7 @@ export class App {
       this.computePlayEnd();
       mark('compute');
       if (solverChanged) { this.updateModeSelect(); this.updateDeltaUi(); }
-      drawSaccade(this); drawModal(this); drawEnergy(this);
+      drawSaccade(this); drawModal(this); drawEnergy(this); drawTraction(this);
       // the card's text follows in the next task (computeAnswers), outside the redraw budget
       if (first) this.renderCard();
       const sw = this.sweeps;

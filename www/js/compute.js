@@ -11,7 +11,10 @@ import { clone } from './catalog.js';
 /** @typedef {import('../pkg/vitreous.js').GeometryReport} GeometryReport */
 /** @typedef {import('../pkg/vitreous.js').ModeTable} ModeTable */
 /** @typedef {import('../pkg/vitreous.js').FieldFrameWithPositions} FieldFrame */
-/** @typedef {{sac: import('../pkg/vitreous.js').SaccadeReport, resp: import('../pkg/vitreous.js').ResponseReport, energy: import('../pkg/vitreous.js').EnergyReleaseReport}} Results */
+/** @typedef {{sac: import('../pkg/vitreous.js').SaccadeReport, resp: import('../pkg/vitreous.js').ResponseReport, energy: import('../pkg/vitreous.js').EnergyReleaseReport, traction: import('../pkg/vitreous.js').TractionReport}} Results */
+
+/** Wall points and instants of the page's traction profile (the CLI's defaults are 181 and 200). */
+export const TRACTION_POINTS = 121, TRACTION_SAMPLES = 120;
 
 /**
  * @typedef {object} Backend
@@ -46,7 +49,7 @@ class MainBackend {
   results(A) {
     let r = this.memo.get(A);
     if (!r) {
-      r = { sac: this.solver.saccade(A), resp: this.solver.response(A), energy: this.solver.energyRelease(A) };
+      r = { sac: this.solver.saccade(A), resp: this.solver.response(A), energy: this.solver.energyRelease(A), traction: this.solver.traction(A, TRACTION_POINTS, TRACTION_SAMPLES) };
       this.memo.set(A, r);
       if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
     }
@@ -98,7 +101,7 @@ class WorkerBackend {
   results(A) {
     let r = this.memo.get(A);
     if (!r) {
-      r = this.ask({ type: 'results', id: 0, amplitude_deg: A }).then(m => ({ sac: m.sac, resp: m.resp, energy: m.energy }));
+      r = this.ask({ type: 'results', id: 0, amplitude_deg: A, points: TRACTION_POINTS, samples: TRACTION_SAMPLES }).then(m => ({ sac: m.sac, resp: m.resp, energy: m.energy, traction: m.traction }));
       this.memo.set(A, r);
       if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
     }

@@ -110,7 +110,7 @@ export {};
  * @property {Inputs} inputs
  */
 
-/** @typedef {{type: 'results', id: number, amplitude_deg: number}} ResultsRequest */
+/** @typedef {{type: 'results', id: number, amplitude_deg: number, points: number, samples: number}} ResultsRequest */
 
 /**
  * @typedef {object} FieldRequest
@@ -150,6 +150,7 @@ export {};
  * @property {import('../pkg/vitreous.js').SaccadeReport} sac
  * @property {import('../pkg/vitreous.js').ResponseReport} resp
  * @property {import('../pkg/vitreous.js').EnergyReleaseReport} energy
+ * @property {import('../pkg/vitreous.js').TractionReport} traction
  */
 
 /**

@@ -29,7 +29,7 @@ self.onmessage = async (/** @type {MessageEvent<import('./messages.js').SolverWo
       post({ type: 'built', id: msg.id, ms: performance.now() - t0, geometry: solver.geometry(), modes: solver.modes() });
     } else if (msg.type === 'results') {
       const A = msg.amplitude_deg;
-      post({ type: 'results', id: msg.id, sac: solver.saccade(A), resp: solver.response(A), energy: solver.energyRelease(A) });
+      post({ type: 'results', id: msg.id, sac: solver.saccade(A), resp: solver.response(A), energy: solver.energyRelease(A), traction: solver.traction(A, msg.points, msg.samples) });
     } else if (msg.type === 'field') {
       const f = msg.time_s === null
         ? solver.modeField(msg.mode, /** @type {wasm.Quantity} */ (msg.quantity), msg.nr, msg.nphi)

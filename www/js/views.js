@@ -59,6 +59,24 @@ export function makeCharts(app) {
       app.cur.shown.forEach((s, i) => marker(ctx, F, ms(s.res.energy.time_of_max_s), s.res.energy.g_max_j_m2 * pf.factor, { color: MODEL_COLORS[i], size: 5, label: i === 0 ? 'G max' : '' }));
     },
   });
+  charts.traction = new LineChart($('plot-traction'), {
+    name: 'traction', title: 'Tractions on the retina along the wall', filename: 'wall-tractions', subtitle,
+    xLabel: 'arc length from the posterior pole (mm; a’s half > 0)', yLabel: 'traction (Pa)', height: 280, onZoom: zoom('traction'),
+    describe: summary('Line chart of the pull and the shear of the gel on the retina along the wall, each at its largest over time', () => tractionSummary(app)),
+    overlay: (F, ctx) => {
+      const t = app.cur.shown[0] && app.cur.shown[0].res.traction;
+      if (!t) return;
+      vline(ctx, F, t.a.detachment_point_arc_mm, { color: '#666', dash: [2, 3], label: 'a' });
+      vline(ctx, F, t.b.detachment_point_arc_mm, { color: '#666', dash: [2, 3], label: 'b' });
+      app.cur.shown.forEach((s, i) => {
+        const r = s.res.traction;
+        for (const side of [r.a, r.b]) {
+          marker(ctx, F, side.pull.arc_mm, side.pull.value_pa, { color: MODEL_COLORS[i], size: 5, label: i === 0 && side === r.a ? 'largest pull' : '' });
+          marker(ctx, F, side.shear.arc_mm, side.shear.value_pa, { color: MODEL_COLORS[i], size: 5, fill: false, label: i === 0 && side === r.a ? 'largest shear' : '' });
+        }
+      });
+    },
+  });
   charts.freq = new LineChart($('plot-freq'), {
     name: 'freq', title: 'Natural frequencies against δ', filename: 'frequencies-vs-delta', subtitle,
     xLabel: 'δ', yLabel: 'f (Hz)', height: 280, onZoom: zoom('freq'),
@@ -209,6 +227,45 @@ export function drawEnergy(app) {
   });
   const neg = cur.shown.some(s => Math.min(...s.res.energy.g_j_m2) < 0);
   document.getElementById('energy-caption').innerHTML = `The energy per unit area that the moving gel makes available to peel the detachment further (G). If G rises above the dashed critical level 4γ — the bond energy at both edges a and b — the detachment grows.${neg ? ' <strong>G dips below zero</strong> here: the gel’s damping (viscous) stress and its kinetic energy take energy from the edges at those moments; a negative G never grows a detachment.' : ''} Click the chart to set the time.`;
+}
+
+/**
+ * The largest value over time at each wall point, signed (the instant of the largest magnitude);
+ * `pull` keeps the largest positive value (the gel pulling the retina off the wall) instead.
+ * @param {ArrayLike<number>[]} rows one per instant @param {boolean} pull
+ */
+function envelope(rows, pull) {
+  const n = rows.length ? rows[0].length : 0;
+  const out = new Float64Array(n).fill(pull ? -Infinity : 0);
+  for (const row of rows) for (let j = 0; j < n; j++) {
+    const x = row[j];
+    if (pull ? x > out[j] : Math.abs(x) > Math.abs(out[j])) out[j] = x;
+  }
+  return out;
+}
+
+/** The tractions' peaks in words (the chart's description and the line under it). @param {App} app */
+function tractionSummary(app) {
+  const r = app.cur.shown[0].res.traction, mm = x => `${x >= 0 ? '+' : '−'}${fmt(Math.abs(x), 3)} mm`;
+  const side = (name, s) => `${name}: largest pull ${fmt(s.pull.value_pa, 3)} Pa at ${mm(s.pull.arc_mm)} (t = ${fmt(s.pull.time_s * 1000, 3)} ms), largest shear ${fmt(s.shear.value_pa, 3)} Pa at ${mm(s.shear.arc_mm)} (t = ${fmt(s.shear.time_s * 1000, 3)} ms)`;
+  return `${app.cat.modelLabel(app.cur.shown[0].model)}, on the attached retina ${fmt(r.a.clearance_mm, 2)} mm clear of a, b and the lens corners (the stress is singular there). ${side('a’s half', r.a)}; ${side('b’s half', r.b)}.`;
+}
+
+/** The tractions on the retina: pull and shear along the wall, each at its largest over time. @param {App} app */
+export function drawTraction(app) {
+  const cur = app.cur, many = cur.shown.length > 1;
+  const r0 = cur.shown[0].res.traction;
+  const series = [];
+  cur.shown.forEach((s, i) => {
+    const r = s.res.traction, name = many ? app.cat.modelLabel(s.model) + ' ' : '';
+    series.push({ label: `${name}largest pull σnn (Pa)`, color: MODEL_COLORS[i], width: 2.5, dash: DASHES[i], values: Array.from(envelope(r.normal_pa, true)) });
+    series.push({ label: `${name}largest shear σnt (Pa)`, color: MODEL_COLORS[i], width: 1.5, dash: [6, 3], values: Array.from(envelope(r.shear_pa, false)) });
+  });
+  app.charts.traction.update({
+    x: Array.from(r0.arc_mm), series,
+    meta: cur.shown.map(s => ({ model: s.model, a: s.res.traction.a, b: s.res.traction.b, note: s.res.traction.note })),
+  });
+  document.getElementById('traction-peaks').textContent = `${tractionSummary(app)} ${r0.note}`;
 }
 
 /** @param {App} app */
