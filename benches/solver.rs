@@ -6,6 +6,7 @@ use std::hint::black_box;
 use vitreous::outputs::fields::{FieldGrid, Quantity};
 use vitreous::params::{BasisSize, ModelKind, ReleaseRate};
 use vitreous::app::inputs::Inputs;
+use vitreous::app::report::TractionReport;
 use vitreous::app::solver::{Solver, threshold_row};
 
 /// A model's inputs as the page runs them (www/js/catalog.js): the domain release rate for the
@@ -52,6 +53,8 @@ fn from_cached_basis(c: &mut Criterion) {
     for &model in ModelKind::ALL {
         let solver = Solver::new(&inputs(model)).unwrap();
         g.bench_function(format!("energy_release_{}", model.name()), |b| b.iter(|| solver.energy_release(black_box(20.0)).unwrap()));
+        // the page's traction profile: 121 wall points × 120 instants (www/js/compute.js)
+        g.bench_function(format!("traction_121x120_{}", model.name()), |b| b.iter(|| TractionReport::new(&solver, black_box(20.0), 121, 120).unwrap()));
         let response = solver.response(20.0).unwrap();
         let states = response.states(0.3);
         g.sample_size(10);

@@ -1,6 +1,8 @@
 //! One façade for the CLI and the wasm API: a validated problem with its cached modal basis, and
 //! the sweeps over detachment size (threshold path, progression).
 
+use std::sync::{Arc, Mutex};
+
 use serde::Serialize;
 
 use crate::seed::constrained::constrained_basis;
@@ -50,6 +52,10 @@ pub struct Solver {
     pub problem: Problem,
     pub basis: ModalBasis,
     probe: ReleaseRateProbe,
+    /// The last wall of [`Solver::traction`] with its point count: siting the wall points in the
+    /// mesh is most of a traction profile's cost (≈ 14 ms of 15 on the fe basis), and it depends
+    /// on the basis's shapes only.
+    wall: Arc<Mutex<Option<Arc<WallTraction>>>>,
 }
 
 /// Checks every input and every rule that ties inputs to a model (e.g. the constrained model's
@@ -219,7 +225,7 @@ impl Solver {
         let problem = check(inputs)?;
         let basis = modal_basis(&problem)?;
         let probe = ReleaseRateProbe::new(&basis, problem.release_rate, problem.domain_support)?;
-        Ok(Self { inputs: inputs.clone(), problem, basis, probe })
+        Ok(Self { inputs: inputs.clone(), problem, basis, probe, wall: Arc::default() })
     }
 
     /// A solver for `inputs` that reuses this one's basis, where the physics allows it exactly:
@@ -244,7 +250,8 @@ impl Solver {
             for mode in &mut basis.modes {
                 mode.zeta = damping_ratio(&problem.material, mode.stiffness_attached, mode.stiffness_detached, mode.omega);
             }
-            Self { inputs: inputs.clone(), problem, basis, probe: self.probe.clone() }
+            // the same shapes: the wall's sited points and mode displacements stay valid
+            Self { inputs: inputs.clone(), problem, basis, probe: self.probe.clone(), wall: self.wall.clone() }
         }))
     }
 
@@ -268,11 +275,21 @@ impl Solver {
     /// The tractions on the retina at `points` wall points over the saccade and the decay after it
     /// (the window of G(t)), at `samples` instants: the wall points, the times and each instant's
     /// tractions (nondimensional).
-    pub fn traction(&self, amplitude_deg: f64, points: usize, samples: usize) -> Result<(WallTraction, Vec<f64>, Vec<WallTractions>)> {
+    pub fn traction(&self, amplitude_deg: f64, points: usize, samples: usize) -> Result<(Arc<WallTraction>, Vec<f64>, Vec<WallTractions>)> {
         if !(2..=MAX_TRACTION_SAMPLES).contains(&samples) {
             return Err(VitreousError::invalid("samples", format!("give from 2 to {MAX_TRACTION_SAMPLES} instants (got {samples})")));
         }
-        let wall = WallTraction::new(&self.basis, points)?;
+        let wall = {
+            let mut cached = self.wall.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            match cached.as_ref().filter(|w| w.angles.len() == points) {
+                Some(w) => w.clone(),
+                None => {
+                    let w = Arc::new(WallTraction::new(&self.basis, points)?);
+                    *cached = Some(w.clone());
+                    w
+                }
+            }
+        };
         let response = self.response(amplitude_deg)?;
         let time = response.window(samples);
         let tractions = response.states_along(&time).iter().map(|states| wall.evaluate(&self.basis, states)).collect::<Result<Vec<_>>>()?;

@@ -206,7 +206,7 @@ impl FieldGrid {
 
 /// The coefficients over the basis's shape functions of the displacement and of its rate for
 /// modal states `states`: a_i = Σ_m c_mi η_m, b_i = Σ_m c_mi η̇_m.
-pub(crate) fn modal_coefficients(basis: &ModalBasis, states: &[State]) -> (Vec<f64>, Vec<f64>) {
+fn modal_coefficients(basis: &ModalBasis, states: &[State]) -> (Vec<f64>, Vec<f64>) {
     let dimension = basis.shapes.dimension();
     let mut a = vec![0.0; dimension];
     let mut b = vec![0.0; dimension];

@@ -16,15 +16,16 @@
 use serde::Serialize;
 
 use crate::error::{Result, VitreousError};
-use crate::modal::{EvaluationPlan, Location, ModalBasis, total_stress};
+use crate::modal::{Displacement, Location, ModalBasis, total_stress};
 use crate::numerics::oscillator::State;
-use crate::outputs::fields::modal_coefficients;
 use crate::physics::geometry::Eye;
 
 /// Most wall points one traction profile takes (each costs a point of the basis's plan).
 pub const MAX_WALL_POINTS: usize = 1001;
 
-/// Wall points (both halves) prepared for repeated evaluation.
+/// Wall points (both halves) prepared for repeated evaluation: every mode's displacement at every
+/// point, evaluated once, so that an instant costs points × modes (combining the modal
+/// coordinates over the wall points only, not over the basis's whole coefficient vector).
 #[derive(Debug)]
 pub struct WallTraction {
     /// ψ of each point, from −ψ_lens (the lens corner on b's half) to +ψ_lens (a's half).
@@ -32,7 +33,8 @@ pub struct WallTraction {
     locations: Vec<Location>,
     /// n in the polar frame (n_r, n_φ) at each point.
     normals: Vec<[f64; 2]>,
-    plan: Box<dyn EvaluationPlan>,
+    /// modes[k][m]: mode m's displacement at point k.
+    modes: Vec<Vec<Displacement>>,
 }
 
 /// One instant's tractions along the wall (nondimensional, by Ḡ_ref).
@@ -64,24 +66,27 @@ impl WallTraction {
             // n = P − C in the polar frame at P: n_r = r − d0 cos φ, n_φ = d0 sin φ.
             normals.push([r - d0 * phi.cos(), d0 * phi.sin()]);
         }
-        let plan = basis.shapes.plan(&locations)?;
-        Ok(Self { angles, locations, normals, plan })
+        let modes = basis.evaluate_modes(&locations)?;
+        Ok(Self { angles, locations, normals, modes })
     }
 
     /// σ_nn and σ_nt at every wall point for modal states `states`.
     pub fn evaluate(&self, basis: &ModalBasis, states: &[State]) -> Result<WallTractions> {
-        let (a, b) = modal_coefficients(basis, states);
         let material = &basis.material;
         let count = self.locations.len();
         let (mut normal, mut shear) = (vec![0.0; count], vec![0.0; count]);
-        self.plan.for_each(&a, &b, &mut |k, d, rate| {
-            let at = &self.locations[k];
-            let [srr, spp, srp] = total_stress(material, at.region, at.r, d, rate);
+        for (k, (at, modes)) in self.locations.iter().zip(&self.modes).enumerate() {
+            let (mut d, mut rate) = (Displacement::default(), Displacement::default());
+            for (mode, state) in modes.iter().zip(states) {
+                d.add_scaled(mode, state.displacement);
+                rate.add_scaled(mode, state.velocity);
+            }
+            let [srr, spp, srp] = total_stress(material, at.region, at.r, &d, &rate);
             let [nr, np] = self.normals[k];
             let traction = [srr * nr + srp * np, srp * nr + spp * np];
             normal[k] = traction[0] * nr + traction[1] * np;
             shear[k] = -traction[0] * np + traction[1] * nr;
-        });
+        }
         crate::error::ensure_finite("the traction on the retina", normal.iter().chain(&shear).copied())?;
         Ok(WallTractions { normal, shear })
     }

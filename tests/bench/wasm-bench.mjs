@@ -13,6 +13,8 @@
 // Operations (names of the keys in "median_ms"; the native counterparts are in benches/solver.rs):
 //   basis_<model>                    new Solver({...defaultInputs(), model})            (basis/<model>)
 //   energy_release_<model>           solver.energyRelease(20) on a cached solver        (cached/energy_release_<model>)
+//   traction_121x120_<model>         solver.traction(20, 121, 120) on a cached solver, the page's profile
+//                                    (cached/traction_121x120_<model>)
 //   field_first_128_<model>          first solver.field(20, 0.03, "sigma_phiphi", 128, 128) on a fresh
 //                                    solver: grid build + response + evaluation
 //   field_repeat_128_<model>         the same call again at another time (the solver keeps the grid)
@@ -154,6 +156,7 @@ async function benchApi(page, { reps, slowReps }) {
 
       const s = new v.Solver(inp);
       time(`energy_release_${m}`, Math.max(reps, 25), () => s.energyRelease(20), { warm: 3, batch: 'auto' });
+      time(`traction_121x120_${m}`, Math.max(reps, 25), () => s.traction(20, 121, 120), { warm: 3, batch: 'auto' });
 
       // first field call on a fresh solver (grid build + evaluation), then repeats at other times
       const fresh = [];
