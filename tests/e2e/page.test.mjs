@@ -58,6 +58,23 @@ test('the tractions on the retina are drawn for the shown model, with their peak
   await page.close();
 });
 
+test('the critical bond energy is drawn against δ beside the measured adhesion', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  const b = await page.evaluate(() => {
+    const c = document.querySelector('#plot-bond canvas');
+    const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let ink = 0; for (let i = 3; i < px.length; i += 4) if (px[i] > 0) ink++;
+    return { ink, legend: [...document.querySelectorAll('#plot-bond .u-legend .u-series')].map(e => e.textContent), label: document.getElementById('plot-bond').getAttribute('aria-label') };
+  });
+  assert.ok(b.ink > 1000, `the chart has ink (${b.ink} pixels)`);
+  assert.ok(b.legend.some(l => /measured retinal adhesion, Kita et al\. 1990/.test(l)), b.legend.join(' | '));
+  assert.equal(b.legend.filter(l => /^γ_cr \d+°/.test(l.trim())).length, 9, 'one curve per amplitude');
+  assert.match(b.label, /gives γ_cr = [\d.]+ mJ\/m², [\d.]+ times below the measured 180 mJ\/m²/, b.label);
+  noProblems(problems, 'bond chart');
+  await page.close();
+});
+
 test('the page says where the saccade law’s peak velocity falls with amplitude, from the solver’s own caveat', async () => {
   for (const [A, falls] of [[20, false], [47, true]]) {
     const { page, problems } = await openPage(browser, `${SMALL_SWEEP}&A=${A}`);
@@ -431,12 +448,12 @@ test('every plot exports PNG, CSV and JSON', async () => {
   const { readFileSync } = await import('node:fs');
   // Chromium holds back a tab's downloads after about ten in a row, so each card gets a fresh tab.
   let names = null;
-  for (const card of ['eye', 'saccade', 'modal', 'energy', 'traction', 'freq', 'gmax', 'threshold']) {
+  for (const card of ['eye', 'saccade', 'modal', 'energy', 'traction', 'freq', 'gmax', 'bond', 'threshold']) {
     const { page, problems } = await openPage(browser, SMALL_SWEEP);
     await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
     if (!names) {
       names = await page.$$eval('[data-export]', els => els.map(e => e.dataset.export));
-      assert.equal(names.length, 32, `export buttons: ${names.length}`);
+      assert.equal(names.length, 36, `export buttons: ${names.length}`);
     }
     for (const kind of ['png', 'svg', 'csv', 'json']) {
       const name = `${card}:${kind}`;

@@ -327,6 +327,7 @@ export class App {
       if (solverChanged || sw.drawnVersion !== sw.version || sw.drawnPrefix !== energyPrefix(this).unit) this.drawSweepsNow();
       else {  // the frequencies do not depend on A
         this.charts.gmax.redrawOverlay();
+        this.charts.bond.redrawOverlay();
         const y = this.charts.threshold.u && this.charts.threshold.u.scales.y;
         if (y && Math.max(55, A + 5) !== Math.max(55, y.max)) this.charts.threshold.u.setData(this.charts.threshold.u.data);
         else this.charts.threshold.redrawOverlay();

@@ -141,6 +141,7 @@ function plotColumn(arr) {
  * @property {(F: Frame, ctx: CanvasRenderingContext2D) => void} [overlay]
  * @property {(F: Frame, ctx: CanvasRenderingContext2D) => void} [underlay]
  * @property {(u: uPlot, lo: number, hi: number) => [number, number]} [yRange]
+ * @property {boolean} [yLog]  a log₁₀ y axis (for quantities spanning decades; non-positive values are gaps)
  * @property {() => [number, number] | null} [xWindow]   the default x range (else the data's)
  * @property {(x: number) => void} [onPick]        a click on the plot (not a drag) at x
  * @property {(range: [number, number] | null) => void} [onZoom]
@@ -257,8 +258,10 @@ export class LineChart {
       ...extra,
     });
     const cfg = this.cfg;
-    const scales = { x: { time: false }, y: cfg.yRange ? { range: cfg.yRange } : {} };
-    const axes = [axis(spec.xLabel || cfg.xLabel, { size: f * 2 + 20 }), axis(spec.yLabel || cfg.yLabel)];
+    // a log y axis (cfg.yLog) for quantities that span decades: ticks at the powers of ten
+    const scales = { x: { time: false }, y: cfg.yLog ? { distr: 3, log: 10 } : cfg.yRange ? { range: cfg.yRange } : {} };
+    const logTicks = { values: (u, splits) => splits.map(v => (Number.isFinite(v) ? String(+v.toPrecision(2)) : '')) };
+    const axes = [axis(spec.xLabel || cfg.xLabel, { size: f * 2 + 20 }), axis(spec.yLabel || cfg.yLabel, cfg.yLog ? logTicks : {})];
     if (spec.y2Label || cfg.y2Label) {
       scales.y2 = {};
       axes.push(axis(spec.y2Label || cfg.y2Label, { scale: 'y2', side: 1, grid: { show: false } }));

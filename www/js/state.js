@@ -45,7 +45,7 @@ export function defaultView() {
 }
 
 export const SPEEDS = [0.02, 0.05, 0.1, 0.25, 1];
-export const CARDS = ['summary', 'eye', 'saccade', 'energy', 'traction', 'modal', 'threshold', 'gmax', 'freq'];
+export const CARDS = ['summary', 'eye', 'saccade', 'energy', 'traction', 'modal', 'threshold', 'gmax', 'bond', 'freq'];
 const SHOW_RE = /^(response|mode\d+|n\d+j\d+)$/;
 const ZOOM_RE = /^([a-z]+):(-?[\d.e+-]+):(-?[\d.e+-]+)$/;
 

@@ -5,6 +5,7 @@
 import { LineChart, PALETTE, DASHES, theme, fmt, siPrefix, vline, marker, arrow } from './charts.js';
 import { rowClass, acrMarker } from './sweeps.js';
 import { SWEEP_AMPLITUDES } from './catalog.js';
+import { MEASURED_RETINAL_BOND_J_M2 } from './result-card.js';
 
 export const AMP_COLORS = ['#440154', '#472d7b', '#3b528b', '#2c728e', '#21918c', '#28ae80', '#5ec962', '#addc30', '#d8c800'];
 const FAMILY = [10, 20, 30, 40, 50];
@@ -96,6 +97,16 @@ export function makeCharts(app) {
       const pf = energyPrefix(app);
       app.cur.shown.forEach((s, i) => marker(ctx, F, app.cur.inputs.detachment, s.res.energy.g_max_j_m2 * pf.factor,
         { color: MODEL_COLORS[i], size: 6, fill: s.res.energy.propagates, label: i === 0 ? `${fmt(app.cur.inputs.amplitude_deg, 3)}°` : '' }));
+    },
+  });
+  charts.bond = new LineChart($('plot-bond'), {
+    name: 'bond', title: 'Critical bond energy γ_cr = G max/4 against δ', filename: 'critical-bond-energy', subtitle,
+    xLabel: 'δ', yLabel: 'γ_cr (mJ/m²)', height: 280, yLog: true, onZoom: zoom('bond'),
+    describe: summary('Line chart (log scale) of the bond energy below which a saccade of 10° to 50° extends the detachment, against δ, beside a measured retinal adhesion', () => bondSummary(app)),
+    overlay: (F, ctx) => {
+      vline(ctx, F, app.cur.inputs.detachment, { color: '#000', label: 'now' });
+      app.cur.shown.forEach((s, i) => marker(ctx, F, app.cur.inputs.detachment, s.res.energy.critical_bond_energy_j_m2 * 1e3,
+        { color: MODEL_COLORS[i], size: 6, label: i === 0 ? `${fmt(app.cur.inputs.amplitude_deg, 3)}°` : '' }));
     },
   });
   charts.threshold = new LineChart($('plot-threshold'), {
@@ -268,6 +279,12 @@ export function drawTraction(app) {
   document.getElementById('traction-peaks').textContent = `${tractionSummary(app)} ${r0.note}`;
 }
 
+/** The critical bond energy chart in words. @param {App} app */
+function bondSummary(app) {
+  const e = app.cur.shown[0].res.energy;
+  return `At ${fmt(app.cur.inputs.amplitude_deg, 3)}° and δ = ${fmt(app.cur.inputs.detachment, 3)}, ${app.cat.modelLabel(app.cur.shown[0].model)} gives γ_cr = ${fmt(e.critical_bond_energy_j_m2 * 1e3, 3)} mJ/m², ${fmt(MEASURED_RETINAL_BOND_J_M2 / e.critical_bond_energy_j_m2, 2)} times below the measured ${fmt(MEASURED_RETINAL_BOND_J_M2 * 1e3, 3)} mJ/m².`;
+}
+
 /** @param {App} app */
 export function drawSweepCharts(app) {
   const cur = app.cur, sw = app.sweeps;
@@ -303,6 +320,19 @@ export function drawSweepCharts(app) {
     const xs = idx.length ? X : [cur.inputs.detachment];
     series.push({ label: `critical 4γ (${pf.unit})`, color: '#000', dash: [6, 4], width: 1.5, values: xs.map(() => crit * pf.factor) });
     app.charts.gmax.update({ x: xs, yLabel: `G max (${pf.unit})`, series });
+  }
+  // the critical bond energy γ_cr = G max/4 against δ, beside a measured adhesion and the γ set
+  {
+    const series = [];
+    models.forEach((m, mi) => SWEEP_AMPLITUDES.forEach((A, a) => series.push({
+      label: `γ_cr ${A}° ${name(m)}(mJ/m²)`, color: AMP_COLORS[a], dash: DASHES[mi], width: 2,
+      // a non-positive G max has no bond it could break: a gap on the log scale
+      values: idx.map(i => { const r = sw.rows[m][i]; const g = r ? r.g_max_j_m2[a] / 4 : NaN; return g > 0 ? g * 1e3 : NaN; }),
+    })));
+    const xs = idx.length ? X : [cur.inputs.detachment];
+    series.push({ label: 'measured retinal adhesion, Kita et al. 1990 (mJ/m²)', color: '#000', width: 2, values: xs.map(() => MEASURED_RETINAL_BOND_J_M2 * 1e3) });
+    series.push({ label: 'γ set (mJ/m²)', color: '#000', dash: [6, 4], width: 1.5, values: xs.map(() => crit / 4 * 1e3) });
+    app.charts.bond.update({ x: xs, series });
   }
   // threshold path: per model, stable / unstable parts and the out-of-window markers
   {
