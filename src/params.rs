@@ -207,6 +207,16 @@ crate::choices! {
 }
 
 crate::choices! {
+    /// How the saccade starts (and ends).
+    pub enum SaccadeOnset for "saccade_onset" {
+        Law = "law", "the law (2.7)–(2.10)",
+            "The dissertation's quintic: duration (2.7), time of peak velocity (2.8), the minimum-jerk member or the peak velocity given; its acceleration jumps to its largest value at t = 0 (real saccades start smoothly).";
+        Smooth = "smooth", "smooth onset (symmetric minimum jerk)",
+            "ψ = A(10τ³ − 15τ⁴ + 6τ⁵), τ = t/ts, over the law's duration (2.7): zero velocity and acceleration at both ends, peak velocity 1.875 A/ts at ts/2, so it does not keep (2.8); the minimum-jerk point-to-point motion (Flash & Hogan 1985, J Neurosci 5:1688). The law's own family has no smooth member: with ψ″(0) = 0 and (2.8) its profile runs backwards at every amplitude.";
+    }
+}
+
+crate::choices! {
     /// The retina beyond the detachment points, where the cortex has come off.
     pub enum DetachedWall for "detached_wall" {
         Clamped = "clamped", "clamped (the seed's trials)",

@@ -80,6 +80,8 @@ fn dependents(key: &str) -> &'static [&'static str] {
     match key {
         "eye_radius_mm" => &["lens_distance_mm", "detachment"],
         "lens_distance_mm" => &["detachment"],
+        // the smooth onset fixes the whole profile: a peak velocity given is refused under its own name
+        "saccade_onset" => &["peak_velocity_deg_s"],
         // A model, wall or law changes which others are representable (solver::check names the rule's inputs).
         "model" | "detached_law" | "detached_wall" | "load" | "release_rate" => &["model", "detached_law", "detached_wall", "load", "release_rate", "lens_distance_mm"],
         _ => &[],

@@ -96,18 +96,59 @@ fn the_largest_accepted_amplitude_is_where_the_law_stops_moving_one_way() {
 
 /// The law's peak velocity rises to 523.8 °/s near 46.3° and falls beyond (VALIDATION §18): the
 /// caveat says so from there on with the law's own profile, never below it, and never for a
-/// peak velocity given by the user.
+/// peak velocity given by the user, nor for the smooth onset (whose peak velocity rises with A).
 #[test]
 fn the_caveat_of_a_falling_peak_velocity_starts_at_the_laws_maximum() {
     use vitreous::app::solver::saccade_caveats;
     use vitreous::physics::saccade::Saccade;
     let peak = |a: f64| Saccade::new(a, None).unwrap().peak_velocity_deg_s();
-    let falls = |a: f64| saccade_caveats(a, None).iter().any(|c| c.contains("falls as the amplitude grows"));
+    use vitreous::app::inputs::Inputs;
+    let caveats = |a: f64, peak: Option<f64>, onset| saccade_caveats(&Inputs { amplitude_deg: a, peak_velocity_deg_s: peak, saccade_onset: onset, ..Default::default() });
+    let falls = |a: f64| caveats(a, None, vitreous::params::SaccadeOnset::Law).iter().any(|c| c.contains("falls as the amplitude grows"));
     for a in [10.0, 20.0, 30.0, 40.0, 45.0, 46.0] {
         assert!(peak(a + 0.5) > peak(a) && !falls(a), "at {a}°: rising, no caveat");
     }
     for a in [47.0, 50.0, 55.0, 60.0, 66.0] {
         assert!(peak(a + 0.5) < peak(a) && falls(a), "at {a}°: falling, the caveat");
     }
-    assert!(saccade_caveats(55.0, Some(600.0)).iter().all(|c| !c.contains("falls")), "a given peak velocity has no such caveat");
+    assert!(caveats(55.0, Some(600.0), vitreous::params::SaccadeOnset::Law).iter().all(|c| !c.contains("falls")), "a given peak velocity has no such caveat");
+    assert!(caveats(55.0, None, vitreous::params::SaccadeOnset::Smooth).iter().all(|c| !c.contains("falls")), "the smooth onset's peak velocity rises with A");
+}
+
+/// The smooth onset is the symmetric minimum-jerk motion A(10τ³ − 15τ⁴ + 6τ⁵) over the law's
+/// duration: at rest with zero acceleration at both ends, its peak velocity 1.875 A/ts at ts/2.
+#[test]
+fn the_smooth_onset_starts_and_ends_without_acceleration() {
+    use vitreous::params::SaccadeOnset;
+    use vitreous::physics::saccade::{Saccade, duration_s};
+    for a in [1.0, 10.0, 20.0, 40.0, 67.4] {
+        let s = Saccade::with_onset(a, None, SaccadeOnset::Smooth).unwrap();
+        let ts = duration_s(a);
+        let scale = a / ts.powi(2);
+        for t in [0.0, ts] {
+            assert!(s.acceleration_deg_s2(t).abs() <= 1e-9 * scale, "A = {a}°: ψ″({t}) = {}", s.acceleration_deg_s2(t));
+            assert!(s.velocity_deg_s(t).abs() <= 1e-9 * a / ts, "A = {a}°: ψ′({t})");
+        }
+        assert!((s.angle_deg(ts) - a).abs() <= 1e-9 * a);
+        assert!((s.peak_velocity_deg_s() - 1.875 * a / ts).abs() <= 1e-9 * a / ts, "A = {a}°: peak {}", s.peak_velocity_deg_s());
+        assert_eq!(s.peak_time_s, 0.5 * ts);
+    }
+    let e = Saccade::with_onset(20.0, Some(400.0), SaccadeOnset::Smooth).unwrap_err();
+    assert_eq!(e.field(), Some("peak_velocity_deg_s"), "{e}");
+}
+
+/// Why the smooth onset is not a member of the law's family (docs/MODEL.md): with ψ″(0) = 0 the
+/// conditions ψ(ts) = A, ψ′(ts) = 0 and ψ″(tp) = 0 of (2.8)–(2.10) fix ψ/A = a3τ³ + a4τ⁴ + a5τ⁵,
+/// and that profile runs backwards at every amplitude the law accepts.
+#[test]
+fn the_laws_family_has_no_member_without_an_onset_jump() {
+    use nalgebra::{Matrix3, Vector3};
+    for k in 0..=664 {
+        let a = 1.0 + 0.1 * k as f64;
+        let tp = 0.5 - 0.005 * a;
+        let m = Matrix3::new(1.0, 1.0, 1.0, 3.0, 4.0, 5.0, 6.0 * tp, 12.0 * tp * tp, 20.0 * tp.powi(3));
+        let c = m.lu().solve(&Vector3::new(1.0, 0.0, 0.0)).unwrap();
+        let runs_back = (1..4000).map(|i| i as f64 / 4000.0).any(|t| 3.0 * c[0] * t * t + 4.0 * c[1] * t.powi(3) + 5.0 * c[2] * t.powi(4) < -1e-9);
+        assert!(runs_back, "A = {a}°: the ψ″(0) = 0 member runs one way");
+    }
 }

@@ -89,7 +89,7 @@ impl InputSpec {
     }
 }
 
-use crate::params::{DetachedLaw, DetachedWall, DomainSupport, FeFamilies, InterfaceRadial, LoadField, Metric, ModelKind, ReleaseRate};
+use crate::params::{DetachedLaw, DetachedWall, DomainSupport, FeFamilies, InterfaceRadial, LoadField, Metric, ModelKind, ReleaseRate, SaccadeOnset};
 use crate::physics::saccade::{FITTED_AMPLITUDE_DEG, LARGEST_AMPLITUDE_DEG, SMALLEST_AMPLITUDE_DEG};
 
 static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
@@ -145,7 +145,21 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         kind: InputKind::OptionalNumber { min: 1.0, max: 5000.0, absent: "the minimum-jerk saccade" },
         rule: "",
         reason: "",
-        help: "Peak angular velocity of the saccade (Eq. 2.10e); leave it out for the minimum-jerk profile.",
+        help: "Peak angular velocity of the saccade (Eq. 2.10e); leave it out for the minimum-jerk profile. Measured means (SD) of horizontal saccades of 100 healthy people aged 6–76: 213 (29) °/s at 5°, 352 (50) at 15°, 455 (67) at 30° (Hopf, Liesenfeld, Schmidtmann, Ashayer & Pitz 2018, PubMed Central PMC6143243).",
+        fitted: None,
+        follows: None,
+    },
+    InputSpec {
+        key: "saccade_onset",
+        flag: "saccade-onset",
+        url: "onset",
+        label: "Saccade onset",
+        symbol: "",
+        unit: "",
+        kind: InputKind::Choice { options: SaccadeOnset::options() },
+        rule: "",
+        reason: "",
+        help: "How the saccade starts: the dissertation's law, whose acceleration jumps at t = 0, or a smooth start and end (the symmetric minimum-jerk motion over the law's duration).",
         fitted: None,
         follows: None,
     },

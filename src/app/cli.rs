@@ -17,7 +17,6 @@ use crate::app::report::{
     DiscReport, EnergyReleaseReport, FieldSnapshot, GridPositions, ModeTable, SaccadeReport, SideTractionPeaks, Snapshot, ThresholdRowReport, ThresholdTable, TractionReport, Uncertainty,
     field_frame,
 };
-use crate::physics::saccade::Saccade;
 use crate::app::solver::{DEFAULT_PROGRESSION_STEP, MAX_LIST_LENGTH, Solver, check_list_length, progression_with, threshold_row};
 
 #[derive(Parser)]
@@ -138,6 +137,8 @@ enum Command {
         amplitude: String,
         #[arg(long, allow_hyphen_values = true, help = input("peak_velocity_deg_s").help)]
         peak_velocity: Option<String>,
+        #[arg(long, help = input("saccade_onset").help)]
+        saccade_onset: Option<String>,
         #[arg(long)]
         json: bool,
     },
@@ -321,14 +322,17 @@ fn warn(inputs: &Inputs, amplitude_deg: f64) {
 fn run(cli: Cli) -> Result<String> {
     match cli.command {
         Command::Catalog { .. } => Ok(to_json(&crate::app::report::catalog())),
-        Command::Saccade { amplitude, peak_velocity, json } => {
+        Command::Saccade { amplitude, peak_velocity, saccade_onset, json } => {
             let mut inputs = Inputs::default();
             inputs.apply("amplitude_deg", &amplitude)?;
+            if let Some(onset) = &saccade_onset {
+                inputs.apply("saccade_onset", onset)?;
+            }
             if let Some(peak) = &peak_velocity {
                 inputs.apply("peak_velocity_deg_s", peak)?;
                 input("peak_velocity_deg_s").check_number(inputs.peak_velocity_deg_s.unwrap_or(f64::NAN))?;
             }
-            let s = Saccade::new(inputs.amplitude_deg, inputs.peak_velocity_deg_s)?;
+            let s = inputs.saccade(inputs.amplitude_deg)?;
             let report = SaccadeReport::new(&s);
             Ok(if json {
                 to_json(&report)
@@ -440,7 +444,7 @@ fn run(cli: Cli) -> Result<String> {
         Command::Traction { detachment, amplitude, points, samples, model, json, csv } => {
             let inputs = model.inputs(&detachment, &amplitude)?;
             let solver = Solver::new(&inputs)?;
-            for caveat in crate::app::solver::saccade_caveats(inputs.amplitude_deg, inputs.peak_velocity_deg_s) {
+            for caveat in crate::app::solver::saccade_caveats(&inputs) {
                 eprintln!("warning: {caveat}");
             }
             let report = TractionReport::new(&solver, inputs.amplitude_deg, points, samples)?;

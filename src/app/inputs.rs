@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::app::catalog::input;
 use crate::error::{Result, VitreousError};
-use crate::params::{BasisSize, DEFAULT_BOND_ENERGY_J_M2, DEFAULT_MESH_SIZE, DetachedLaw, DetachedWall, DomainSupport, FeFamilies, FeSettings, InterfaceRadial, LoadField, Material, Metric, ModelKind, Problem, REFERENCE_DENSITY_KG_M3, REFERENCE_SHEAR_MODULUS_PA, ReleaseRate, Scales, detachment_range};
+use crate::params::{BasisSize, DEFAULT_BOND_ENERGY_J_M2, DEFAULT_MESH_SIZE, DetachedLaw, DetachedWall, DomainSupport, FeFamilies, FeSettings, InterfaceRadial, LoadField, Material, Metric, ModelKind, Problem, REFERENCE_DENSITY_KG_M3, REFERENCE_SHEAR_MODULUS_PA, ReleaseRate, SaccadeOnset, Scales, detachment_range};
 use crate::physics::saccade::validate_amplitude;
 
 /// Everything a user can set, in the units a user thinks in.
@@ -23,6 +23,8 @@ pub struct Inputs {
     /// Peak angular velocity Ωp (deg/s); `None` picks the minimum-jerk member (MODEL.md §3).
     #[cfg_attr(target_arch = "wasm32", tsify(type = "number | null"))]
     pub peak_velocity_deg_s: Option<f64>,
+    /// The saccade's onset: the law's quintic or the smooth one.
+    pub saccade_onset: SaccadeOnset,
     /// Eye radius R̄ (mm).
     pub eye_radius_mm: f64,
     /// Distance d̄0 from the eye centre to the posterior lens point O (mm).
@@ -65,6 +67,7 @@ impl Default for Inputs {
             detachment: 0.236,
             amplitude_deg: 20.0,
             peak_velocity_deg_s: None,
+            saccade_onset: SaccadeOnset::Law,
             eye_radius_mm: 11.0,
             lens_distance_mm: 4.8,
             shear_modulus_pa: 10.0,
@@ -89,6 +92,11 @@ impl Default for Inputs {
 }
 
 impl Inputs {
+    /// The saccade of amplitude `amplitude_deg` with these inputs' peak velocity and onset.
+    pub fn saccade(&self, amplitude_deg: f64) -> Result<crate::physics::saccade::Saccade> {
+        crate::physics::saccade::Saccade::with_onset(amplitude_deg, self.peak_velocity_deg_s, self.saccade_onset)
+    }
+
     /// Inputs from a JSON object, the form the wasm boundary receives (serde's `deny_unknown_fields`
     /// does not reach through serde-wasm-bindgen, and its type errors name no key). Missing keys
     /// take their defaults; a non-object, an unknown key (with the nearest known one) or a value

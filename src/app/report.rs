@@ -403,7 +403,7 @@ impl DiscReport {
     pub fn new(inputs: &Inputs, samples: usize) -> Result<Self> {
         let problem = crate::app::solver::check(inputs)?;
         let disc = ValidationDisc::new(&problem)?;
-        Self::of(&disc, &problem, &Saccade::new(inputs.amplitude_deg, inputs.peak_velocity_deg_s)?, samples)
+        Self::of(&disc, &problem, &inputs.saccade(inputs.amplitude_deg)?, samples)
     }
 
     /// `disc` (of `problem`) under `saccade`, at `samples` instants.

@@ -63,7 +63,7 @@ pub struct Solver {
 pub fn check(inputs: &Inputs) -> Result<Problem> {
     let problem = inputs.problem()?;
     // The peak velocity's admissible range depends on the amplitude: the saccade must exist.
-    Saccade::new(inputs.amplitude_deg, inputs.peak_velocity_deg_s)?;
+    inputs.saccade(inputs.amplitude_deg)?;
     let law = problem.material.detached_law;
     let caps = problem.model.caps();
     if !caps.laws.contains(&law) {
@@ -156,7 +156,7 @@ pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
 /// on a finite-element mesh (where it does not converge). The CLI prints these to stderr, the wasm
 /// API to the browser console; an empty list when there is nothing to say.
 pub fn caveats(inputs: &Inputs, amplitude_deg: f64) -> Vec<String> {
-    let mut out = saccade_caveats(amplitude_deg, inputs.peak_velocity_deg_s);
+    let mut out = saccade_caveats(&Inputs { amplitude_deg, ..inputs.clone() });
     out.extend(release_rate_caveats(inputs));
     out
 }
@@ -166,7 +166,8 @@ pub fn caveats(inputs: &Inputs, amplitude_deg: f64) -> Vec<String> {
 /// amplitude grows (beyond its maximum, 523.8 °/s at 46.3°: 478 °/s at 55°), where measured main sequences rise and
 /// saturate (Irving, Steinbach, Lillakas, Babu & Hutchings 2006, Invest Ophthalmol Vis Sci 47:2478;
 /// docs/VALIDATION.md §18).
-pub fn saccade_caveats(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>) -> Vec<String> {
+pub fn saccade_caveats(inputs: &Inputs) -> Vec<String> {
+    let amplitude_deg = inputs.amplitude_deg;
     let mut out = Vec::new();
     if let Some([low, high]) = crate::app::catalog::input("amplitude_deg").fitted
         && (amplitude_deg < low || amplitude_deg > high)
@@ -176,7 +177,8 @@ pub fn saccade_caveats(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>) -> 
             crate::choice::number_text(amplitude_deg)
         ));
     }
-    if peak_velocity_deg_s.is_none()
+    if inputs.peak_velocity_deg_s.is_none()
+        && inputs.saccade_onset == crate::params::SaccadeOnset::Law
         && let Some(falls) = law_peak_velocity_falls(amplitude_deg)
     {
         out.push(falls);
@@ -257,7 +259,7 @@ impl Solver {
 
     /// The saccade of amplitude `amplitude_deg` (with the inputs' peak velocity, if any).
     pub fn saccade(&self, amplitude_deg: f64) -> Result<Saccade> {
-        Saccade::new(amplitude_deg, self.inputs.peak_velocity_deg_s)
+        self.inputs.saccade(amplitude_deg)
     }
 
     /// Modal response to the saccade of amplitude `amplitude_deg`.

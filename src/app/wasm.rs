@@ -146,17 +146,15 @@ pub fn check_inputs(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsV
     out
 }
 
-/// What to know about the saccade of `amplitude_deg` (with `peak_velocity_deg_s`, or null for the
-/// law's own profile): outside the law's fitted range, or where its peak velocity falls with the
-/// amplitude ([`solver::saccade_caveats`]: the CLI prints the same lines).
+/// What to know about the saccade of the inputs (their amplitude, peak velocity and onset): outside
+/// the law's fitted range, or where its peak velocity falls with the amplitude
+/// ([`solver::saccade_caveats`]: the CLI prints the same lines).
 #[wasm_bindgen(js_name = saccadeCaveats)]
-pub fn js_saccade_caveats(
-    #[wasm_bindgen(unchecked_param_type = "number")] amplitude_deg: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number | null | undefined")] peak_velocity_deg_s: JsValue,
-) -> Result<Vec<String>, JsValue> {
-    let amplitude_deg = crate::physics::saccade::validate_amplitude(number("amplitude_deg", &amplitude_deg)?).map_err(js_error)?;
-    let peak = if peak_velocity_deg_s.is_null() || peak_velocity_deg_s.is_undefined() { None } else { Some(number("peak_velocity_deg_s", &peak_velocity_deg_s)?) };
-    Ok(solver::saccade_caveats(amplitude_deg, peak))
+pub fn js_saccade_caveats(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<Vec<String>, JsValue> {
+    let inputs = parse_inputs(inputs)?;
+    // caveats of a valid input set only (the check builds no basis)
+    solver::check(&inputs).map_err(js_error)?;
+    Ok(solver::saccade_caveats(&inputs))
 }
 
 /// Valid detachment sizes for the inputs' geometry.

@@ -6,6 +6,7 @@ use serde::Serialize;
 use crate::error::{Result, VitreousError};
 use crate::numerics::oscillator::polynomial;
 use crate::choice::check_range;
+use crate::params::SaccadeOnset;
 
 /// Saccade duration ts = 0.0025 A + 0.025 s, A in degrees (Eq. 2.7).
 pub fn duration_s(amplitude_deg: f64) -> f64 {
@@ -119,8 +120,27 @@ impl Saccade {
     /// The saccade of amplitude `amplitude_deg`; `peak_velocity_deg_s` = None picks minimum jerk.
     /// Errors when the amplitude is out of range or the profile's velocity changes sign.
     pub fn new(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>) -> Result<Self> {
+        Self::with_onset(amplitude_deg, peak_velocity_deg_s, SaccadeOnset::Law)
+    }
+
+    /// The saccade of amplitude `amplitude_deg` with onset `onset`: the law's quintic (minimum jerk,
+    /// or the member of peak velocity `peak_velocity_deg_s`) or the smooth one, which fixes the
+    /// whole profile (a peak velocity is then refused).
+    pub fn with_onset(amplitude_deg: f64, peak_velocity_deg_s: Option<f64>, onset: SaccadeOnset) -> Result<Self> {
         let amplitude_deg = validate_amplitude(amplitude_deg)?;
-        let saccade = Self::profile(amplitude_deg, peak_velocity_deg_s)?;
+        let saccade = match onset {
+            SaccadeOnset::Law => Self::profile(amplitude_deg, peak_velocity_deg_s)?,
+            SaccadeOnset::Smooth => {
+                let smooth = Self::smooth(amplitude_deg);
+                if peak_velocity_deg_s.is_some() {
+                    return Err(VitreousError::invalid(
+                        "peak_velocity_deg_s",
+                        format!("the smooth onset fixes the whole profile (its peak velocity is {:.0} °/s at A = {amplitude_deg}°): leave the peak velocity out, or use the law's onset", smooth.peak_velocity_deg_s()),
+                    ));
+                }
+                smooth
+            }
+        };
         let Some((t, velocity)) = saccade.first_reversal() else { return Ok(saccade) };
         Err(match peak_velocity_deg_s {
             Some(peak) => {
@@ -137,6 +157,17 @@ impl Saccade {
                 "the eye would run backwards ({velocity:.3} °/s at t = {t:.4} s); the time-to-peak law (2.8) admits no monotone minimum-jerk profile at A = {amplitude_deg}°; the law is fitted on 10°–50°"
             )),
         })
+    }
+
+    /// ψ = A(10τ³ − 15τ⁴ + 6τ⁵) over the law's duration (2.7): the symmetric minimum-jerk motion,
+    /// at rest with zero acceleration at both ends (Flash & Hogan 1985).
+    fn smooth(amplitude_deg: f64) -> Self {
+        let ts = duration_s(amplitude_deg);
+        let mut coefficients = [0.0; 6];
+        for (k, a) in [(3, 10.0), (4, -15.0), (5, 6.0)] {
+            coefficients[k] = amplitude_deg * a / ts.powi(k as i32);
+        }
+        Self { amplitude_deg, duration_s: ts, peak_time_s: 0.5 * ts, coefficients }
     }
 
     /// The quintic of Eqs. (2.9)–(2.10) for a valid amplitude, monotone or not.

@@ -75,6 +75,16 @@ test('the critical bond energy is drawn against δ beside the measured adhesion'
   await page.close();
 });
 
+test('a link sets the smooth onset: the control, the inputs and the saccade follow it', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&onset=smooth');
+  const r = await page.evaluate(() => ({ control: document.getElementById('adv-saccade_onset').value, inputs: window.vitreousTest.state().inputs.saccade_onset, caption: document.getElementById('saccade-caption').textContent }));
+  assert.deepEqual([r.control, r.inputs], ['smooth', 'smooth']);
+  // the symmetric minimum-jerk motion: peak 1.875 A/ts at half the duration (20°: 500 °/s at 37.5 of 75 ms)
+  assert.match(r.caption, /peak velocity 500 °\/s at 50 % of the saccade.s duration \(37\.5 of 75 ms\)/, r.caption);
+  noProblems(problems, 'smooth onset');
+  await page.close();
+});
+
 test('the page says where the saccade law’s peak velocity falls with amplitude, from the solver’s own caveat', async () => {
   for (const [A, falls] of [[20, false], [47, true]]) {
     const { page, problems } = await openPage(browser, `${SMALL_SWEEP}&A=${A}`);

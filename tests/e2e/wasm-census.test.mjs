@@ -22,7 +22,8 @@ const badKeys = [
   [{ poison: 1 }, 'inputs'] /* an unknown key is the object's fault; the message names it */, [{ amplitude_deg: 1n }, 'amplitude_deg'], [{ amplitude_deg: '20' }, 'amplitude_deg'],
   [{ amplitude_deg: NaN }, 'amplitude_deg'], [{ detachment: Infinity }, 'detachment'], [{ model: 'nope' }, 'model'],
   [{ eye_radius_mm: -1 }, 'eye_radius_mm'], [{ basis: { v_n: 'six' } }, 'basis.v_n'], [{ fe_modes: 2.5 }, 'fe_modes'],
-  [{ damping: [] }, 'damping'], [{ model: 7 }, 'model'],
+  [{ damping: [] }, 'damping'], [{ model: 7 }, 'model'], [{ saccade_onset: 'jerky' }, 'saccade_onset'],
+  [{ saccade_onset: 'smooth', peak_velocity_deg_s: 300 }, 'peak_velocity_deg_s'],
 ];
 
 const census = { calls: 0, answered: 0, refused: 0 };
@@ -59,17 +60,14 @@ test('every wasm export refuses every hostile argument with an Error naming it',
     ['modeField', ['mode_index', 'quantity', 'nr', 'nphi'], (a) => solver.modeField(...a)],
     ['traction', ['amplitude_deg', 'points', 'samples'], (a) => solver.traction(...a)],
     ['thresholdRow', ['inputs', 'detachment', 'amplitudes'], (a) => api.thresholdRow(...a)],
-    ['saccadeCaveats', ['amplitude_deg', 'peak_velocity_deg_s'], (a) => api.saccadeCaveats(...a)],
   ];
-  const validOf = (key) => (key === 'inputs' ? {} : key === 'amplitudes' ? [20] : key === 'peak_velocity_deg_s' ? null : valid[key]);
-  // null and undefined are this argument's "none" (the law's own profile)
-  const absentAllowed = (key, value) => key === 'peak_velocity_deg_s' && (value === null || value === undefined);
+  const validOf = (key) => (key === 'inputs' ? {} : key === 'amplitudes' ? [20] : valid[key]);
   for (const [name, keys, call] of methods) {
     keys.forEach((key, position) => {
       const hostile = key === 'inputs' ? badInputs : key === 'quantity' ? [...notNumbers, 5, 'sigma', 'V'] : key === 'amplitudes' ? [...notNumbers.filter((v) => !Array.isArray(v)), [1n], ['20'], [NaN], new Array(61).fill(20)] : scalars;
       for (const value of hostile) {
         const args = keys.map((k, i) => (i === position ? value : validOf(k)));
-        const mustRefuse = notNumbers.includes(value) && key !== 'quantity' && key !== 'inputs' && key !== 'amplitudes' && !absentAllowed(key, value);
+        const mustRefuse = notNumbers.includes(value) && key !== 'quantity' && key !== 'inputs' && key !== 'amplitudes';
         probe(`${name}(${key} = ${show(value)})`, key, () => call(args), { mustRefuse });
       }
     });
@@ -80,6 +78,7 @@ test('every wasm export refuses every hostile argument with an Error naming it',
     ['checkInputs', (inputs) => { const problems = api.checkInputs(inputs); if (problems.length) { const e = new Error(problems[0].message); e.field = problems[0].field; throw e; } return problems; }],
     ['detachmentRange', (inputs) => api.detachmentRange(inputs)],
     ['progression', (inputs) => api.progression(inputs)],
+    ['saccadeCaveats', (inputs) => api.saccadeCaveats(inputs)],
   ];
   for (const [name, call] of takingInputs) {
     for (const value of badInputs) probe(`${name}(${show(value)})`, 'inputs', () => call(value));

@@ -436,7 +436,7 @@ export class App {
   fitWarning(A) {
     if (!Number.isFinite(A)) return '';
     let notes;
-    try { notes = this.v.saccadeCaveats(A, this.state.inputs.peak_velocity_deg_s ?? null); } catch { return ''; }
+    try { notes = this.v.saccadeCaveats({ ...this.state.inputs, amplitude_deg: A }); } catch { return ''; }
     if (!notes.length) return '';
     const f = this.cat.fitRange();
     return `${term('fit', 'Saccade law')}: ${notes.map(esc).join('; ')}${A < f.min || A > f.max ? `; the threshold search stays inside ${f.min}°–${f.max}°` : ''}.`;
