@@ -146,3 +146,24 @@ fn the_detached_modulus_follows_the_attached_one_unless_given() {
     assert_eq!(alone, g_max(&["--shear-modulus", "20", "--detached-shear-modulus", "20"]), "G2 follows G1");
     assert_ne!(alone, g_max(&["--shear-modulus", "20", "--detached-shear-modulus", "10"]), "a given G2 stays");
 }
+
+/// A preset's name stands for its value (the catalog's presets, each with a cited source); a
+/// misspelt name is refused under the input with the names and the nearest one.
+#[test]
+fn a_presets_name_stands_for_its_value() {
+    let catalog = json(&["catalog"]);
+    let spec = catalog["inputs"].as_array().unwrap().iter().find(|s| s["key"] == "shear_modulus_pa").unwrap();
+    let presets = spec["presets"].as_array().unwrap();
+    assert!(presets.len() >= 3, "{presets:?}");
+    for p in presets {
+        let (name, value) = (p["name"].as_str().unwrap(), p["value"].as_f64().unwrap());
+        assert!(value >= spec["min"].as_f64().unwrap() && value <= spec["max"].as_f64().unwrap(), "{name} = {value} in range");
+        let source = p["source"].as_str().unwrap();
+        assert!(source.chars().filter(char::is_ascii_digit).count() >= 4, "{name}: the source names a year: {source}");
+        let named = json(&["modes", "--shear-modulus", name, "--json"]);
+        let numbered = json(&["modes", "--shear-modulus", &value.to_string(), "--json"]);
+        assert_eq!(named, numbered, "{name} = {value}");
+    }
+    let (ok, _, err) = run(&["modes", "--shear-modulus", "porcinee"]);
+    assert!(!ok && err.contains("shear_modulus_pa") && err.contains("did you mean 'porcine'"), "{err}");
+}

@@ -55,13 +55,33 @@ pub struct InputSpec {
     /// The input whose value this one takes unless it is given itself (the detached region's
     /// modulus follows the attached gel's): one rule for the CLI and the page.
     pub follows: Option<&'static str>,
+    /// Named values with their sources (a number input; the CLI takes the name for the number,
+    /// the page shows them as buttons).
+    pub presets: &'static [Preset],
 }
+
+/// A named value of a number input and where it comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Preset {
+    pub name: &'static str,
+    pub value: f64,
+    /// The source, cited (authors, year, journal), with what was measured.
+    pub source: &'static str,
+}
+
+/// The shear modulus of the gel as measured or used (Pa): each with its source.
+const SHEAR_MODULUS_PRESETS: &[Preset] = &[
+    Preset { name: "dissertation", value: 10.0, source: "The dissertation's value, which it attributes to Nickerson et al. 2008 (G′ = 10 ± 1.9 Pa, G″ = 3.9 ± 0.8 Pa)." },
+    Preset { name: "porcine", value: 2.8, source: "Steady-state storage modulus of fresh porcine vitreous, 2.8 ± 0.9 Pa (n = 9; five-fold higher in the first hour after dissection): Nickerson, Park, Kornfield & Karageozian 2008, J Biomech 41:1840." },
+    Preset { name: "bovine", value: 7.0, source: "Steady-state storage modulus of fresh bovine vitreous, 7.0 ± 2.0 Pa (n = 17): Nickerson, Park, Kornfield & Karageozian 2008, J Biomech 41:1840." },
+    Preset { name: "swindle", value: 3.46, source: "Storage modulus of porcine vitreous, 3.46 ± 0.30 Pa: Swindle, Hamilton & Ravi 2008, as the dissertation cites them." },
+];
 
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]
 const INPUT_SPEC_TYPESCRIPT: &'static str = r#"
 /** One input a user can set: its key in Inputs, CLI flag, URL key, label, symbol, SI unit, kind and range, and texts. */
-export type InputSpec = { key: string; flag: string; url: string; label: string; symbol: string; unit: string; rule: string; reason: string; help: string; fitted: [number, number] | null; follows: string | null } & InputKind;
+export type InputSpec = { key: string; flag: string; url: string; label: string; symbol: string; unit: string; rule: string; reason: string; help: string; fitted: [number, number] | null; follows: string | null; presets: { name: string; value: number; source: string }[] } & InputKind;
 "#;
 
 impl InputSpec {
@@ -106,6 +126,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Which model produces the modes.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "detachment",
@@ -120,6 +141,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Thickness of the detached layer at the posterior pole, over the eye radius: δ = (R0 − Rd)/R̄ (its length in mm is δ·R̄).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "amplitude_deg",
@@ -134,6 +156,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Angle the eye turns through in one saccade.",
         fitted: Some(FITTED_AMPLITUDE_DEG),
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "peak_velocity_deg_s",
@@ -148,6 +171,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Peak angular velocity of the saccade (Eq. 2.10e); leave it out for the minimum-jerk profile. Measured means (SD) of horizontal saccades of 100 healthy people aged 6–76: 213 (29) °/s at 5°, 352 (50) at 15°, 455 (67) at 30° (Hopf, Liesenfeld, Schmidtmann, Ashayer & Pitz 2018, PubMed Central PMC6143243).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "saccade_onset",
@@ -162,6 +186,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "How the saccade starts: the dissertation's law, whose acceleration jumps at t = 0, or a smooth start and end (the symmetric minimum-jerk motion over the law's duration).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "eye_radius_mm",
@@ -176,6 +201,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Radius of the eye; every length is scaled by it.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "lens_distance_mm",
@@ -190,6 +216,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Distance from the eye centre to O, the posterior point of the lens.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "shear_modulus_pa",
@@ -204,6 +231,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Storage modulus of the attached gel. 10 Pa is the dissertation's, which it attributes to Nickerson et al. 2008 (G′ = 10 ± 1.9 Pa); that paper's abstract gives steady-state 2.8 ± 0.9 Pa (porcine) and 7.0 ± 2.0 Pa (bovine), five-fold higher in the first hour after dissection (Nickerson, Park, Kornfield & Karageozian 2008, J Biomech 41:1840). Swindle, Hamilton & Ravi 2008: 3.46 ± 0.30 Pa (as the dissertation cites them).",
         fitted: None,
         follows: None,
+        presets: SHEAR_MODULUS_PRESETS,
     },
     InputSpec {
         key: "detached_shear_modulus_pa",
@@ -218,6 +246,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Shear modulus of the detached region; unless given it follows the attached gel's (on the command line and on the page alike).",
         fitted: None,
         follows: Some("shear_modulus_pa"),
+        presets: &[],
     },
     InputSpec {
         key: "density_kg_m3",
@@ -232,6 +261,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Density of the vitreous (water: 1000 kg/m³).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "poisson",
@@ -246,6 +276,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Poisson ratio of both regions (nearly incompressible gel: 0.49).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "damping",
@@ -260,6 +291,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Viscous stress = μ × the elastic law of the strain rate (Eq. 2.29), nondimensional (0.354 from the loss modulus).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "bond_energy_j_m2",
@@ -274,6 +306,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Energy to detach a unit area of cortex from the retina; the critical level is 4γ (2γ at a and at b). Not measured: the default is a calibration.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "basis.v_n",
@@ -288,6 +321,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Circumferential orders n = 1..v_n of the v-trials (constrained modes).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "basis.v_j",
@@ -302,6 +336,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Radial orders j = 1..v_j of the v-trials.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "basis.u_n",
@@ -316,6 +351,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Circumferential orders of the u-trials (full model).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "basis.u_j",
@@ -330,6 +366,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Radial orders of the u-trials (full model).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "metric",
@@ -344,6 +381,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "How the Ritz models measure derivatives and areas.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "detached_law",
@@ -358,6 +396,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Constitutive law of the detached region.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "detached_wall",
@@ -372,6 +411,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Whether the detached region is held on the retina beyond the detachment (clamped), slides along it without leaving it (slip), or is free of it (free: it may also move into or away from the retina).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "interface_radial",
@@ -386,6 +426,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Whether the interface C4 between the attached gel and the detached region is held radially (u = 0, the dissertation's Eq. 2.33d) or moves with the gel on both sides.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "load",
@@ -400,6 +441,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "The body force the saccade puts on the gel.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "release_rate",
@@ -414,6 +456,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "How G, the energy released per unit growth of the detachment, is computed.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "domain_support",
@@ -428,6 +471,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Where the energy-derivative G integrates (energy-derivative G only). Exact fields give the same G on either; the difference is an uncertainty of the discrete G.",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "mesh_size",
@@ -442,6 +486,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "Target edge length of the finite-element mesh, as a fraction of the eye radius (finite-element models only).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "fe_modes",
@@ -456,6 +501,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "How many of the lowest modes the finite-element models keep (docs/VALIDATION.md: the modal sum's truncation error).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
     InputSpec {
         key: "fe_families",
@@ -470,6 +516,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         help: "The other family is not moved by the Euler load of a saccade; compute it to see its modes (the centripetal term of the rotation-centripetal load moves it, and it is then always computed).",
         fitted: None,
         follows: None,
+        presets: &[],
     },
 ]);
 

@@ -59,12 +59,18 @@ impl Args for ModelInputs {
                 Some(leader) => format!("the value of --{}", input(leader).flag),
                 None => default,
             };
+            let presets = if spec.presets.is_empty() {
+                String::new()
+            } else {
+                let named: Vec<String> = spec.presets.iter().map(|p| format!("{} = {}", p.name, p.value)).collect();
+                format!(" Or a name: {} (their sources: `vitreous catalog`).", named.join(", "))
+            };
             cmd = cmd.arg(
                 Arg::new(spec.key)
                     .long(spec.flag)
                     .value_name("VALUE")
                     .allow_hyphen_values(true)
-                    .help(format!("{}{unit}{choices} [default: {default}]. {}", spec.label, spec.help)),
+                    .help(format!("{}{unit}{choices} [default: {default}]. {}{presets}", spec.label, spec.help)),
             );
         }
         cmd.arg(Arg::new("basis").long("basis").value_name("V_N,V_J,U_N,U_J").help("Ritz basis: trial counts v_n,v_j,u_n,u_j [default: 6,3,6,4]"))

@@ -162,8 +162,15 @@ impl Inputs {
             VitreousError::invalid("inputs", format!("unknown input '{}'{}", clip(key), suggestion(key, &keys)))
         })?;
         let text = text.trim();
+        // a preset's name stands for its value
+        let text = spec.presets.iter().find(|p| p.name.eq_ignore_ascii_case(text)).map_or_else(|| text.to_string(), |p| p.value.to_string());
+        let text = text.as_str();
         let number = || -> Result<serde_json::Value> {
-            let x: f64 = text.parse().map_err(|_| VitreousError::invalid(spec.key, format!("'{}' is not a number", clip(text))))?;
+            let x: f64 = text.parse().map_err(|_| {
+                let names: Vec<&str> = spec.presets.iter().map(|p| p.name).collect();
+                let or_names = if names.is_empty() { String::new() } else { format!(" or one of its names ({}){}", names.join(", "), suggestion(text, &names)) };
+                VitreousError::invalid(spec.key, format!("'{}' is not a number{or_names}", clip(text)))
+            })?;
             serde_json::Number::from_f64(x)
                 .map(serde_json::Value::Number)
                 .ok_or_else(|| VitreousError::invalid(spec.key, format!("must be a finite number (got {})", clip(text))))

@@ -75,6 +75,21 @@ test('the critical bond energy is drawn against δ beside the measured adhesion'
   await page.close();
 });
 
+test('the shear modulus presets set Ḡ₁ (and Ḡ₂ with it), each with its source', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  await page.click('#advanced summary');
+  const buttons = await page.$$eval('[data-preset-for="adv-shear_modulus_pa"]', bs => bs.map(b => ({ text: b.textContent, title: b.title })));
+  assert.ok(buttons.length >= 3 && buttons.every(b => /\d{4}/.test(b.title)), JSON.stringify(buttons));
+  const n = await perfCount(page);
+  await page.click('[data-preset-for="adv-shear_modulus_pa"][data-value="2.8"]');
+  await waitUpdate(page, n);
+  const inputs = await page.evaluate(() => window.vitreousTest.state().inputs);
+  assert.deepEqual([inputs.shear_modulus_pa, inputs.detached_shear_modulus_pa], [2.8, 2.8], 'porcine: Ḡ₁ and, following it, Ḡ₂');
+  assert.equal(await page.$eval('#adv-shear_modulus_pa', e => e.value), '2.8');
+  noProblems(problems, 'presets');
+  await page.close();
+});
+
 test('a link sets the smooth onset: the control, the inputs and the saccade follow it', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&onset=smooth');
   const r = await page.evaluate(() => ({ control: document.getElementById('adv-saccade_onset').value, inputs: window.vitreousTest.state().inputs.saccade_onset, caption: document.getElementById('saccade-caption').textContent }));

@@ -614,7 +614,11 @@ export class App {
       const control = spec.kind === 'choice'
         ? `<select id="${id}" data-field="${spec.key}" aria-describedby="def-${id} err-${spec.key}">${spec.options.map(o => `<option value="${o.name}" title="${esc(o.help)}">${esc(o.label)}</option>`).join('')}</select>`
         : `<input type="number" id="${id}" step="${spec.kind === 'count' ? 1 : 'any'}" ${'min' in spec && spec.min != null ? `min="${spec.min}"` : ''} ${'max' in spec && spec.max != null ? `max="${spec.max}"` : ''} data-field="${spec.key}" aria-describedby="def-${id} err-${spec.key}"${spec.kind === 'optional_number' ? ' placeholder="auto"' : ''}>`;
-      div.innerHTML = `<label for="${id}">${esc(spec.label)}</label>${control}<span class="def" id="def-${id}">${esc(unit)}default ${esc(String(dtext))}${spec.key.startsWith('basis.') ? ' · Ritz models' : ''}</span><span class="help">${esc(spec.help)}${spec.rule ? ' (' + esc(spec.rule) + ')' : ''}</span><span class="err" id="err-${spec.key}"></span>`;
+      // named values with their sources (the catalog's presets; the CLI takes the same names)
+      const presets = spec.presets && spec.presets.length
+        ? `<span class="presets" role="group" aria-label="${esc(spec.label)}: measured and published values">${spec.presets.map(p => `<button type="button" data-preset-for="${id}" data-value="${p.value}" title="${esc(p.source)}" aria-label="${esc(`${p.name}: ${p.value} ${spec.unit} — ${p.source}`)}">${esc(p.name)} ${p.value}</button>`).join('')}</span>`
+        : '';
+      div.innerHTML = `<label for="${id}">${esc(spec.label)}</label>${control}<span class="def" id="def-${id}">${esc(unit)}default ${esc(String(dtext))}${spec.key.startsWith('basis.') ? ' · Ritz models' : ''}</span>${presets}<span class="help">${esc(spec.help)}${spec.rule ? ' (' + esc(spec.rule) + ')' : ''}</span><span class="err" id="err-${spec.key}"></span>`;
       box.append(div);
     }
   }
@@ -763,6 +767,13 @@ export class App {
       else num(el, field, LEVEL.SOLVER, spec.kind === 'count');
     });
     $('adv-fields').addEventListener('change', e => { if (e.target.tagName === 'SELECT') e.target.dispatchEvent(new Event('input', { bubbles: true })); });
+    $('adv-fields').addEventListener('click', e => {
+      const b = e.target instanceof Element && e.target.closest('[data-preset-for]');
+      if (!b) return;
+      const el = /** @type {HTMLInputElement} */ ($(/** @type {HTMLElement} */ (b).dataset.presetFor));
+      el.value = /** @type {HTMLElement} */ (b).dataset.value;
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    });
     $('reset-adv').addEventListener('click', () => {
       for (const spec of this.cat.advanced()) { setPath(s.inputs, spec.key, clone(getPath(this.cat.defaults, spec.key))); this.parseErrors.delete(spec.key); }
       this.syncControls(); this.schedule(LEVEL.SOLVER);
