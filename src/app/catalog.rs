@@ -288,7 +288,7 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         kind: InputKind::Number { min: 0.0, max: 10.0 },
         rule: "",
         reason: "",
-        help: "Viscous stress = μ × the elastic law of the strain rate (Eq. 2.29), nondimensional (0.354 from the loss modulus).",
+        help: "Viscous stress = μ × the elastic law of the strain rate (Eq. 2.29), nondimensional (in T0). 0.354 is the dissertation's, from the loss and storage moduli it takes from Nickerson et al. 2008 (G″/G′ = 3.9/10): a Kelvin–Voigt law matches that ratio at one frequency only, ω = (G″/G′)/(μ T0) = 10 rad/s (1.6 Hz), and damps faster motion more than measured (its G″ grows with the frequency).",
         fitted: None,
         follows: None,
         presets: &[],
