@@ -69,6 +69,12 @@ pub struct Preset {
     pub source: &'static str,
 }
 
+/// The bond energy (J/m²): the dissertation's calibration and a measured adhesion of the retina.
+const BOND_ENERGY_PRESETS: &[Preset] = &[
+    Preset { name: "calibration", value: crate::params::DEFAULT_BOND_ENERGY_J_M2, source: "The calibration to the dissertation (the default): the γ for which the constrained model's A_cr at δ = 0.136 is the 28.08° the dissertation quotes (its Ã_cr, per unit bond energy, Eq. 3.31); not a measurement." },
+    Preset { name: "retina-rpe", value: 0.18, source: "The retina's adhesion to the pigment epithelium in living rabbit eyes, 0.18 ± 0.02 N/m (= J/m²): Kita, Negi, Kawano, Honda & Maegawa 1990, Invest Ophthalmol Vis Sci 31:624; another interface than the vitreous cortex's bond." },
+];
+
 /// The shear modulus of the gel as measured or used (Pa): each with its source.
 const SHEAR_MODULUS_PRESETS: &[Preset] = &[
     Preset { name: "dissertation", value: 10.0, source: "The dissertation's value, which it attributes to Nickerson et al. 2008 (G′ = 10 ± 1.9 Pa, G″ = 3.9 ± 0.8 Pa)." },
@@ -303,10 +309,10 @@ static INPUTS: LazyLock<Vec<InputSpec>> = LazyLock::new(|| vec![
         kind: InputKind::Number { min: 1e-12, max: 1e3 },
         rule: "",
         reason: "",
-        help: "Energy to detach a unit area of cortex from the retina; the critical level is 4γ (2γ at a and at b). Not measured: the default is a calibration.",
+        help: "Energy to detach a unit area of cortex from the retina; the critical level is 4γ (2γ at a and at b). Not measured: the default is a calibration (the constrained model's A_cr(0.136) = 28.08°, the dissertation's Ã_cr); every answer also gives γ_cr, the bond below which that saccade extends that detachment.",
         fitted: None,
         follows: None,
-        presets: &[],
+        presets: BOND_ENERGY_PRESETS,
     },
     InputSpec {
         key: "basis.v_n",
