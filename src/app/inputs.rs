@@ -92,6 +92,23 @@ impl Default for Inputs {
 }
 
 impl Inputs {
+    /// These inputs without what never enters a mode shape or a frequency — the saccade (amplitude,
+    /// peak velocity, onset), the bond energy (only the level 4γ moves) and the damping μ (ζ_m
+    /// follows from the modes' stored stiffness shares) — set to their defaults: inputs with equal
+    /// basis inputs share one modal basis ([`crate::app::solver::Solver::reusing`]; the page's cache
+    /// key).
+    pub fn basis_inputs(&self) -> Self {
+        let d = Self::default();
+        Self {
+            amplitude_deg: d.amplitude_deg,
+            peak_velocity_deg_s: d.peak_velocity_deg_s,
+            saccade_onset: d.saccade_onset,
+            bond_energy_j_m2: d.bond_energy_j_m2,
+            damping: d.damping,
+            ..self.clone()
+        }
+    }
+
     /// The saccade of amplitude `amplitude_deg` with these inputs' peak velocity and onset.
     pub fn saccade(&self, amplitude_deg: f64) -> Result<crate::physics::saccade::Saccade> {
         crate::physics::saccade::Saccade::with_onset(amplitude_deg, self.peak_velocity_deg_s, self.saccade_onset)

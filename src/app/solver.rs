@@ -231,19 +231,13 @@ impl Solver {
     }
 
     /// A solver for `inputs` that reuses this one's basis, where the physics allows it exactly:
-    /// `inputs` may differ only in what never enters a mode shape or a frequency — the amplitude,
-    /// the peak velocity, the bond energy (only the level 4γ moves) and the damping μ (ζ_m =
-    /// (μ1 k̃1 + μ2 k̃2)/(2ω_m) from the mode's stored stiffness shares; the release-rate probes read
-    /// μ when they evaluate). None when anything else differs (a new basis is needed).
+    /// `inputs` may differ only in what never enters a mode shape or a frequency
+    /// ([`Inputs::basis_inputs`]: the saccade, the bond energy — only the level 4γ moves — and the
+    /// damping μ: ζ_m = (μ1 k̃1 + μ2 k̃2)/(2ω_m) from the mode's stored stiffness shares; the
+    /// release-rate probes read μ when they evaluate). None when anything else differs (a new
+    /// basis is needed).
     pub fn reusing(&self, inputs: &Inputs) -> Option<Result<Self>> {
-        let same_basis = Inputs {
-            amplitude_deg: self.inputs.amplitude_deg,
-            peak_velocity_deg_s: self.inputs.peak_velocity_deg_s,
-            bond_energy_j_m2: self.inputs.bond_energy_j_m2,
-            damping: self.inputs.damping,
-            ..inputs.clone()
-        } == self.inputs;
-        if !same_basis {
+        if inputs.basis_inputs() != self.inputs.basis_inputs() {
             return None;
         }
         Some(check(inputs).map(|problem| {

@@ -157,6 +157,14 @@ pub fn js_saccade_caveats(#[wasm_bindgen(unchecked_param_type = "Inputs")] input
     Ok(solver::saccade_caveats(&inputs))
 }
 
+/// The key of the inputs' modal basis: inputs with equal keys share one basis (`Solver.adopt`),
+/// however their saccade, bond energy and damping differ.
+#[wasm_bindgen(js_name = basisKey)]
+pub fn js_basis_key(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<String, JsValue> {
+    let inputs = parse_inputs(inputs)?;
+    serde_json::to_string(&inputs.basis_inputs()).map_err(|e| js_error(VitreousError::NonConvergence(format!("the inputs could not be written as a key: {e}"))))
+}
+
 /// Valid detachment sizes for the inputs' geometry.
 #[wasm_bindgen(js_name = detachmentRange, unchecked_return_type = "DetachmentRange")]
 pub fn js_detachment_range(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<JsValue, JsValue> {
@@ -197,6 +205,22 @@ impl WasmSolver {
     pub fn new(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<WasmSolver, JsValue> {
         let inputs = parse_inputs(inputs)?;
         Ok(Self { inner: solver::Solver::new(&inputs).map_err(js_error)?, grid: RefCell::new(None) })
+    }
+
+    /// Takes `inputs` on this solver's basis when they differ from its own only in what never
+    /// enters a mode shape or a frequency (the saccade, the bond energy, the damping:
+    /// `basisKey`): true, and the answers follow the new inputs at once. False, changing nothing,
+    /// when they need another basis (build a new Solver).
+    pub fn adopt(&mut self, #[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<bool, JsValue> {
+        let inputs = parse_inputs(inputs)?;
+        match self.inner.reusing(&inputs) {
+            None => Ok(false),
+            Some(solver) => {
+                // the field grid depends on the shapes only: it stays
+                self.inner = solver.map_err(js_error)?;
+                Ok(true)
+            }
+        }
     }
 
     /// Outline, interface and points a, b in mm (x along the axis towards the posterior pole).

@@ -75,6 +75,26 @@ test('the critical bond energy is drawn against δ beside the measured adhesion'
   await page.close();
 });
 
+test('a what-if in the bond energy, the damping or the saccade onset builds no basis: the cached ones adopt it', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&model=fe');
+  await settled(page);
+  await page.click('#advanced summary');
+  const read = () => page.evaluate(() => ({ stats: window.vitreousTest.stats, energy: window.vitreousTest.answers().find(a => a.model === 'fe') }));
+  const before = await read();
+  for (const [id, value, changes] of [['#adv-bond_energy_j_m2', '0.001', 'critical_j_m2'], ['#adv-damping', '0.2', 'g_max_j_m2'], ['#adv-saccade_onset', 'smooth', 'g_max_j_m2']]) {
+    const n = await perfCount(page);
+    const prev = await read();
+    if (id === '#adv-saccade_onset') await page.selectOption(id, value); else await setValue(page, id, value);
+    await waitUpdate(page, n);
+    await settled(page);
+    const now = await read();
+    assert.deepEqual([now.stats.solversCreated, now.stats.workerBuilds], [before.stats.solversCreated, before.stats.workerBuilds], `${id} = ${value}: no basis built`);
+    assert.notEqual(now.energy[changes], prev.energy[changes], `${id} = ${value}: ${changes} follows`);
+  }
+  noProblems(problems, 'adopt');
+  await page.close();
+});
+
 test('the shear modulus presets set Ḡ₁ (and Ḡ₂ with it), each with its source', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP);
   await page.click('#advanced summary');

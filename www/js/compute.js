@@ -1,6 +1,8 @@
 // @ts-check
 // The compute pipeline's back ends and caches. A modal basis depends on the inputs without the
-// amplitude; the page keeps one per such input set (LRU). A fast model (1–15 ms) is built on the
+// saccade, the bond energy and the damping (the solver's own rule: `basisKey`, `Solver.adopt`);
+// the page keeps one per such input set (LRU), and a what-if in those inputs takes the cached
+// basis instead of building one. A fast model (1–15 ms) is built on the
 // main thread and answers synchronously; a slow one (ModelInfo.slow / converged, e.g. finite
 // elements, up to ~1 s) is built in its own worker (solver-worker.js), with a progress line and
 // cancel, and answers asynchronously. Callers `await` either kind.
@@ -25,11 +27,11 @@ export const TRACTION_POINTS = 121, TRACTION_SAMPLES = 120;
  * @property {(A: number) => Results | Promise<Results>} results
  * @property {(A: number, t: number, q: string, nr: number, nphi: number) => FieldFrame | Promise<FieldFrame>} field
  * @property {(k: number, q: string, nr: number, nphi: number) => FieldFrame | Promise<FieldFrame>} modeField
+ * @property {(inputs: Inputs) => void} adopt
  * @property {() => void} free
  */
 
-/** The key of a basis: the inputs without the amplitude. @param {Inputs} inp */
-export function basisKey(inp) { const c = clone(inp); delete c.amplitude_deg; return JSON.stringify(c); }
+
 
 /** A Solver on this thread. */
 class MainBackend {
@@ -37,6 +39,7 @@ class MainBackend {
   constructor(v, inputs) {
     const t0 = performance.now();
     this.solver = new v.Solver(inputs);
+    this.inputsKey = JSON.stringify(inputs);
     this.buildMs = performance.now() - t0;
     /** @type {'main'} */
     this.where = 'main';
@@ -54,6 +57,14 @@ class MainBackend {
       if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
     }
     return r;
+  }
+  /** Takes inputs of the same basis (their saccade, bond energy or damping differ). @param {Inputs} inputs */
+  adopt(inputs) {
+    const key = JSON.stringify(inputs);
+    if (key === this.inputsKey) return;
+    if (!this.solver.adopt(inputs)) throw new Error('the cached basis cannot take these inputs (its key differs)');
+    this.inputsKey = key;
+    this.memo.clear();
   }
   field(A, t, q, nr, nphi) { return this.solver.field(A, t, q, nr, nphi); }
   modeField(k, q, nr, nphi) { return this.solver.modeField(k, q, nr, nphi); }
@@ -82,6 +93,7 @@ class WorkerBackend {
     };
     this.worker.onerror = e => { for (const p of this.pending.values()) p.reject(new Error('the solver worker failed: ' + (e.message || 'it could not load'))); this.pending.clear(); };
     const t0 = performance.now();
+    this.inputsKey = JSON.stringify(inputs);
     /** @type {Promise<WorkerBackend>} */
     this.ready = this.ask({ type: 'build', id: 0, module, inputs }).then(m => {
       this.geometry = m.geometry;
@@ -106,6 +118,17 @@ class WorkerBackend {
       if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
     }
     return r;
+  }
+  /**
+   * Takes inputs of the same basis: the worker adopts them before any later request (it handles
+   * its messages in order, and only after the build). @param {Inputs} inputs
+   */
+  adopt(inputs) {
+    const key = JSON.stringify(inputs);
+    if (key === this.inputsKey) return;
+    this.inputsKey = key;
+    this.memo.clear();
+    this.ask({ type: 'adopt', id: 0, inputs: clone(inputs) }).catch(() => { /* the next request reports it */ });
   }
   field(A, t, q, nr, nphi) { return this.ask({ type: 'field', id: 0, amplitude_deg: A, time_s: t, mode: 0, quantity: q, nr, nphi }).then(m => m.field); }
   modeField(k, q, nr, nphi) { return this.ask({ type: 'field', id: 0, amplitude_deg: 0, time_s: null, mode: k, quantity: q, nr, nphi }).then(m => m.field); }
@@ -136,8 +159,11 @@ export class Compute {
     this.pinned = new Set();
   }
 
+  /** The key of `inp`'s basis (the solver's rule), per thread kind. @param {Inputs} inp @param {boolean} forceWorker */
+  key(inp, forceWorker = false) { return this.v.basisKey(inp) + (forceWorker ? '#w' : ''); }
+
   /** @param {Inputs} inp @param {boolean} forceWorker */
-  isCached(inp, forceWorker = false) { const k = basisKey(inp) + (forceWorker ? '#w' : ''); return this.cache.has(k); }
+  isCached(inp, forceWorker = false) { return this.cache.has(this.key(inp, forceWorker)); }
 
   /**
    * The basis for `inp`, built if needed (main thread, or a worker for slow models / forceWorker).
@@ -146,9 +172,13 @@ export class Compute {
    */
   basis(inp, forceWorker = false) {
     const inWorker = forceWorker || this.opts.slow(inp.model);
-    const key = basisKey(inp) + (forceWorker ? '#w' : '');
+    const key = this.key(inp, forceWorker);
     const hit = this.cache.get(key);
-    if (hit) { this.cache.delete(key); this.cache.set(key, hit); return /** @type {Backend} */ (hit); }
+    if (hit) {
+      this.cache.delete(key); this.cache.set(key, hit);
+      hit.adopt(inp);
+      return /** @type {Backend} */ (hit);
+    }
     if (!inWorker) {
       const b = new MainBackend(this.v, inp);
       this.stats.solversCreated++;
@@ -156,7 +186,7 @@ export class Compute {
       this.store(key, b);
       return b;
     }
-    if (this.building.has(key)) return this.building.get(key).promise;
+    if (this.building.has(key)) return this.building.get(key).promise.then(b => { b.adopt(inp); return b; });
     const w = new WorkerBackend(this.module, clone(inp), (stage, f) => this.opts.onStage && this.opts.onStage(inp.model, stage, f));
     this.stats.workerBuilds++;
     const promise = w.ready.then(b => {
@@ -192,5 +222,5 @@ export class Compute {
   }
 
   /** Keeps these bases (the ones on screen) out of eviction. @param {Inputs[]} inputs @param {boolean} forceWorker */
-  pin(inputs, forceWorker = false) { this.pinned = new Set(inputs.map(i => basisKey(i) + (forceWorker ? '#w' : ''))); }
+  pin(inputs, forceWorker = false) { this.pinned = new Set(inputs.map(i => this.key(i, forceWorker))); }
 }

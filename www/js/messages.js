@@ -124,7 +124,8 @@ export {};
  * @property {number} nphi
  */
 
-/** @typedef {BuildRequest | ResultsRequest | FieldRequest} SolverWorkerRequest */
+/** @typedef {{type: 'adopt', id: number, inputs: import('../pkg/vitreous.js').Inputs}} AdoptRequest */
+/** @typedef {BuildRequest | AdoptRequest | ResultsRequest | FieldRequest} SolverWorkerRequest */
 
 /**
  * @typedef {object} StageMessage
@@ -161,4 +162,5 @@ export {};
  * @property {ErrorInfo} [error]
  */
 
-/** @typedef {StageMessage | BuiltMessage | ResultsMessage | FieldMessage | ErrorMessage} SolverWorkerMessage */
+/** @typedef {{type: 'adopted', id: number}} AdoptedMessage */
+/** @typedef {StageMessage | BuiltMessage | AdoptedMessage | ResultsMessage | FieldMessage | ErrorMessage} SolverWorkerMessage */

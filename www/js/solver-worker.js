@@ -27,6 +27,9 @@ self.onmessage = async (/** @type {MessageEvent<import('./messages.js').SolverWo
       solver = null;
       solver = new wasm.Solver(msg.inputs);
       post({ type: 'built', id: msg.id, ms: performance.now() - t0, geometry: solver.geometry(), modes: solver.modes() });
+    } else if (msg.type === 'adopt') {
+      if (!solver.adopt(msg.inputs)) throw new Error('the cached basis cannot take these inputs (its key differs)');
+      post({ type: 'adopted', id: msg.id });
     } else if (msg.type === 'results') {
       const A = msg.amplitude_deg;
       post({ type: 'results', id: msg.id, sac: solver.saccade(A), resp: solver.response(A), energy: solver.energyRelease(A), traction: solver.traction(A, msg.points, msg.samples) });
