@@ -134,7 +134,8 @@ test('the page says where the saccade law’s peak velocity falls with amplitude
 test('inputs the converged model refuses give the seed’s verdict with the refusal, not a busy word', async () => {
   // ?d0=9.9: the lens distance is outside the mesh's 30–70 % of R̄, the seed's models still answer;
   // the headline read "Computing the converged model… — Finite elements: lens_distance_mm: …" for ever
-  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&d0=9.9');
+  // (shown: the seed's model, which takes the lens distance; a link refuses a value the shown model cannot use)
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&model=constrained&d0=9.9');
   await settled(page);
   const headline = await page.evaluate(() => ({ text: window.vitreousTest.headline(), pending: document.getElementById('headline').classList.contains('pending') }));
   assert.ok(!headline.pending, `the headline is not pending: ${headline.text}`);
@@ -406,7 +407,8 @@ test('an invalid value shows its message next to the field and no exception', as
 });
 
 test('the threshold path appears and the progress bar completes', async () => {
-  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=35');
+  // a live sweep (the seed's constrained model; the converged one's path comes from its precomputed table)
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=35&model=constrained');
   await page.waitForFunction(() => {
     const p = document.getElementById('sweep-progress');
     return p.max === 5 && p.value === p.max && document.body.dataset.sweep === 'done';
@@ -432,7 +434,7 @@ test('the threshold path appears and the progress bar completes', async () => {
 });
 
 test('a running sweep can be cancelled and the page stays responsive', async () => {
-  const { page, problems } = await openPage(browser, 'n=200');
+  const { page, problems } = await openPage(browser, 'n=200&model=constrained');
   await page.waitForFunction(() => document.body.dataset.sweep === 'running' && document.getElementById('sweep-progress').value >= 1, null, { timeout: 60000 });
   // the main thread answers while the worker computes
   const t0 = Date.now();

@@ -843,7 +843,8 @@ export class App {
     this.parseErrors.clear();
     const present = this.state.view.present;
     this.state.inputs = clone(this.cat.defaults);
-    this.state.models = [this.cat.defaults.model];
+    this.state.models = [this.cat.pageModel()];
+    this.state.inputs.model = /** @type {any} */ (this.state.models[0]);
     this.state.view = { ...defaultView(), present, fig: this.state.view.fig };
     this.cur.heldLimits = null;
     for (const c of Object.values(this.charts)) c.zoom = null;

@@ -73,6 +73,9 @@ export class Catalog {
   modelLabel(name) { const m = this.model(name); return m ? m.label : name; }
   /** The converged model(s), best first (the ones the result card leads with). */
   converged() { return this.models.filter(m => m.converged === true); }
+  /** The model the page shows unless a link says otherwise: the first converged one (the one the
+   * page tells the user to believe), else the solver's default. The seed's models are a "compare with". */
+  pageModel() { const c = this.converged(); return c.length ? c[0].name : this.defaults.model; }
   /**
    * The inputs model `name` computes with: `base` with that model, and for a converged model the
    * energy-derivative release rate (the seed's point formula does not converge on a mesh:

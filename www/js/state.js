@@ -83,7 +83,7 @@ export function readQuery(cat, search, check, range) {
   // models
   const names = cat.models.map(m => m.name);
   /** @type {string[]} */
-  let models = [inputs.model];
+  let models = [cat.pageModel()];
   if (p.has('model')) {
     const raw = p.get('model');
     const list = raw === 'both' ? ['constrained', 'full'] : raw.split(',');
