@@ -43,16 +43,11 @@ test('once every answer is in, no busy indicator is left and nothing is dimmed',
 test('the tractions on the retina are drawn for the shown model, with their peaks named', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&model=fe&load=rotation');
   await settled(page);
-  const t = await page.evaluate(() => {
-    const c = document.querySelector('#plot-traction canvas');
-    const ctx = c && c.getContext('2d');
-    const px = ctx ? ctx.getImageData(0, 0, c.width, c.height).data : [];
-    let ink = 0; for (let i = 3; i < px.length; i += 4) if (px[i] > 0) ink++;
-    return { text: document.getElementById('traction-peaks').textContent, ink, legend: [...document.querySelectorAll('#plot-traction .u-legend .u-series')].map(e => e.textContent) };
-  });
+  const t = await page.evaluate(() => ({ text: document.getElementById('traction-peaks').textContent, legend: [...document.querySelectorAll('#plot-traction .u-legend .u-series')].map(e => e.textContent) }));
+  t.ink = (await canvasStats(page, '#plot-traction')).coloured;
   assert.match(t.text, /^Finite elements \(converged\), on the attached retina 0\.5 mm clear of a, b and the lens corners/, t.text);
   assert.match(t.text, /a’s half: largest pull [\d.]+ Pa at \+[\d.]+ mm \(t = [\d.]+ ms\), largest shear [\d.]+ Pa/, t.text);
-  assert.ok(t.ink > 1000, `the chart has ink (${t.ink} pixels)`);
+  assert.ok(t.ink > 500, `the chart has coloured curves (${t.ink} pixels)`);
   assert.ok(t.legend.some(l => /largest pull σnn/.test(l)) && t.legend.some(l => /largest shear σnt/.test(l)), t.legend.join(' | '));
   noProblems(problems, 'tractions');
   await page.close();
@@ -61,13 +56,9 @@ test('the tractions on the retina are drawn for the shown model, with their peak
 test('the critical bond energy is drawn against δ beside the measured adhesion', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP);
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
-  const b = await page.evaluate(() => {
-    const c = document.querySelector('#plot-bond canvas');
-    const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    let ink = 0; for (let i = 3; i < px.length; i += 4) if (px[i] > 0) ink++;
-    return { ink, legend: [...document.querySelectorAll('#plot-bond .u-legend .u-series')].map(e => e.textContent), label: document.getElementById('plot-bond').getAttribute('aria-label') };
-  });
-  assert.ok(b.ink > 1000, `the chart has ink (${b.ink} pixels)`);
+  const b = await page.evaluate(() => ({ legend: [...document.querySelectorAll('#plot-bond .u-legend .u-series')].map(e => e.textContent), label: document.getElementById('plot-bond').getAttribute('aria-label') }));
+  b.ink = (await canvasStats(page, '#plot-bond')).coloured;
+  assert.ok(b.ink > 500, `the chart has coloured curves (${b.ink} pixels)`);
   assert.ok(b.legend.some(l => /measured retinal adhesion, Kita et al\. 1990/.test(l)), b.legend.join(' | '));
   assert.equal(b.legend.filter(l => /^γ_cr \d+°/.test(l.trim())).length, 9, 'one curve per amplitude');
   assert.match(b.label, /gives γ_cr = [\d.]+ mJ\/m², [\d.]+ times below the measured 180 mJ\/m²/, b.label);
