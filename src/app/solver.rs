@@ -288,7 +288,7 @@ impl Solver {
         };
         let response = self.response(amplitude_deg)?;
         let time = response.window(samples);
-        let tractions = response.states_along(&time).iter().map(|states| wall.evaluate(&self.basis, states)).collect::<Result<Vec<_>>>()?;
+        let tractions = wall.evaluate(&self.basis, &response.states_along(&time))?;
         Ok((wall, time, tractions))
     }
 

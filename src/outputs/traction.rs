@@ -70,25 +70,46 @@ impl WallTraction {
         Ok(Self { angles, locations, normals, modes })
     }
 
-    /// σ_nn and σ_nt at every wall point for modal states `states`.
-    pub fn evaluate(&self, basis: &ModalBasis, states: &[State]) -> Result<WallTractions> {
+    /// σ_nn and σ_nt at every wall point for each instant's modal states `instants`. The total
+    /// stress is linear in (d, ḋ), so each mode's traction at each point — of its displacement
+    /// (elastic) and of its rate (viscous) — is computed once for this basis's material, and an
+    /// instant sums points × modes of them.
+    pub fn evaluate(&self, basis: &ModalBasis, instants: &[Vec<State>]) -> Result<Vec<WallTractions>> {
         let material = &basis.material;
-        let count = self.locations.len();
-        let (mut normal, mut shear) = (vec![0.0; count], vec![0.0; count]);
-        for (k, (at, modes)) in self.locations.iter().zip(&self.modes).enumerate() {
-            let (mut d, mut rate) = (Displacement::default(), Displacement::default());
-            for (mode, state) in modes.iter().zip(states) {
-                d.add_scaled(mode, state.displacement);
-                rate.add_scaled(mode, state.velocity);
-            }
-            let [srr, spp, srp] = total_stress(material, at.region, at.r, &d, &rate);
-            let [nr, np] = self.normals[k];
-            let traction = [srr * nr + srp * np, srp * nr + spp * np];
-            normal[k] = traction[0] * nr + traction[1] * np;
-            shear[k] = -traction[0] * np + traction[1] * nr;
-        }
-        crate::error::ensure_finite("the traction on the retina", normal.iter().chain(&shear).copied())?;
-        Ok(WallTractions { normal, shear })
+        let zero = Displacement::default();
+        // per point, per mode: [σ_nn, σ_nt] of the displacement and of the rate
+        let per_mode: Vec<Vec<[[f64; 2]; 2]>> = self
+            .locations
+            .iter()
+            .zip(&self.modes)
+            .zip(&self.normals)
+            .map(|((at, modes), &[nr, np])| {
+                let traction = |d: &Displacement, rate: &Displacement| {
+                    let [srr, spp, srp] = total_stress(material, at.region, at.r, d, rate);
+                    let t = [srr * nr + srp * np, srp * nr + spp * np];
+                    [t[0] * nr + t[1] * np, -t[0] * np + t[1] * nr]
+                };
+                modes.iter().map(|m| [traction(m, &zero), traction(&zero, m)]).collect()
+            })
+            .collect();
+        let out: Vec<WallTractions> = instants
+            .iter()
+            .map(|states| {
+                let (mut normal, mut shear) = (Vec::with_capacity(per_mode.len()), Vec::with_capacity(per_mode.len()));
+                for modes in &per_mode {
+                    let (mut n, mut s) = (0.0, 0.0);
+                    for ([elastic, viscous], state) in modes.iter().zip(states) {
+                        n += state.displacement * elastic[0] + state.velocity * viscous[0];
+                        s += state.displacement * elastic[1] + state.velocity * viscous[1];
+                    }
+                    normal.push(n);
+                    shear.push(s);
+                }
+                WallTractions { normal, shear }
+            })
+            .collect();
+        crate::error::ensure_finite("the traction on the retina", out.iter().flat_map(|w| w.normal.iter().chain(&w.shear)).copied())?;
+        Ok(out)
     }
 
     /// Whether each point lies on the attached retina (r ≤ Rd).
