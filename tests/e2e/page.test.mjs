@@ -66,6 +66,27 @@ test('the critical bond energy is drawn against δ beside the measured adhesion'
   await page.close();
 });
 
+test('one short live region announces the verdict once per what-if; the card is not live', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP);
+  await settled(page);
+  const state = () => page.evaluate(() => ({ live: document.getElementById('verdict-live').textContent, cardLive: document.getElementById('summary').getAttribute('aria-live'), lead: document.querySelector('#headline .lead').textContent }));
+  const s0 = await state();
+  assert.equal(s0.cardLive, null, 'the card is not a live region');
+  assert.match(s0.live, /^(Grows|Does not grow|Uncertain[^:]*): \d+\.\d\d mm at [\d.]+°\.$/, s0.live);
+  assert.ok(s0.live.startsWith(s0.lead), `${s0.live} / ${s0.lead}`);
+  // a preset click rewrites the card several times; the live region changes once
+  await page.evaluate(() => { window.__liveChanges = 0; new MutationObserver(() => window.__liveChanges++).observe(document.getElementById('verdict-live'), { childList: true, characterData: true, subtree: true }); });
+  const n = await perfCount(page);
+  await page.click('#delta-presets [data-delta="0.436"]');
+  await waitUpdate(page, n);
+  await settled(page);
+  const s1 = await state();
+  assert.notEqual(s1.live, s0.live, 'the new case is announced');
+  assert.equal(await page.evaluate(() => window.__liveChanges), 1, 'announced once');
+  noProblems(problems, 'live region');
+  await page.close();
+});
+
 test('a what-if in the bond energy, the damping or the saccade onset builds no basis: the cached ones adopt it', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&model=fe');
   await settled(page);

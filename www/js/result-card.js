@@ -164,6 +164,13 @@ export function renderResultCard(el, o) {
       <p class="unc">${uncertaintyText(o.uncertainty, a.model, inputs.detachment, A)}</p>
     </section>`;
   });
+  // The one live region: the verdict sentence only, once it is an answer (not while computing), and
+  // only when it changed — the card itself is not live (it is rewritten several times per what-if).
+  const live = document.getElementById('verdict-live');
+  if (live && leadClass !== 'pending') {
+    const sentence = `${lead}: ${mm.toFixed(2)} mm at ${fmt(A, 3)}°.`;
+    if (live.textContent !== sentence) live.textContent = sentence;
+  }
   // on a narrow screen the evidence starts closed and holds the γ-free check too, so that the
   // headline and the eye both fit the first screen of a phone
   const narrow = window.matchMedia('(max-width: 1000px)').matches;
