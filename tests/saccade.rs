@@ -111,6 +111,9 @@ fn the_caveat_of_a_falling_peak_velocity_starts_at_the_laws_maximum() {
     for a in [47.0, 50.0, 55.0, 60.0, 66.0] {
         assert!(peak(a + 0.5) < peak(a) && falls(a), "at {a}°: falling, the caveat");
     }
+    // at the largest accepted amplitude, from the last half degree
+    let top = vitreous::physics::saccade::LARGEST_AMPLITUDE_DEG;
+    assert!(peak(top) < peak(top - 0.5) && falls(top), "at {top}°: falling, the caveat");
     assert!(caveats(55.0, Some(600.0), vitreous::params::SaccadeOnset::Law).iter().all(|c| !c.contains("falls")), "a given peak velocity has no such caveat");
     assert!(caveats(55.0, None, vitreous::params::SaccadeOnset::Smooth).iter().all(|c| !c.contains("falls")), "the smooth onset's peak velocity rises with A");
 }

@@ -187,12 +187,15 @@ pub fn saccade_caveats(inputs: &Inputs) -> Vec<String> {
 }
 
 /// Where the law's minimum-jerk peak velocity falls with the amplitude at `amplitude_deg` (its
-/// slope over the next half degree is negative), the caveat saying so.
+/// slope over the next half degree is negative; over the last half degree at the largest accepted
+/// amplitude), the caveat saying so.
 fn law_peak_velocity_falls(amplitude_deg: f64) -> Option<String> {
     let step = 0.5;
     let at = |a: f64| Saccade::new(a, None).ok().map(|s| s.peak_velocity_deg_s());
-    let (here, next) = (at(amplitude_deg)?, at((amplitude_deg + step).min(crate::physics::saccade::LARGEST_AMPLITUDE_DEG))?);
-    (next < here).then(|| {
+    let largest = crate::physics::saccade::LARGEST_AMPLITUDE_DEG;
+    let (lo, hi) = if amplitude_deg + step <= largest { (amplitude_deg, amplitude_deg + step) } else { (amplitude_deg - step, amplitude_deg) };
+    let here = at(amplitude_deg)?;
+    (at(hi)? < at(lo)?).then(|| {
         format!(
             "at A = {}° the law's peak velocity ({here:.0} °/s) falls as the amplitude grows, where measured saccades get faster and saturate (Irving et al. 2006): a larger saccade's load is underestimated; set the peak velocity (--peak-velocity) to choose it",
             crate::choice::number_text(amplitude_deg)
