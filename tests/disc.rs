@@ -35,7 +35,7 @@ fn problem(h: f64, modes: usize) -> Problem {
 /// The mesh and modes both tests use: h = 0.03 with 80 modes (8 of them torsional). Measured
 /// (disc_convergence_table): the 20° peak is +1.3 % off with the default 12 modes at any mesh
 /// size (3 torsional modes and the static correction, whose one oscillator at ω = 15.55 lumps
-/// the rest: the closed form of that truncation is +1.26 % off too), +0.16 % here.
+/// the rest: the closed form of that truncation is +1.26 % off too), +0.18 % here.
 fn test_disc() -> &'static (Problem, ValidationDisc) {
     static DISC: std::sync::OnceLock<(Problem, ValidationDisc)> = std::sync::OnceLock::new();
     DISC.get_or_init(|| {

@@ -415,7 +415,7 @@ impl DiscReport {
         let window = 3.0 * frame.duration;
         let response = ModalResponse::new(&disc.basis, frame);
         let times: Vec<f64> = (1..=samples).map(|k| window * (k as f64 - 0.5) / samples as f64).collect();
-        let history = |psi: f64| times.iter().map(|&t| disc.wall_shear(&response, psi, t)).collect::<Result<Vec<f64>>>();
+        let [pole_shear, side_shear] = disc.wall_shear(&response, &times)?;
         let (peak_shear, peak_time) = disc.peak_shear(&response, window)?;
         let torsional = disc.torsional_modes();
         Ok(Self {
@@ -427,8 +427,8 @@ impl DiscReport {
             torsional_omega: torsional.iter().map(|m| m.omega).collect(),
             torsional_participation: torsional.iter().map(|m| m.participation.abs()).collect(),
             static_correction_omega: disc.basis.modes.iter().find(|m| m.static_correction).map(|m| m.omega),
-            pole_shear: history(0.0)?.into(),
-            side_shear: history(std::f64::consts::FRAC_PI_2)?.into(),
+            pole_shear: pole_shear.into(),
+            side_shear: side_shear.into(),
             times: times.into(),
             peak_shear,
             peak_time,

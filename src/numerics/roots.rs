@@ -7,6 +7,9 @@
 //! F(ω) was merely small, MODEL.md §5):
 //! - `x`: the bracket is shorter than 2·(4 ε_mach |b| + x_absolute/2) (Brent's rule), or
 //! - `f`: |f(b)| ≤ f_absolute (0 disables it; an exact zero always stops).
+//!
+//! Beside it, [`refined_maximum`]: a sampled curve's maximum refined by golden-section search
+//! (G(t)'s maximum, the validation disc's wall-shear peak).
 
 pub use crate::error::RootFailure;
 use crate::error::{Result, VitreousError};
@@ -99,6 +102,37 @@ pub fn brent(what: &str, mut f: impl FnMut(f64) -> Result<f64>, a: f64, b: f64, 
         fb = eval(b)?;
     }
     Err(failure(what, RootFailure::TooManyEvaluations { evaluations: tolerance.max_evaluations, a: b, b: c }))
+}
+
+/// The largest value of `f` near the best of its samples `values` at `times` (ascending): a
+/// golden-section search between the best sample's neighbours, down to an interval of
+/// `tolerance` in t, and the sample itself where the search finds less (a maximum at an end of
+/// the samples). Returns (t, f(t)). A curve sampled finely enough to hold one maximum between the
+/// neighbours is then exact to the tolerance.
+pub fn refined_maximum(mut f: impl FnMut(f64) -> f64, times: &[f64], values: &[f64], tolerance: f64) -> (f64, f64) {
+    let samples = values.len();
+    let best = (0..samples).max_by(|&a, &b| values[a].total_cmp(&values[b])).unwrap_or(0);
+    let (mut lo, mut hi) = (times[best.saturating_sub(1)], times[(best + 1).min(samples - 1)]);
+    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut x1, mut x2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    while hi - lo > tolerance {
+        if f1 > f2 {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - ratio * (hi - lo);
+            f1 = f(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + ratio * (hi - lo);
+            f2 = f(x2);
+        }
+    }
+    let (t_refined, f_refined) = if f1 > f2 { (x1, f1) } else { (x2, f2) };
+    if f_refined >= values[best] { (t_refined, f_refined) } else { (times[best], values[best]) }
 }
 
 #[cfg(test)]

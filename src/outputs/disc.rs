@@ -8,14 +8,17 @@
 use crate::error::{Result, VitreousError};
 use crate::fe::mesh::Mesh;
 use crate::fe::model::fe_basis_on;
-use crate::modal::{Displacement, Location, ModalBasis, ModalResponse, Mode, total_stress};
+use crate::modal::{ModalBasis, ModalResponse, Mode};
+use crate::numerics::roots::refined_maximum;
+use crate::outputs::traction::WallTraction;
 use crate::params::{DetachedLaw, LoadField, ModelKind, Problem};
 use crate::physics::geometry::{Eye, Region};
 
-/// The disc's modal basis.
+/// The disc's modal basis and its two wall points, sited once: the posterior pole and 90° from it.
 #[derive(Debug)]
 pub struct ValidationDisc {
     pub basis: ModalBasis,
+    wall: WallTraction,
 }
 
 impl ValidationDisc {
@@ -33,7 +36,10 @@ impl ValidationDisc {
         let mut problem = problem.clone();
         problem.material.detached_law = DetachedLaw::Incompressible;
         let eye = Eye::new(problem.lens_distance, problem.detachment, problem.metric)?.with_load(LoadField::Rotation);
-        Ok(Self { basis: fe_basis_on(&problem, Mesh::disc(&eye, problem.fe.mesh_size)?)? })
+        let basis = fe_basis_on(&problem, Mesh::disc(&eye, problem.fe.mesh_size)?)?;
+        // one region: the disc has no detached cells
+        let wall = WallTraction::at(&basis, vec![0.0, std::f64::consts::FRAC_PI_2], |_| Region::Attached)?;
+        Ok(Self { basis, wall })
     }
 
     /// The torsional participation |P| of the mode at ω: with j = ω √(ρ/G) and the unit-mass shape
@@ -51,45 +57,26 @@ impl ValidationDisc {
         self.basis.modes.iter().filter(|m| !m.static_correction && m.participation.abs() > 0.5 * self.torsional_participation(m.omega)).collect()
     }
 
-    /// σ_nt = t·σn on the wall at angle `psi` about C from the posterior pole (n = P − C,
-    /// t = ẑ × n), at nondimensional time `t` of `response`.
-    pub fn wall_shear(&self, response: &ModalResponse, psi: f64, t: f64) -> Result<f64> {
-        let basis = &self.basis;
-        let d0 = basis.eye.lens_distance;
-        let (x, y) = (d0 + psi.cos(), psi.sin());
-        // a hair inside the P2 wall
-        let (r, phi) = (x.hypot(y) * (1.0 - 1e-12), y.atan2(x));
-        let at = Location { r, mapped_angle: phi * basis.eye.angle_scale(r).s, region: Region::Attached };
-        let shapes = basis.evaluate_modes(&[at])?.remove(0);
-        let (mut d, mut rate) = (Displacement::default(), Displacement::default());
-        for (shape, state) in shapes.iter().zip(response.states(t)) {
-            d.add_scaled(shape, state.displacement);
-            rate.add_scaled(shape, state.velocity);
-        }
-        let [srr, spp, srp] = total_stress(&basis.material, Region::Attached, r, &d, &rate);
-        // n = (cos ψ, sin ψ) in the polar frame about O at P (angle φ)
-        let (n_r, n_phi) = ((psi - phi).cos(), (psi - phi).sin());
-        let traction = [srr * n_r + srp * n_phi, srp * n_r + spp * n_phi];
-        let shear = -traction[0] * n_phi + traction[1] * n_r;
-        crate::error::ensure_finite("the disc's wall shear", [shear])?;
-        Ok(shear)
+    /// σ_nt = t·σn at the posterior pole and 90° from it about C (n = P − C, t = ẑ × n), at each
+    /// nondimensional time of `times`: `[pole, side]`.
+    pub fn wall_shear(&self, response: &ModalResponse, times: &[f64]) -> Result<[Vec<f64>; 2]> {
+        let instants = self.wall.evaluate(&self.basis, &response.states_along(times))?;
+        Ok([0, 1].map(|k| instants.iter().map(|w| w.shear[k]).collect()))
     }
 
-    /// The largest |σ_nt| at the pole over [0, `window`] (signed) and its time: 800 samples, then
-    /// golden-section search between the neighbours of the largest.
+    /// The largest |σ_nt| at the pole over [0, `window`] (signed) and its time: 801 samples, then
+    /// the sampled maximum refined ([`refined_maximum`], to 1e-9 of the window).
     pub fn peak_shear(&self, response: &ModalResponse, window: f64) -> Result<(f64, f64)> {
         const SAMPLES: usize = 800;
-        let step = window / SAMPLES as f64;
-        let values: Vec<f64> = (0..=SAMPLES).map(|k| self.wall_shear(response, 0.0, k as f64 * step)).collect::<Result<_>>()?;
-        let k = (0..=SAMPLES).max_by(|&i, &j| values[i].abs().total_cmp(&values[j].abs())).unwrap_or(0);
-        let sign = values[k].signum();
-        let (mut lo, mut hi) = (k.saturating_sub(1) as f64 * step, (k + 1).min(SAMPLES) as f64 * step);
-        let golden = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..60 {
-            let (a, b) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
-            if sign * self.wall_shear(response, 0.0, a)? > sign * self.wall_shear(response, 0.0, b)? { hi = b } else { lo = a }
-        }
-        let time = 0.5 * (lo + hi);
-        Ok((self.wall_shear(response, 0.0, time)?, time))
+        let times: Vec<f64> = (0..=SAMPLES).map(|k| window * k as f64 / SAMPLES as f64).collect();
+        let [pole, _] = self.wall_shear(response, &times)?;
+        let k = (0..=SAMPLES).max_by(|&i, &j| pole[i].abs().total_cmp(&pole[j].abs())).unwrap_or(0);
+        let sign = pole[k].signum();
+        // (a failed evaluation inside the search reads as NaN, which never wins; the final value is checked)
+        let signed = |t: f64| self.wall_shear(response, &[t]).map_or(f64::NAN, |[p, _]| sign * p[0]);
+        let values: Vec<f64> = pole.iter().map(|x| sign * x).collect();
+        let (time, _) = refined_maximum(signed, &times, &values, 1e-9 * window);
+        let [peak, _] = self.wall_shear(response, &[time])?;
+        Ok((peak[0], time))
     }
 }

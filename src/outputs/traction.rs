@@ -18,9 +18,9 @@ use serde::Serialize;
 use crate::error::{Result, VitreousError};
 use crate::modal::{Displacement, Location, ModalBasis, total_stress};
 use crate::numerics::oscillator::State;
-use crate::physics::geometry::Eye;
+use crate::physics::geometry::{Eye, Region};
 
-/// Most wall points one traction profile takes (each costs a point of the basis's plan).
+/// Most wall points one traction profile takes (each costs every mode's evaluation there).
 pub const MAX_WALL_POINTS: usize = 1001;
 
 /// Wall points (both halves) prepared for repeated evaluation: every mode's displacement at every
@@ -52,17 +52,25 @@ impl WallTraction {
             return Err(VitreousError::invalid("points", format!("give from 3 to {MAX_WALL_POINTS} wall points (got {points})")));
         }
         let eye: &Eye = &basis.eye;
-        let d0 = eye.lens_distance;
         let corner = eye.wall_angle_about_centre(eye.lens_edge_radius) * (1.0 - 1e-6);
         let angles: Vec<f64> = (0..points).map(|k| -corner + 2.0 * corner * k as f64 / (points - 1) as f64).collect();
-        let mut locations = Vec::with_capacity(points);
-        let mut normals = Vec::with_capacity(points);
+        Self::at(basis, angles, |r| eye.region(r))
+    }
+
+    /// Wall points at angles `angles` about the eye centre from the posterior pole, each on the
+    /// side of the region `region(r)` names (the eye's own regions, or one region where a mesh
+    /// has no other: the validation disc).
+    pub fn at(basis: &ModalBasis, angles: Vec<f64>, region: impl Fn(f64) -> Region) -> Result<Self> {
+        let eye: &Eye = &basis.eye;
+        let d0 = eye.lens_distance;
+        let mut locations = Vec::with_capacity(angles.len());
+        let mut normals = Vec::with_capacity(angles.len());
         for &psi in &angles {
             let (x, y) = (d0 + psi.cos(), psi.sin());
             let r = x.hypot(y).min(eye.max_radius * (1.0 - 1e-9));
             let phi = y.atan2(x);
             let side = if psi < 0.0 { -1.0 } else { 1.0 };
-            locations.push(Location { r, mapped_angle: side * std::f64::consts::FRAC_PI_2, region: eye.region(r) });
+            locations.push(Location { r, mapped_angle: side * std::f64::consts::FRAC_PI_2, region: region(r) });
             // n = P − C in the polar frame at P: n_r = r − d0 cos φ, n_φ = d0 sin φ.
             normals.push([r - d0 * phi.cos(), d0 * phi.sin()]);
         }
@@ -114,6 +122,6 @@ impl WallTraction {
 
     /// Whether each point lies on the attached retina (r ≤ Rd).
     pub fn attached(&self) -> Vec<bool> {
-        self.locations.iter().map(|at| at.region == crate::physics::geometry::Region::Attached).collect()
+        self.locations.iter().map(|at| at.region == Region::Attached).collect()
     }
 }

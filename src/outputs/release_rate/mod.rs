@@ -70,29 +70,8 @@ pub fn energy_release_curve(
     if g.iter().any(|v| !v.is_finite()) {
         return Err(VitreousError::NonConvergence("the energy release rate is not finite".into()));
     }
-    let best = (0..samples).max_by(|&a, &b| g[a].total_cmp(&g[b])).unwrap_or(0);
-    let (mut lo, mut hi) = (time[best.saturating_sub(1)], time[(best + 1).min(samples - 1)]);
-    let ratio = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut x1, mut x2) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
-    let (mut f1, mut f2) = (g_at(x1), g_at(x2));
     // To 1e-9 of the window in t: G_max, flat at its maximum, is then exact to rounding.
-    while hi - lo > 1e-9 * t_end {
-        if f1 > f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - ratio * (hi - lo);
-            f1 = g_at(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + ratio * (hi - lo);
-            f2 = g_at(x2);
-        }
-    }
-    let (t_refined, g_refined) = if f1 > f2 { (x1, f1) } else { (x2, f2) };
-    let (time_of_max, g_max) = if g_refined >= g[best] { (t_refined, g_refined) } else { (time[best], g[best]) };
+    let (time_of_max, g_max) = crate::numerics::roots::refined_maximum(g_at, &time, &g, 1e-9 * t_end);
     crate::error::ensure_finite("the energy release rate G(t)", g.iter().copied().chain([g_max]))?;
     Ok(EnergyReleaseCurve { time, g, g_max, time_of_max })
 }
