@@ -6,7 +6,7 @@ use std::hint::black_box;
 use vitreous::outputs::fields::{FieldGrid, Quantity};
 use vitreous::params::{BasisSize, ModelKind, ReleaseRate};
 use vitreous::app::inputs::Inputs;
-use vitreous::app::report::TractionReport;
+use vitreous::app::report::{ResponseReport, TractionReport};
 use vitreous::app::solver::{Solver, threshold_row};
 
 /// A model's inputs as the page runs them (www/js/catalog.js): the domain release rate for the
@@ -60,10 +60,18 @@ fn variants(c: &mut Criterion) {
         g.bench_function(name, |b| b.iter(|| Solver::new(black_box(&i)).unwrap()));
     }
     let sls = Solver::new(&Inputs { damping_law: DampingLaw::StandardLinearSolid, ..inputs(ModelKind::Fe) }).unwrap();
-    g.bench_function("energy_release_fe_sls", |b| b.iter(|| sls.energy_release(black_box(20.0)).unwrap()));
+    let mut amplitude = amplitudes();
+    g.bench_function("energy_release_fe_sls", |b| b.iter(|| sls.energy_release(black_box(amplitude())).unwrap()));
     // the liquid's own viscosity couples the modes (two families of 13)
     let coupled = Solver::new(&physical()).unwrap();
-    g.bench_function("energy_release_physical", |b| b.iter(|| coupled.energy_release(black_box(20.0)).unwrap()));
+    g.bench_function("energy_release_physical", |b| b.iter(|| coupled.energy_release(black_box(amplitude())).unwrap()));
+    // what the page's solver worker computes for an amplitude change (www/js/solver-worker.js)
+    g.bench_function("amplitude_change_physical", |b| {
+        b.iter(|| {
+            let a = black_box(amplitude());
+            (ResponseReport::new(&coupled, &coupled.response(a).unwrap()), coupled.energy_release(a).unwrap(), TractionReport::new(&coupled, a, 121, 134).unwrap())
+        })
+    });
     g.finish();
 }
 
@@ -78,13 +86,24 @@ fn basis_growth(c: &mut Criterion) {
     g.finish();
 }
 
+/// 20° and 20.5° in turn: every call a new amplitude, so that the solver's last response (kept
+/// for the next call at the same amplitude) is never what is timed.
+fn amplitudes() -> impl FnMut() -> f64 {
+    let mut turn = false;
+    move || {
+        turn = !turn;
+        if turn { 20.5 } else { 20.0 }
+    }
+}
+
 fn from_cached_basis(c: &mut Criterion) {
     let mut g = c.benchmark_group("cached");
+    let mut amplitude = amplitudes();
     for &model in ModelKind::ALL {
         let solver = Solver::new(&inputs(model)).unwrap();
-        g.bench_function(format!("energy_release_{}", model.name()), |b| b.iter(|| solver.energy_release(black_box(20.0)).unwrap()));
-        // the page's traction profile: 121 wall points × 120 instants (www/js/compute.js)
-        g.bench_function(format!("traction_121x120_{}", model.name()), |b| b.iter(|| TractionReport::new(&solver, black_box(20.0), 121, 120).unwrap()));
+        g.bench_function(format!("energy_release_{}", model.name()), |b| b.iter(|| solver.energy_release(black_box(amplitude())).unwrap()));
+        // the page's traction profile: 121 wall points × 134 instants (www/js/compute.js)
+        g.bench_function(format!("traction_121x134_{}", model.name()), |b| b.iter(|| TractionReport::new(&solver, black_box(amplitude()), 121, 134).unwrap()));
         let response = solver.response(20.0).unwrap();
         let states = response.states(0.3);
         g.sample_size(10);

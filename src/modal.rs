@@ -1,6 +1,6 @@
 //! The modal basis both models produce, and the modal response to a saccade (Eqs. 3.22–3.28, 4.28–4.35).
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -355,7 +355,7 @@ impl Dynamics {
             Some(law) => {
                 let o = RelaxingOscillator { omega: mode.omega, long_term_ratio: law.long_term_ratio, relaxation_time: law.time };
                 let sampler = Sampler::new(o.driven(pulse));
-                let end = RelaxingOscillator::state(&sampler.system().at(pulse.duration));
+                let end = RelaxingOscillator::state(&sampler.at(pulse.duration));
                 Self::Relaxing(o, end, Box::new(sampler))
             }
         }
@@ -372,7 +372,7 @@ impl Dynamics {
     fn forced_along(&self, pulse: &PolynomialPulse, times: &[f64]) -> Vec<Full> {
         match self {
             Self::KelvinVoigt(o, _) => times.iter().map(|&t| Full::KelvinVoigt(o.response(pulse, t))).collect(),
-            Self::Relaxing(_, _, sampler) => sampler.system().along(times).iter().map(|y| Full::Relaxing(RelaxingOscillator::state(y))).collect(),
+            Self::Relaxing(_, _, sampler) => sampler.along(times).iter().map(|y| Full::Relaxing(RelaxingOscillator::state(y))).collect(),
         }
     }
 
@@ -469,12 +469,25 @@ impl Motion {
     }
 }
 
+/// Instants of a response's shared window grid ([`ModalResponse::along_window`]): G(t) samples
+/// it, the response's report too, and the page's traction profile every third instant of it.
+pub const WINDOW_SAMPLES: usize = 400;
+
 /// The modal response η(t) of a basis to one saccade.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModalResponse {
     pub frame: FrameMotion,
     motion: Motion,
     pulses: Vec<PolynomialPulse>,
+    /// The states on `window(WINDOW_SAMPLES)`, computed at the first ask.
+    shared: OnceLock<Arc<WindowStates>>,
+}
+
+/// Instants and every mode's state at each (`states[k][mode]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WindowStates {
+    pub time: Vec<f64>,
+    pub states: Vec<Vec<ModeState>>,
 }
 
 impl ModalResponse {
@@ -502,7 +515,7 @@ impl ModalResponse {
             Some(detached) if m.relaxation.is_none() && m.mu1 != m.mu2 => Motion::coupled(basis, detached, &pulses),
             _ => Motion::Uncoupled(basis.modes.iter().zip(&pulses).map(|(mode, pulse)| Dynamics::new(basis, mode, pulse)).collect()),
         };
-        Self { frame, motion, pulses }
+        Self { frame, motion, pulses, shared: OnceLock::new() }
     }
 
     /// Every mode's state from each coupled family's (η, η̇) of its members (Kelvin–Voigt: w = η̇).
@@ -547,7 +560,7 @@ impl ModalResponse {
     pub fn states_along(&self, times: &[f64]) -> Vec<Vec<ModeState>> {
         let dynamics = match &self.motion {
             Motion::Coupled(families) => {
-                let along: Vec<Vec<Vec<f64>>> = families.iter().map(|f| f.sampler.system().along(times)).collect();
+                let along: Vec<Vec<Vec<f64>>> = families.iter().map(|f| f.sampler.along(times)).collect();
                 return (0..times.len()).map(|k| self.family_states(families.iter().zip(&along).map(|(f, a)| (f, a[k].clone())))).collect();
             }
             Motion::Uncoupled(dynamics) => dynamics,
@@ -580,6 +593,33 @@ impl ModalResponse {
             }
         }
         out
+    }
+
+    /// `samples` evenly spaced instants over the window ([`Self::window`]) and the states at each.
+    /// G(t), the response's report and a traction profile follow one response over the same
+    /// window: where `samples` − 1 divides `WINDOW_SAMPLES` − 1 the instants are every k-th of
+    /// one shared grid, computed once (the same instants to rounding; each grid of its own
+    /// would march the coupled modes' systems again).
+    pub fn along_window(&self, samples: usize) -> Arc<WindowStates> {
+        let samples = samples.max(2);
+        let shared = || {
+            self.shared
+                .get_or_init(|| {
+                    let time = self.window(WINDOW_SAMPLES);
+                    Arc::new(WindowStates { states: self.states_along(&time), time })
+                })
+                .clone()
+        };
+        if samples == WINDOW_SAMPLES {
+            return shared();
+        }
+        if (WINDOW_SAMPLES - 1).is_multiple_of(samples - 1) {
+            let (grid, every) = (shared(), (WINDOW_SAMPLES - 1) / (samples - 1));
+            let pick = |k: usize| k * every;
+            return Arc::new(WindowStates { time: (0..samples).map(|k| grid.time[pick(k)]).collect(), states: (0..samples).map(|k| grid.states[pick(k)].clone()).collect() });
+        }
+        let time = self.window(samples);
+        Arc::new(WindowStates { states: self.states_along(&time), time })
     }
 
     /// `samples` evenly spaced instants (at least 2) over the saccade and the decay after it, up to

@@ -22,8 +22,9 @@ use crate::physics::continuum::Component;
 
 /// Samples of the saccade profile: over twice its duration.
 pub const SACCADE_SAMPLES: usize = 301;
-/// Samples of the modal response: up to the settling time (6 decades of the slowest decay).
-pub const RESPONSE_SAMPLES: usize = 301;
+/// Samples of the modal response: up to the settling time (6 decades of the slowest decay), on
+/// the response's shared window grid (G(t)'s instants).
+pub const RESPONSE_SAMPLES: usize = crate::modal::WINDOW_SAMPLES;
 /// Points on the retina's arc of the eye outline.
 pub const OUTLINE_POINTS: usize = 181;
 /// Points on the interface C4 of the eye outline.
@@ -204,10 +205,11 @@ pub struct ResponseReport {
 
 impl ResponseReport {
     pub fn new(solver: &Solver, response: &ModalResponse) -> Self {
-        let times = response.window(RESPONSE_SAMPLES);
+        let along = response.along_window(RESPONSE_SAMPLES);
+        let times = &along.time;
         let n = solver.basis.modes.len();
         let mut eta = vec![0.0; n * times.len()];
-        for (k, states) in response.states_along(&times).iter().enumerate() {
+        for (k, states) in along.states.iter().enumerate() {
             for (m, s) in states.iter().enumerate() {
                 eta[m * times.len() + k] = s.displacement;
             }

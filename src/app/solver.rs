@@ -17,8 +17,9 @@ use crate::app::inputs::Inputs;
 use crate::numerics::roots::{Tolerance, brent};
 use crate::physics::saccade::Saccade;
 
-/// Samples of G(t) per curve (the maximum is refined beyond the samples).
-pub const CURVE_SAMPLES: usize = 400;
+/// Samples of G(t) per curve (the maximum is refined beyond the samples): the response's shared
+/// window grid.
+pub const CURVE_SAMPLES: usize = crate::modal::WINDOW_SAMPLES;
 /// Amplitude window in which critical amplitudes are sought: the saccade law's range (§2.4).
 pub const CRITICAL_AMPLITUDE_RANGE_DEG: (f64, f64) = (10.0, 50.0);
 /// Most instants one traction history takes (each evaluates every wall point).
@@ -328,9 +329,9 @@ impl Solver {
             }
         };
         let response = self.response(amplitude_deg)?;
-        let time = response.window(samples);
-        let tractions = wall.evaluate(&self.basis, &response.states_along(&time))?;
-        Ok((wall, time, tractions))
+        let along = response.along_window(samples);
+        let tractions = wall.evaluate(&self.basis, &along.states)?;
+        Ok((wall, along.time.clone(), tractions))
     }
 
     /// G_max(A) − 4γ.

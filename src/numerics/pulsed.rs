@@ -25,29 +25,45 @@ pub struct PulsedSystem {
     duration: f64,
 }
 
-/// e^{Mh} of one matrix, kept for the last step h (a uniform grid asks for one step only).
+/// One flow of a [`Sampler`] along a grid: a step equal to the one before it reuses (or computes
+/// once) the exponential e^{Mh}, so a uniform grid costs one exponential and a matrix–vector
+/// product a sample; any other step is taken by the dyadic flow (matrix–vector products only).
 struct Flow<'a> {
-    matrix: &'a [f64],
-    size: usize,
-    last: Option<(f64, Vec<f64>)>,
+    dyadic: &'a Dyadic,
+    previous: Option<f64>,
+    exponential: Option<(f64, Vec<f64>)>,
 }
 
 impl<'a> Flow<'a> {
-    fn new(matrix: &'a [f64], size: usize) -> Self {
-        Self { matrix, size, last: None }
+    fn new(dyadic: &'a Dyadic) -> Self {
+        Self { dyadic, previous: None, exponential: None }
     }
 
-    /// e^{Mh} x.
-    fn step(&mut self, x: &[f64], h: f64) -> Vec<f64> {
+    /// e^{Mh} x. `enclosing`: a flow whose matrix has this one's as its leading block, with zeros
+    /// below it (the forced flow for the free one), whose exponential at h has e^{Mh} as its block.
+    fn step(&mut self, x: &[f64], h: f64, enclosing: Option<&Flow>) -> Vec<f64> {
+        let same = |a: Option<f64>| matches!(a, Some(h0) if (h - h0).abs() <= 1e-12 * h0.abs());
+        let repeated = same(self.previous);
+        self.previous = Some(h);
         if h == 0.0 {
             return x.to_vec();
         }
-        if !matches!(&self.last, Some((h0, _)) if (h - h0).abs() <= 1e-12 * h0.abs()) {
-            self.last = Some((h, exponential(self.matrix, self.size, h)));
+        let n = self.dyadic.size;
+        if !same(self.exponential.as_ref().map(|(h0, _)| *h0)) {
+            let inherited = enclosing.and_then(|f| f.exponential.as_ref().filter(|(h0, _)| same(Some(*h0))).map(|(h0, e)| (*h0, leading_block(e, f.dyadic.size, n))));
+            self.exponential = match inherited {
+                Some(block) => Some(block),
+                None if repeated => Some((h, exponential(&self.dyadic.matrix, n, h))),
+                None => return self.dyadic.apply(x, h),
+            };
         }
-        let e = &self.last.as_ref().expect("set above").1;
-        times(e, self.size, x)
+        times(&self.exponential.as_ref().expect("set above").1, n, x)
     }
+}
+
+/// The leading `k` × `k` block of a row-major `n` × `n` matrix.
+fn leading_block(m: &[f64], n: usize, k: usize) -> Vec<f64> {
+    m.chunks_exact(n).take(k).flat_map(|row| &row[..k]).copied().collect()
 }
 
 /// M x for a row-major n × n M.
@@ -89,54 +105,27 @@ impl PulsedSystem {
         y
     }
 
-    /// The state at time t ≥ 0 (forced on [0, ts], free after).
+    /// The state at time t ≥ 0 (forced on [0, ts], free after), by one exponential of each flow.
     pub fn at(&self, t: f64) -> Vec<f64> {
-        self.along(&[t]).remove(0)
-    }
-
-    /// The state at each of `times` (ascending for speed: a time before the previous one starts
-    /// from rest again). Steps equal to the previous one reuse its exponential, inside the pulse
-    /// (the augmented flow) and after it (the free flow).
-    pub fn along(&self, times: &[f64]) -> Vec<Vec<f64>> {
-        let (n, ts) = (self.augmented_size, self.duration);
-        let (mut forced, mut free) = (Flow::new(&self.augmented, n), Flow::new(&self.generator, self.size));
-        // (time, augmented state) inside the pulse; (time, state) after it once reached
-        let mut inside: (f64, Vec<f64>) = (0.0, self.rest());
-        let mut after: Option<(f64, Vec<f64>)> = None;
-        times
-            .iter()
-            .map(|&t| {
-                let t = t.max(0.0);
-                if t <= ts {
-                    if t < inside.0 {
-                        inside = (0.0, self.rest());
-                    }
-                    let y = forced.step(&inside.1, t - inside.0);
-                    inside = (t, y);
-                    inside.1[..self.size].to_vec()
-                } else {
-                    let (t0, x0) = match after.take() {
-                        Some((t0, x0)) if t >= t0 => (t0, x0),
-                        _ => (ts, forced.step(&inside.1, ts - inside.0)[..self.size].to_vec()),
-                    };
-                    let x = free.step(&x0, t - t0);
-                    after = Some((t, x.clone()));
-                    x
-                }
-            })
-            .collect()
+        let (n, t) = (self.augmented_size, t.max(0.0));
+        let forced = times(&exponential(&self.augmented, n, t.min(self.duration)), n, &self.rest());
+        let x = forced[..self.size].to_vec();
+        if t <= self.duration { x } else { times(&exponential(&self.generator, self.size, t - self.duration), self.size, &x) }
     }
 }
 
-/// Bits of τ/span a [`Dyadic`] flow resolves: τ is rounded to span·2^{−40} (≈ 1e-12 of it).
-const DYADIC_BITS: u32 = 40;
+/// Bits below the scaling of the exponential that a [`Dyadic`] flow's increments go: its finest
+/// increment is e^{X} − I with ‖X‖₁ ≤ 2^{−7}, so the remainder of any τ is a short Taylor series.
+const DYADIC_EXTRA_BITS: u32 = 6;
 
-/// e^{Mτ} applied to a vector for any τ ≥ 0, from the increments e^{M span 2^{−j}} − I,
-/// j = 0..=40, of one scaling and squaring ([`increments`]) kept: a product of at most 41 of them
-/// (and e^{M span} once per whole span in τ), a matrix–vector product each instead of an
-/// exponential per instant.
+/// e^{Mτ} applied to a vector for any τ ≥ 0, exactly: τ = (w + Σ_j b_j 2^{−j}) span + r with the
+/// increments e^{M span 2^{−j}} − I, j = 0..=bits, of one scaling and squaring ([`increments`])
+/// kept (a matrix–vector product for each whole span w and each bit set), and the remainder
+/// r < span 2^{−bits} by the Taylor series of e^{Mr} on the vector (‖Mr‖₁ < 2^{−7}: a few
+/// products). No exponential per instant.
 #[derive(Debug, Clone, PartialEq)]
 struct Dyadic {
+    matrix: Vec<f64>,
     size: usize,
     span: f64,
     /// increments[j] = e^{M span 2^{−j}} − I.
@@ -145,16 +134,27 @@ struct Dyadic {
 
 impl Dyadic {
     fn new(m: &[f64], size: usize, span: f64) -> Self {
-        let squarings = squarings_for(m, size, span).max(DYADIC_BITS);
-        let mut increments = increments(m, size, span, squarings);
+        // at most 60 bits: a fraction of τ/span is resolved in a u64
+        let bits = (squarings_for(m, size, span) + DYADIC_EXTRA_BITS).min(60);
+        let mut increments = increments(m, size, span, bits);
         increments.reverse();
-        increments.truncate(DYADIC_BITS as usize + 1);
-        Self { size, span, increments }
+        Self { matrix: m.to_vec(), size, span, increments }
+    }
+
+    /// The flow of the leading `k` × `k` block of M, where M has zeros below it: its increments'
+    /// leading blocks (M's powers keep the form, so every function of M does).
+    fn leading(&self, k: usize) -> Self {
+        let block = |m: &Vec<f64>| leading_block(m, self.size, k);
+        Self { matrix: block(&self.matrix), size: k, span: self.span, increments: self.increments.iter().map(block).collect() }
     }
 
     /// e^{Mτ} x.
     fn apply(&self, x: &[f64], tau: f64) -> Vec<f64> {
-        let (n, whole) = (self.size, (tau / self.span).floor().max(0.0));
+        let (n, bits) = (self.size, self.increments.len() as i32 - 1);
+        let whole = (tau / self.span).floor().max(0.0);
+        let scaled = ((tau / self.span - whole) * 2f64.powi(bits)).max(0.0);
+        let set = scaled.floor();
+        let remainder = (scaled - set) * self.span / 2f64.powi(bits);
         let mut y = x.to_vec();
         let step = |f: &[f64], y: &mut Vec<f64>| {
             let fy = times(f, n, y);
@@ -163,18 +163,29 @@ impl Dyadic {
         for _ in 0..whole as usize {
             step(&self.increments[0], &mut y);
         }
-        let bits = ((tau / self.span - whole) * 2f64.powi(DYADIC_BITS as i32)).round() as u64;
-        for j in 0..=DYADIC_BITS {
-            if bits & (1 << (DYADIC_BITS - j)) != 0 {
+        let set = set as u64;
+        for j in 0..=bits {
+            if set & (1 << (bits - j)) != 0 {
                 step(&self.increments[j as usize], &mut y);
+            }
+        }
+        // e^{Mr} y = Σ (Mr)^k y / k!, its terms shrinking by ≥ 2^{−7} each
+        let norm = |v: &[f64]| v.iter().map(|a| a.abs()).sum::<f64>();
+        let mut term = y.clone();
+        for k in 1..=16 {
+            term = times(&self.matrix, n, &term).into_iter().map(|a| a * remainder / k as f64).collect();
+            y.iter_mut().zip(&term).for_each(|(a, b)| *a += b);
+            if norm(&term) <= 1e-18 * norm(&y) {
+                break;
             }
         }
         y
     }
 }
 
-/// A [`PulsedSystem`] prepared for states at many single instants (a maximum's refinement asks
-/// for dozens): its forced and free flows as [`Dyadic`] powers, built at the first instant asked.
+/// A [`PulsedSystem`] prepared for states at many instants (a maximum's refinement asks for
+/// dozens, and grids for hundreds): its forced and free flows as [`Dyadic`] powers and the state
+/// at ts, built at the first instant asked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sampler {
     system: PulsedSystem,
@@ -186,20 +197,55 @@ impl Sampler {
         Self { system, flows: OnceLock::new() }
     }
 
-    pub fn system(&self) -> &PulsedSystem {
-        &self.system
-    }
-
-    /// The state at time t ≥ 0 (t rounded to 1e-12 of ts), as [`PulsedSystem::at`].
-    pub fn at(&self, t: f64) -> Vec<f64> {
+    fn flows(&self) -> &(Dyadic, Dyadic, Vec<f64>) {
         let s = &self.system;
-        let (forced, free, end) = self.flows.get_or_init(|| {
+        self.flows.get_or_init(|| {
+            // the augmented matrix is [[A, B], [0, N]]: its flow's leading block is the free flow's
             let forced = Dyadic::new(&s.augmented, s.augmented_size, s.duration);
             let end = forced.apply(&s.rest(), s.duration)[..s.size].to_vec();
-            (forced, Dyadic::new(&s.generator, s.size, s.duration), end)
-        });
+            let free = forced.leading(s.size);
+            (forced, free, end)
+        })
+    }
+
+    /// The state at time t ≥ 0, as [`PulsedSystem::at`].
+    pub fn at(&self, t: f64) -> Vec<f64> {
+        let s = &self.system;
+        let (forced, free, end) = self.flows();
         let t = t.max(0.0);
         if t <= s.duration { forced.apply(&s.rest(), t)[..s.size].to_vec() } else { free.apply(end, t - s.duration) }
+    }
+
+    /// The state at each of `times` (ascending for speed: a time before the previous one starts
+    /// from rest again, or from ts after it), each from the one before: a uniform grid costs an
+    /// exponential of each flow ([`Flow`]).
+    pub fn along(&self, times: &[f64]) -> Vec<Vec<f64>> {
+        let (s, (forced_flow, free_flow, end)) = (&self.system, self.flows());
+        let (mut forced, mut free) = (Flow::new(forced_flow), Flow::new(free_flow));
+        // (time, augmented state) inside the pulse; (time, state) after it
+        let mut inside: (f64, Vec<f64>) = (0.0, s.rest());
+        let mut after: (f64, Vec<f64>) = (s.duration, end.clone());
+        times
+            .iter()
+            .map(|&t| {
+                let t = t.max(0.0);
+                if t <= s.duration {
+                    if t < inside.0 {
+                        inside = (0.0, s.rest());
+                    }
+                    inside.1 = forced.step(&inside.1, t - inside.0, None);
+                    inside.0 = t;
+                    inside.1[..s.size].to_vec()
+                } else {
+                    if t < after.0 {
+                        after = (s.duration, end.clone());
+                    }
+                    after.1 = free.step(&after.1, t - after.0, Some(&forced));
+                    after.0 = t;
+                    after.1.clone()
+                }
+            })
+            .collect()
     }
 }
 
@@ -259,7 +305,8 @@ mod tests {
         let pulses: Vec<PolynomialPulse> = (0..3).map(|m| PolynomialPulse::new(&[0.0, 1.0 + m as f64, -0.5, 0.02], 1.3)).collect();
         let system = CoupledOscillators { omega: omega.clone(), damping: damping.clone() };
         let times: Vec<f64> = (0..40).map(|k| 0.1 * k as f64).collect();
-        let along = system.driven(&pulses).along(&times);
+        let sampler = Sampler::new(system.driven(&pulses));
+        let along = sampler.along(&times);
         for (k, &t) in times.iter().enumerate() {
             for m in 0..3 {
                 let exact = Oscillator { omega: omega[m], zeta: damping[(m, m)] / (2.0 * omega[m]) }.response(&pulses[m], t);
@@ -267,17 +314,19 @@ mod tests {
                 assert!((along[k][m] - exact.displacement).abs() < scale && (along[k][3 + m] - exact.velocity).abs() < scale, "t {t}, mode {m}: {} vs {exact:?}", along[k][m]);
             }
         }
-        // a time before the previous one starts from rest again
-        let back = system.driven(&pulses).along(&[2.0, 0.5]);
-        assert_eq!(back[1], system.driven(&pulses).at(0.5));
-        // the sampler's dyadic flows give the same states at single instants, inside the pulse,
-        // at its end and many spans after it (to 1e-10 of the peak: t is rounded to ts 2^{−40}, and the
-        // stiffest rate here is 30/ts)
-        let sampler = Sampler::new(system.driven(&pulses));
+        // a time before the previous one starts from rest again (or from ts after it)
+        let back = sampler.along(&[2.0, 0.5, 3.0, 1.7]);
+        for (y, t) in back.iter().zip([2.0, 0.5, 3.0, 1.7]) {
+            let exact = system.driven(&pulses).at(t);
+            assert!(y.iter().zip(&exact).all(|(a, b)| (a - b).abs() <= 1e-13 * (1.0 + b.abs())), "t {t}: {y:?} against {exact:?}");
+        }
+        // single instants from the dyadic flows, inside the pulse, at its end and many spans
+        // after it, against one exponential per flow (τ is not rounded: its remainder below the
+        // finest increment goes by its Taylor series)
         let scale = along.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-        for t in [0.0, 1e-7, 0.37, 1.3, 1.3 + 1e-9, 2.9, 11.0] {
+        for t in [0.0, 1e-7, 0.37, 1.3, 1.3 + 1e-9, 1.3 + 1e-14, 2.9, 11.0] {
             let (exact, sampled) = (system.driven(&pulses).at(t), sampler.at(t));
-            assert!(exact.iter().zip(&sampled).all(|(a, b)| (a - b).abs() <= 1e-10 * scale), "t {t}: {sampled:?} against {exact:?}");
+            assert!(exact.iter().zip(&sampled).all(|(a, b)| (a - b).abs() <= 1e-13 * scale), "t {t}: {sampled:?} against {exact:?}");
         }
     }
 }

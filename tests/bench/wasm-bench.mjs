@@ -14,8 +14,9 @@
 // Operations (names of the keys in "median_ms"; the native counterparts are in benches/solver.rs):
 //   basis_<model>                    new Solver({...defaultInputs(), model})            (basis/<model>)
 //   energy_release_<model>           solver.energyRelease(20) on a cached solver        (cached/energy_release_<model>)
-//   traction_121x120_<model>         solver.traction(20, 121, 120) on a cached solver, the page's profile
-//                                    (cached/traction_121x120_<model>)
+//   traction_121x134_<model>         solver.traction(A, 121, 134) on a cached solver, the page's profile
+//                                    (cached/traction_121x134_<model>); A is 20° and 20.5° in turn in these
+//                                    rows, so the solver's last response is never what is timed
 //   field_first_128_<model>          first solver.field(20, 0.03, "sigma_phiphi", 128, 128) on a fresh
 //                                    solver: grid build + response + evaluation
 //   field_repeat_128_<model>         the same call again at another time (the solver keeps the grid)
@@ -150,6 +151,9 @@ async function benchApi(page, { reps, slowReps }) {
     const SLOW = new Set(v.catalog().models.filter(m => m.slow).map(m => m.name));
     const MODELS = v.catalog().models.map(m => m.name);
     const memoryBytes = () => wasmMemory.buffer.byteLength;
+    // 20° and 20.5° in turn: every call a new amplitude (the solver keeps its last response)
+    let turn = false;
+    const amplitude = () => { turn = !turn; return turn ? 20.5 : 20; };
 
     // Warm-up round: V8 runs wasm first in its baseline compiler (Liftoff) and tiers hot functions
     // up to TurboFan in the background. Exercise every operation until the timings settle, so the
@@ -176,8 +180,8 @@ async function benchApi(page, { reps, slowReps }) {
       time(`basis_${m}`, slow ? slowReps : reps, () => new v.Solver(inp), { warm: slow ? 1 : 2, teardown: free, batch: 'auto' });
 
       const s = new v.Solver(inp);
-      time(`energy_release_${m}`, Math.max(reps, 25), () => s.energyRelease(20), { warm: 3, batch: 'auto' });
-      time(`traction_121x120_${m}`, Math.max(reps, 25), () => s.traction(20, 121, 120), { warm: 3, batch: 'auto' });
+      time(`energy_release_${m}`, Math.max(reps, 25), () => s.energyRelease(amplitude()), { warm: 3, batch: 'auto' });
+      time(`traction_121x134_${m}`, Math.max(reps, 25), () => s.traction(amplitude(), 121, 134), { warm: 3, batch: 'auto' });
 
       // first field call on a fresh solver (grid build + evaluation), then repeats at other times
       const fresh = [];
@@ -253,11 +257,13 @@ async function benchApi(page, { reps, slowReps }) {
     const physical = v.configure(inputsFor('fe', {}), 'physical');
     time('basis_physical', slowReps, () => new v.Solver(physical), { warm: 1, teardown: free });
     const sls = new v.Solver(inputsFor('fe', { damping_law: 'sls' }));
-    time('energy_release_fe_sls', Math.max(reps, 25), () => sls.energyRelease(20), { warm: 3, batch: 'auto' });
+    time('energy_release_fe_sls', Math.max(reps, 25), () => sls.energyRelease(amplitude()), { warm: 3, batch: 'auto' });
     free(sls);
     // G(t) of the physical configuration: the liquid's own viscosity couples its modes
     const coupled = new v.Solver(physical);
-    time('energy_release_physical', Math.max(reps, 25), () => coupled.energyRelease(20), { warm: 3, batch: 'auto' });
+    time('energy_release_physical', Math.max(reps, 25), () => coupled.energyRelease(amplitude()), { warm: 3, batch: 'auto' });
+    // what the page's solver worker computes for an amplitude change (js/solver-worker.js)
+    time('amplitude_change_physical', Math.max(reps, 25), () => { const A = amplitude(); return [coupled.saccade(A), coupled.response(A), coupled.energyRelease(A), coupled.traction(A, 121, 134)]; }, { warm: 3, batch: 'auto' });
     free(coupled);
     // FE cost and memory against the mesh size.
     growth.fe_mesh = [];

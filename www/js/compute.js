@@ -19,8 +19,12 @@ import { clone } from './catalog.js';
 /** The solver worker's reply to each kind of request. @typedef {{build: import('./messages.js').BuiltMessage, adopt: import('./messages.js').AdoptedMessage, results: import('./messages.js').ResultsMessage, field: import('./messages.js').FieldMessage, gmax: import('./messages.js').GMaxMessage}} Replies */
 /** @typedef {{sac: import('../pkg/vitreous.js').SaccadeReport, resp: import('../pkg/vitreous.js').ResponseReport, energy: import('../pkg/vitreous.js').EnergyReleaseReport, traction: import('../pkg/vitreous.js').TractionReport}} Results */
 
-/** Wall points and instants of the page's traction profile (the CLI's defaults are 181 and 200). */
-export const TRACTION_POINTS = 121, TRACTION_SAMPLES = 120;
+/**
+ * Wall points and instants of the page's traction profile (the CLI's defaults are 181 and 200):
+ * 134 instants are every third of the 400 that G(t) samples, so the solver marches the modes'
+ * states once for both (ModalResponse::along_window).
+ */
+export const TRACTION_POINTS = 121, TRACTION_SAMPLES = 134;
 
 /**
  * @typedef {object} Backend

@@ -71,9 +71,10 @@ pub fn energy_release_curve(
 ) -> Result<EnergyReleaseCurve> {
     let g_at = |t: f64| probe.evaluate(basis, &response.states(t), &response.frame, t);
     let samples = samples.max(16);
-    let time = response.window(samples);
+    let along = response.along_window(samples);
+    let time = along.time.clone();
     let t_end = time[samples - 1];
-    let g: Vec<f64> = time.iter().zip(response.states_along(&time)).map(|(&t, states)| probe.evaluate(basis, &states, &response.frame, t)).collect();
+    let g: Vec<f64> = time.iter().zip(&along.states).map(|(&t, states)| probe.evaluate(basis, states, &response.frame, t)).collect();
     if g.iter().any(|v| !v.is_finite()) {
         return Err(VitreousError::NonConvergence("the energy release rate is not finite".into()));
     }
