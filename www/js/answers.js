@@ -57,8 +57,8 @@ export function fitWarning(app, A) {
   return `${term('fit', 'Saccade law')}: ${notes.map(esc).join('; ')}${A < f.min || A > f.max ? `; the threshold search stays inside ${f.min}°–${f.max}°` : ''}.`;
 }
 
-/** A computed answer. @param {string} m @param {ModeTable} modes @param {Results} res @param {string} key the inputs' @returns {Answer} */
-const answerOf = (m, modes, res, key) => ({ model: m, status: 'ok', energy: res.energy, modes, acr: '', runaway: null, key });
+/** A computed answer. @param {string} m @param {ModeTable} modes @param {import('../pkg/vitreous.js').EnergyReleaseReport} energy @param {string} key the inputs' @returns {Answer} */
+const answerOf = (m, modes, energy, key) => ({ model: m, status: 'ok', energy, modes, acr: '', runaway: null, key });
 /** A model that cannot answer. @param {string} m @param {string} error @param {string} key @returns {Answer} */
 const refusal = (m, error, key) => ({ model: m, status: 'error', error, acr: '', runaway: null, key });
 
@@ -107,16 +107,16 @@ export class CardAnswers {
       let problem = null;
       try { const e = app.v.checkInputs(mInp); if (e.length) problem = e[0].message; } catch (e) { problem = e.message; }
       if (problem) { this.answers.set(m, refusal(m, problem, key)); continue; }
-      if (shown) { this.answers.set(m, answerOf(m, shown.backend.modes, shown.res, key)); continue; }
+      if (shown) { this.answers.set(m, answerOf(m, shown.backend.modes, shown.res.energy, key)); continue; }
       try {
         const b = app.compute.basis(mInp, false);
-        // A worker's basis answers asynchronously even once built (its results are messages).
-        const results = b instanceof Promise ? null : b.results(A);
-        if (b instanceof Promise || results instanceof Promise || !results) {
+        // A worker's basis answers asynchronously even once built (its answers are messages).
+        const energy = b instanceof Promise ? null : b.energy(A);
+        if (b instanceof Promise || energy instanceof Promise || !energy) {
           this.answers.set(m, { model: m, status: 'pending', stage: 'queued', acr: '', runaway: null, key });
-          Promise.resolve(b).then(async back => { if (this.key !== key) return; this.answers.set(m, answerOf(m, back.modes, await back.results(A), key)); this.render(); })
+          Promise.resolve(b).then(async back => { if (this.key !== key) return; this.answers.set(m, answerOf(m, back.modes, await back.energy(A), key)); this.render(); })
             .catch(e => { if (this.key !== key) return; this.answers.set(m, refusal(m, e.cancelled ? 'cancelled' : e.message, key)); this.render(); });
-        } else this.answers.set(m, answerOf(m, b.modes, results, key));
+        } else this.answers.set(m, answerOf(m, b.modes, energy, key));
       } catch (e) { this.answers.set(m, refusal(m, e.message, key)); }
     }
     this.render();
@@ -175,7 +175,7 @@ export class CardAnswers {
       const own = a && a.key === key ? a : null;
       const table = this.tableAnswer(m, inputs);
       /** @type {Answer} */
-      const base = own && own.status !== 'pending' ? own : shown ? answerOf(m, shown.backend.modes, shown.res, '') : table || own || { model: m, status: 'pending', acr: '', runaway: null };
+      const base = own && own.status !== 'pending' ? own : shown ? answerOf(m, shown.backend.modes, shown.res.energy, '') : table || own || { model: m, status: 'pending', acr: '', runaway: null };
       // the table must say what the solver says, to the digits shown: a stale table is a bug to report
       if (table && base.status === 'ok' && !sameVerdict(table.energy, base.energy) && !this.disagreed.has(m + key)) {
         this.disagreed.add(m + key);

@@ -180,6 +180,7 @@ export class App {
   /** Asks for an update at `level` (merged with pending ones; one frame later, or after a pause for a new basis). @param {number} level */
   schedule(level) {
     this.pending = Math.max(this.pending, level);
+    if (level === LEVEL.AMPLITUDE) this.prefetch();
     if (this.running) return;
     if (this.pending >= LEVEL.SOLVER && !this.parseErrors.size && !this.basesCached()) {
       // a new basis: wait until the slider has been still a moment (no stutter while dragging δ)
@@ -190,6 +191,16 @@ export class App {
       return;
     }
     if (!this.raf && !this.solveTimer) this.raf = requestAnimationFrame(() => this.runPending());
+  }
+  /**
+   * A new amplitude's results asked of the shown models' workers at once (the update runs in the
+   * next frame and takes the same answers), when only the amplitude differs from what is shown.
+   */
+  prefetch() {
+    const cur = this.cur, inputs = this.state.inputs;
+    if (!cur.ok || this.state.models.join() !== cur.models.join() || inputProblems(this).length) return;
+    if (JSON.stringify({ ...inputs, amplitude_deg: 0 }) !== JSON.stringify({ ...cur.inputs, amplitude_deg: 0 })) return;
+    cur.shown.forEach((s, i) => s.backend.prefetch(inputs.amplitude_deg, i === 0 ? eyeAsk(this, s.backend) : null));
   }
   runPending() { this.raf = 0; const l = this.pending; this.pending = 0; if (l) this.update(l); }
   basesCached() {

@@ -16,7 +16,7 @@ import { clone } from './catalog.js';
 /** @typedef {import('../pkg/vitreous.js').Quantity} Quantity */
 /** @typedef {import('./messages.js').SolverWorkerRequest} SolverWorkerRequest */
 /** @typedef {import('./messages.js').SolverWorkerMessage} SolverWorkerMessage */
-/** The solver worker's reply to each kind of request. @typedef {{build: import('./messages.js').BuiltMessage, adopt: import('./messages.js').AdoptedMessage, results: import('./messages.js').ResultsMessage, field: import('./messages.js').FieldMessage, gmax: import('./messages.js').GMaxMessage}} Replies */
+/** The solver worker's reply to each kind of request. @typedef {{build: import('./messages.js').BuiltMessage, adopt: import('./messages.js').AdoptedMessage, results: import('./messages.js').ResultsMessage, field: import('./messages.js').FieldMessage, gmax: import('./messages.js').GMaxMessage, energy: import('./messages.js').EnergyMessage}} Replies */
 /** @typedef {{sac: import('../pkg/vitreous.js').SaccadeReport, resp: import('../pkg/vitreous.js').ResponseReport, energy: import('../pkg/vitreous.js').EnergyReleaseReport, traction: import('../pkg/vitreous.js').TractionReport}} Results */
 
 /**
@@ -36,6 +36,11 @@ export const TRACTION_POINTS = 121, TRACTION_SAMPLES = 134;
  * @property {(A: number, ask?: import('./messages.js').FieldAsk | null) => Results | Promise<Results>} results
  *   `ask`: the field the eye section will want next at A, if known (a worker sends it with the
  *   results, and `field` then answers it without a round trip; this thread ignores it)
+ * @property {(A: number, ask: import('./messages.js').FieldAsk | null) => void} prefetch  asks for A's
+ *   results at once where that overlaps other work (a worker computes while the page waits for its
+ *   frame; the update then takes the same answer); this thread computes them in the update instead
+ * @property {(A: number) => import('../pkg/vitreous.js').EnergyReleaseReport | Promise<import('../pkg/vitreous.js').EnergyReleaseReport>} energy  G(t) alone at A
+ *   (from the results when they are in; the result card's other models need no more)
  * @property {(A: number, t: number, q: string, nr: number, nphi: number) => FieldFrame | Promise<FieldFrame>} field
  * @property {(k: number, q: string, nr: number, nphi: number) => FieldFrame | Promise<FieldFrame>} modeField
  * @property {(amplitudes: number[]) => number[] | Promise<number[]>} gMaxRow  G max (J/m²) at each
@@ -71,6 +76,9 @@ class MainBackend {
     }
     return r;
   }
+  prefetch() { /* computed in the update's frame: here it would only block the input event */ }
+  /** @param {number} A */
+  energy(A) { const r = this.memo.get(A); return r ? r.energy : this.solver.energyRelease(A); }
   /** Takes inputs of the same basis (their saccade, bond energy or damping differ). @param {Inputs} inputs */
   adopt(inputs) {
     const key = JSON.stringify(inputs);
@@ -146,6 +154,20 @@ class WorkerBackend {
       if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
     }
     return r;
+  }
+  /** @param {number} A */
+  energy(A) {
+    const r = this.memo.get(A);
+    return r ? r.then(x => x.energy) : this.ask({ type: 'energy', id: 0, amplitude_deg: A }).then(m => m.energy);
+  }
+  /**
+   * Only while the worker is idle: during a drag the update's own request for the latest
+   * amplitude must not queue behind requests for the ones passed over.
+   * @param {number} A @param {import('./messages.js').FieldAsk | null} ask
+   */
+  prefetch(A, ask) {
+    if (this.pending.size) return;
+    Promise.resolve(this.results(A, ask)).catch(() => { /* the update asks again and says why */ });
   }
   /**
    * Takes inputs of the same basis: the worker adopts them before any later request (it handles

@@ -12,8 +12,8 @@
 //                  ErrorMessage when the solver cannot start
 // solver-worker.js — a modal basis that is slow to build (ModelInfo.slow, e.g. finite elements),
 // kept in the worker and asked for results:
-//   page → worker  BuildRequest, then ResultsRequest | FieldRequest | GMaxRequest (each with a fresh id)
-//   worker → page  StageMessage* BuiltMessage | ErrorMessage; ResultsMessage; FieldMessage; GMaxMessage
+//   page → worker  BuildRequest, then ResultsRequest | FieldRequest | GMaxRequest | EnergyRequest (each with a fresh id)
+//   worker → page  StageMessage* BuiltMessage | ErrorMessage; ResultsMessage; FieldMessage; GMaxMessage; EnergyMessage
 // Every message carries the request's `id`; the page ignores answers to requests it has replaced.
 // A ResultsRequest may ask for the eye section's field too (FieldAsk): it comes in the
 // ResultsMessage, so an amplitude change costs one round trip to the worker, not two (each one
@@ -151,7 +151,8 @@ export function errInfo(e) {
 
 /** @typedef {{type: 'adopt', id: number, inputs: import('./catalog.js').Inputs}} AdoptRequest */
 /** G max at each amplitude from the basis the worker holds (the threshold row at its δ). @typedef {{type: 'gmax', id: number, amplitudes: number[]}} GMaxRequest */
-/** @typedef {BuildRequest | AdoptRequest | ResultsRequest | FieldRequest | GMaxRequest} SolverWorkerRequest */
+/** G(t) alone at one amplitude (what the result card's other models need). @typedef {{type: 'energy', id: number, amplitude_deg: number}} EnergyRequest */
+/** @typedef {BuildRequest | AdoptRequest | ResultsRequest | FieldRequest | GMaxRequest | EnergyRequest} SolverWorkerRequest */
 
 /**
  * @typedef {object} StageMessage
@@ -191,4 +192,5 @@ export function errInfo(e) {
 
 /** @typedef {{type: 'adopted', id: number}} AdoptedMessage */
 /** @typedef {{type: 'gmax', id: number, g_max_j_m2: number[]}} GMaxMessage */
-/** @typedef {StageMessage | BuiltMessage | AdoptedMessage | ResultsMessage | FieldMessage | GMaxMessage | ErrorMessage} SolverWorkerMessage */
+/** @typedef {{type: 'energy', id: number, energy: import('../pkg/vitreous.js').EnergyReleaseReport}} EnergyMessage */
+/** @typedef {StageMessage | BuiltMessage | AdoptedMessage | ResultsMessage | FieldMessage | GMaxMessage | EnergyMessage | ErrorMessage} SolverWorkerMessage */

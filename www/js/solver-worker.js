@@ -59,6 +59,8 @@ self.onmessage = async (/** @type {MessageEvent<import('./messages.js').SolverWo
         ? s.modeField(msg.mode, /** @type {wasm.Quantity} */ (msg.quantity), msg.nr, msg.nphi)
         : s.field(msg.amplitude_deg, msg.time_s, /** @type {wasm.Quantity} */ (msg.quantity), msg.nr, msg.nphi);
       post({ type: 'field', id: msg.id, field: sendable(f) });
+    } else if (msg.type === 'energy') {
+      post({ type: 'energy', id: msg.id, energy: built().energyRelease(msg.amplitude_deg) });
     } else if (msg.type === 'gmax') {
       const s = built();
       post({ type: 'gmax', id: msg.id, g_max_j_m2: msg.amplitudes.map(A => s.energyRelease(A).g_max_j_m2) });
