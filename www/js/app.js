@@ -180,7 +180,7 @@ export class App {
   /** Asks for an update at `level` (merged with pending ones; one frame later, or after a pause for a new basis). @param {number} level */
   schedule(level) {
     this.pending = Math.max(this.pending, level);
-    if (level === LEVEL.AMPLITUDE) this.prefetch();
+    const onWorkers = level === LEVEL.AMPLITUDE && this.prefetch();
     if (this.running) return;
     if (this.pending >= LEVEL.SOLVER && !this.parseErrors.size && !this.basesCached()) {
       // a new basis: wait until the slider has been still a moment (no stutter while dragging δ)
@@ -190,17 +190,24 @@ export class App {
       this.solveTimer = window.setTimeout(() => { this.solveTimer = 0; this.raf = requestAnimationFrame(() => this.runPending()); }, 150);
       return;
     }
-    if (!this.raf && !this.solveTimer) this.raf = requestAnimationFrame(() => this.runPending());
+    if (this.raf || this.solveTimer) return;
+    // An update that waits on workers only starts now: waiting for the next frame first would put
+    // that frame's rendering between the worker's answer and its drawing (the update is one at a
+    // time, so a drag still follows the workers' pace)
+    if (onWorkers) this.runPending();
+    else this.raf = requestAnimationFrame(() => this.runPending());
   }
   /**
-   * A new amplitude's results asked of the shown models' workers at once (the update runs in the
-   * next frame and takes the same answers), when only the amplitude differs from what is shown.
+   * A new amplitude's results asked of the shown models' workers at once (the update takes the
+   * same answers), when only the amplitude differs from what is shown. True when every shown model
+   * computes in a worker. @returns {boolean}
    */
   prefetch() {
     const cur = this.cur, inputs = this.state.inputs;
-    if (!cur.ok || this.state.models.join() !== cur.models.join() || inputProblems(this).length) return;
-    if (JSON.stringify({ ...inputs, amplitude_deg: 0 }) !== JSON.stringify({ ...cur.inputs, amplitude_deg: 0 })) return;
+    if (!cur.ok || this.state.models.join() !== cur.models.join() || inputProblems(this).length) return false;
+    if (JSON.stringify({ ...inputs, amplitude_deg: 0 }) !== JSON.stringify({ ...cur.inputs, amplitude_deg: 0 })) return false;
     cur.shown.forEach((s, i) => s.backend.prefetch(inputs.amplitude_deg, i === 0 ? eyeAsk(this, s.backend) : null));
+    return cur.shown.every(s => s.backend.where === 'worker');
   }
   runPending() { this.raf = 0; const l = this.pending; this.pending = 0; if (l) this.update(l); }
   basesCached() {
