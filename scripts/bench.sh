@@ -152,9 +152,11 @@ const rows = [
   ['Field 128×128 repeat, other time (evaluation only, cached grid), full', crit('cached/field_evaluate_128_full'), W.field_repeat_128_full, 5, '≤ 5 ms'],
   ['Threshold path 30 δ × 9 amplitudes, constrained (`thresholdRow` × 30)', crit('threshold_path_30x9/constrained'), W.threshold_path_constrained, null, '—'],
   ['Threshold path 30 δ × 9 amplitudes, full', crit('threshold_path_30x9/full'), W.threshold_path_full, 1500, '≤ 1.5 s (browser)'],
-  ['Page redraw after an amplitude change, fe, the page\'s model (update + charts; its solver in a worker) ³', null, W.redraw_amplitude_fe, 16, '≤ 16 ms'],
+  ['Page redraw after an amplitude change, the physical configuration, the page\'s model (update + charts; its solver in a worker) ³', null, W.redraw_amplitude_physical, 16, '≤ 16 ms'],
+  ['Page redraw after an amplitude change, fe (its solver in a worker) ³', null, W.redraw_amplitude_fe, 16, '≤ 16 ms'],
   ['Page redraw after an amplitude change, constrained ³', null, W.redraw_amplitude_constrained, 16, '≤ 16 ms'],
   ['Page redraw after an amplitude change, full ³', null, W.redraw_amplitude_full, 16, '≤ 16 ms'],
+  ['  … input event → redrawn frame produced, the physical configuration ⁴', null, W.redraw_input_to_frame_physical, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, fe ⁴', null, W.redraw_input_to_frame_fe, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, constrained ⁴', null, W.redraw_input_to_frame_constrained, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, full ⁴', null, W.redraw_input_to_frame_full, null, '(latency, info)'],
@@ -253,13 +255,13 @@ bash scripts/bench.sh            # cargo bench --bench solver, scripts/build-was
   others keep their previous results). The medians are \`median.point_estimate\` of
   \`target/criterion/<group>/<id>/new/estimates.json\`. Takes several minutes (the threshold paths are slow).
 - Browser: \`node tests/bench/wasm-bench.mjs [--url URL] [--reps N] [--quick] [--skip-page] [--skip-api]
-  [--redraw-models fe,constrained,full]\` serves \`www/\` on a
+  [--redraw-models physical,fe,constrained,full]\` serves \`www/\` on a
   loopback port (or uses \`--url\`), opens a blank page in headless Chromium (playwright-core,
   \`/usr/bin/chromium\`, the flags of the e2e tests) that imports \`./pkg/vitreous.js\`, and times each call
   with \`performance.now()\` inside the page: warm-up calls first, then N repetitions (at least 3 for the
   slow ones), medians; calls under 2 ms are timed in batches and divided. Then it loads the real page
   (\`index.html?model=…&n=5\`), waits for the page to be idle (threshold sweep and progression workers done),
-  for each model of \`--redraw-models\` (default: fe, the page's own, and the seed's two), moves the amplitude slider (\`input\`/\`change\` events on \`#amp-range\`, as a drag does) and reads the
+  for each model of \`--redraw-models\` (default: the physical configuration, the page's own, fe and the seed's two), moves the amplitude slider (\`input\`/\`change\` events on \`#amp-range\`, as a drag does) and reads the
   page's own measurement of the redraw. Results: \`target/bench/wasm.json\` (medians and all samples).
 - \`BENCH_SKIP_NATIVE=1\`, \`BENCH_SKIP_BUILD=1\`, \`BENCH_SKIP_WASM=1\` reuse earlier results;
   \`BENCH_WASM_ARGS="--reps 25"\` passes options to the browser harness.
@@ -286,7 +288,8 @@ ${visit.ready_s != null ? `| … the figures (the first results drawn, after the
    including the charts' drawing microtasks; the frame's paint/composite is not included.${breakdown ? '\n   Cumulative marks inside \`update()\` (medians, ms since its start: validate the inputs, compute = the solver\'s results in,\n   charts = the charts given their data, drawn = uPlot has drawn them, eye = the eye section shaded; the rest up to the total is\n   the share link and the colour bar): ' + breakdown + '.' : ''}
 4. From \`performance.now()\` just before the \`input\` event to one animation frame after the page's update
    counter (\`window.vitreousTest.count\`) moved. The page runs the update in the next animation frame after the
-   input event, so this includes up to one frame interval of waiting (≈ 16.7 ms at 60 Hz) plus one more frame.
+   input event (the models on this thread: up to one frame interval of waiting, ≈ 16.7 ms at 60 Hz, plus one
+   more frame), or at the input event itself when every shown model computes in a worker (App.schedule).
 5. \`whatif_nu=0.45_*\` of tests/bench/wasm-bench.mjs: the default page (its path from the precomputed table), then
    \`window.vitreousTest.apply('nu=0.45')\`, polled every 25 ms in the page, from the apply to the sweep's first and
    last row on screen and to the card's "A_cr here" final (neither "computing…" nor "refining…"); medians of the

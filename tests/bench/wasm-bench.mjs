@@ -4,7 +4,7 @@
 //
 //   node tests/bench/wasm-bench.mjs [--url http://127.0.0.1:8000/] [--www www] [--reps 15]
 //                                   [--out target/bench/wasm.json] [--skip-page] [--skip-api] [--quick]
-//                                   [--redraw-models fe,constrained,full] [--whatifs nu=0.45] [--whatif-reps 2]
+//                                   [--redraw-models physical,fe,constrained,full] [--whatifs nu=0.45] [--whatif-reps 2]
 //
 // Without --url (or BENCH_URL) it serves --www (default www/) itself on a free loopback port.
 // Everything is timed inside the page with performance.now(); each operation is repeated and the
@@ -24,7 +24,7 @@
 //   threshold_path_<model>           30 × thresholdRow(inputs, δ, [10,15,…,50]), δ = 0.036 … 0.436
 //   basis_growth_full_<size>         new Solver, model "full", basis {v_n,v_j,u_n,u_j}, size = v_n·v_j + u_n·u_j
 //   field_growth_evaluate_<n>        repeated solver.field(20, t, "v", n, n), full model (cached grid)
-//   redraw_amplitude_<model>         (models of --redraw-models: by default fe, the page's own, and the seed's two)
+//   redraw_amplitude_<model>         (models of --redraw-models: by default the physical configuration, the page's own, fe and the seed's two)
 //                                    the real page (index.html?model=<model>&n=5): amplitude slider
 //                                    'input' event → the page's update() done incl. chart drawing
 //                                    (window.vitreousTest.last.msWithDraw, the page's own measurement; www/README.md)
@@ -78,7 +78,7 @@ const WWW = path.resolve(opt('www', 'www'));
 const OUT = path.resolve(opt('out', 'target/bench/wasm.json'));
 const SKIP_PAGE = flag('skip-page');
 const SKIP_API = flag('skip-api');
-const REDRAW_MODELS = opt('redraw-models', 'fe,constrained,full').split(',').filter(Boolean);
+const REDRAW_MODELS = opt('redraw-models', 'physical,fe,constrained,full').split(',').filter(Boolean);
 const WHATIFS = opt('whatifs', 'nu=0.45').split(',').filter(Boolean);
 const WHATIF_REPS = Math.max(1, Number(opt('whatif-reps', QUICK ? 1 : 2)));
 let BASE = opt('url', process.env.BENCH_URL || '');
