@@ -120,6 +120,12 @@ pub trait ShapeSpace: std::fmt::Debug + Send + Sync {
     fn extension(&self, vectors: &[&[f64]], support: DomainSupport, visit: &mut dyn FnMut(&ExtensionPoint, &[Displacement])) -> Result<Coverage>;
     /// The separable trials' labels, in order (empty for finite elements).
     fn trial_labels(&self) -> Vec<TrialLabel>;
+    /// The coefficients a mode of one symmetry family (`symmetric`: v even in φ) can have other
+    /// than zero: its family's block where the space holds several (finite elements, both
+    /// families), else all.
+    fn family_block(&self, _symmetric: bool) -> std::ops::Range<usize> {
+        0..self.dimension()
+    }
 }
 
 /// Which trial function a coefficient multiplies: its component and orders (n, j).

@@ -242,6 +242,11 @@ impl ShapeSpace for FeSpace {
         self.families.iter().map(|(d, _)| d.count).sum()
     }
 
+    fn family_block(&self, symmetric: bool) -> std::ops::Range<usize> {
+        let family = if symmetric { Family::Excited } else { Family::Other };
+        self.families.iter().find(|(d, _)| d.family == family).map_or(0..self.dimension(), |(d, offset)| *offset..offset + d.count)
+    }
+
     fn has_radial(&self) -> bool {
         self.representation == Representation::Cartesian
     }

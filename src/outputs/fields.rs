@@ -204,16 +204,18 @@ impl FieldGrid {
 }
 
 /// The coefficients over the basis's shape functions of the displacement and of the viscous field
-/// for modal states `states`: a_i = Σ_m c_mi η_m, b_i = Σ_m c_mi w_m.
+/// for modal states `states`: a_i = Σ_m c_mi η_m, b_i = Σ_m c_mi w_m (each mode over its family's
+/// block: with both families the other half of its coefficients is zero).
 fn modal_coefficients(basis: &ModalBasis, states: &[ModeState]) -> (Vec<f64>, Vec<f64>) {
     let dimension = basis.shapes.dimension();
     let mut a = vec![0.0; dimension];
     let mut b = vec![0.0; dimension];
     for (mode, state) in basis.modes.iter().zip(states) {
         if state.displacement != 0.0 || state.viscous != 0.0 {
-            for (i, &c) in mode.coefficients.iter().enumerate() {
-                a[i] += c * state.displacement;
-                b[i] += c * state.viscous;
+            let block = basis.shapes.family_block(mode.symmetric);
+            for ((a, b), &c) in a[block.clone()].iter_mut().zip(&mut b[block.clone()]).zip(&mode.coefficients[block]) {
+                *a += c * state.displacement;
+                *b += c * state.viscous;
             }
         }
     }
