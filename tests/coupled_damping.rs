@@ -182,3 +182,33 @@ fn a_viscosity_of_its_own_is_refused_where_modes_cannot_couple_unused_by_the_rel
     let beyond = Inputs { detached_viscosity_pa_s: Some(11.0), ..liquid(12) }.problem().unwrap_err();
     assert_eq!(beyond.field(), Some("detached_viscosity_pa_s"));
 }
+
+#[test]
+fn the_shared_window_grid_gives_the_states_of_single_instants_for_each_grid_asked() {
+    // The physical configuration (both families, coupled): G(t)'s 400 instants, a traction grid
+    // that is every third of them (134), and one that is not (120) each march the coupled systems
+    // (one exponential per flow, the free flow's from the forced one's, other steps by the dyadic
+    // flows); single instants come from the dyadic flows alone. Both must give the same states.
+    let mut inputs = Inputs::default();
+    inputs.configure(vitreous::app::catalog::configuration("physical").unwrap()).unwrap();
+    let solver = Solver::new(&inputs).unwrap();
+    let response = solver.response(20.0).unwrap();
+    // each state's scale from single instants over the window
+    let direct: Vec<_> = response.window(400).iter().flat_map(|&t| response.states(t)).collect();
+    let peak = |f: fn(&vitreous::modal::ModeState) -> f64| direct.iter().map(|s| f(s).abs()).fold(0.0, f64::max);
+    let (eta_scale, rate_scale) = (peak(|s| s.displacement), peak(|s| s.velocity));
+    for samples in [400, 134, 120] {
+        let along = response.along_window(samples);
+        let window = response.window(samples);
+        assert_eq!(along.time.len(), samples);
+        for (k, (&t, &w)) in along.time.iter().zip(&window).enumerate() {
+            assert!((t - w).abs() <= 1e-12 * window[samples - 1], "{samples} instants: t[{k}] {t} against the window's {w}");
+            for (m, (a, d)) in along.states[k].iter().zip(response.states(t)).enumerate() {
+                assert!((a.displacement - d.displacement).abs() <= 1e-12 * eta_scale && (a.velocity - d.velocity).abs() <= 1e-12 * rate_scale, "{samples} instants, t {t}, mode {m}: {a:?} against {d:?}");
+            }
+        }
+    }
+    // every third instant of the shared grid is the 134-instant grid itself
+    let (fine, coarse) = (response.along_window(400), response.along_window(134));
+    assert!((0..134).all(|k| coarse.time[k] == fine.time[3 * k] && coarse.states[k] == fine.states[3 * k]));
+}
