@@ -413,6 +413,41 @@ test('changing the amplitude changes the energy-release plot without recomputing
   await page.close();
 });
 
+test('a fast drag of the amplitude: every update shows the inputs of its own answers, and the last one the slider\'s', async () => {
+  // fe computes in a worker: the slider moves on while an update waits for its answer (the
+  // inputs on screen once named the newest amplitude beside an older answer, and the card then
+  // reported a precomputed verdict as contradicted)
+  const { page, problems } = await openPage(browser, 'model=fe&' + SMALL_SWEEP);
+  await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });
+  await page.waitForTimeout(1500);
+  const seen = await page.evaluate(async () => {
+    const hook = window.vitreousTest, el = document.getElementById('amp-range');
+    const out = [];
+    let count = hook.count, dragging = true;
+    const watch = () => {
+      if (hook.count !== count) {
+        count = hook.count;
+        const angle = hook.chart('saccade').data[1].filter(Number.isFinite);
+        out.push({ shown: hook.inputs().amplitude_deg, reached: Math.max(...angle) });
+      }
+      if (dragging || out.length === 0 || out.at(-1).shown !== 44) requestAnimationFrame(watch);
+    };
+    requestAnimationFrame(watch);
+    for (let A = 20; A <= 44; A++) { el.value = String(A); el.dispatchEvent(new Event('input', { bubbles: true })); await new Promise(r => setTimeout(r, 4)); }
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+    dragging = false;
+    const t0 = performance.now();
+    while (performance.now() - t0 < 10000 && !(out.length && out.at(-1).shown === 44)) await new Promise(r => setTimeout(r, 50));
+    return out;
+  });
+  assert.ok(seen.length >= 2, `updates during the drag: ${seen.length}`);
+  for (const s of seen) assert.ok(Math.abs(s.reached - s.shown) <= 1e-6 * s.shown, `the saccade drawn reaches ${s.reached}° where the inputs shown say ${s.shown}°`);
+  assert.equal(seen.at(-1).shown, 44, 'the last update is the slider\'s amplitude');
+  await page.waitForTimeout(1000);
+  noProblems(problems, 'fast drag');
+  await page.close();
+});
+
 test('a new amplitude moves the current-point markers and repaints only the charts whose data changed', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=30');
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });

@@ -269,24 +269,27 @@ export class App {
     /** @param {string} name */
     const mark = name => { marks[name] = performance.now() - t0; };
     const first = !this.cur.ok;
+    // the inputs this update computes: the controls may move while it waits on a worker (the
+    // next update takes those), and what it shows must name the inputs of its own answers
+    const inputs = clone(this.state.inputs);
     const models = this.state.models.slice();
     const solverChanged = level >= LEVEL.SOLVER || first || models.join() !== this.cur.models.join();
     const worker = this.state.view.compute === 'worker';
     /** @type {{model: string, backend: Backend, res?: Results}[]} */
     let shown = this.cur.shown;
-    const A = this.state.inputs.amplitude_deg;
+    const A = inputs.amplitude_deg;
     if (solverChanged) {
       let backends;
       try {
-        this.compute.pin(models.map(m => this.inputsFor(m)), worker);
-        const got = models.map(m => this.compute.basis(this.inputsFor(m), worker));
+        this.compute.pin(models.map(m => this.inputsFor(m, inputs)), worker);
+        const got = models.map(m => this.compute.basis(this.inputsFor(m, inputs), worker));
         if (got.some(b => b instanceof Promise)) { this.busy(this.stageText ? this.stageText + '…' : 'building the modal basis in a worker…'); }
         this.waitingForBasis = true;
         try { backends = await Promise.all(got); } finally { this.waitingForBasis = false; }
       } catch (e) {
         this.busy('');
         if (e && e.cancelled) { this.revert('Cancelled: the new inputs were not computed.'); return; }
-        showProblems(this, [plainProblem(this.cat, { field: e.field || null, message: e.message }, this.state.inputs)], 'The solver rejected these inputs');
+        showProblems(this, [plainProblem(this.cat, { field: e.field || null, message: e.message }, inputs)], 'The solver rejected these inputs');
         this.writeUrl();
         return;
       }
@@ -304,14 +307,14 @@ export class App {
         withResults = shown.map((s, i) => ({ ...s, res: res[i] }));
         this.cur.family = this.state.view.family ? await Promise.all([10, 20, 30, 40, 50].filter(x => x !== A).map(async x => /** @type {[number, Results[]]} */ ([x, await Promise.all(withResults.map(s => s.backend.results(x)))]))) : null;
       } catch (e) {
-        showProblems(this, [plainProblem(this.cat, { field: e.field || 'amplitude_deg', message: e.message }, this.state.inputs)]);
+        showProblems(this, [plainProblem(this.cat, { field: e.field || 'amplitude_deg', message: e.message }, inputs)]);
         return;
       }
       if (gen !== this.gen) return;
       this.cur.ok = true;
       this.cur.shown = withResults;
       this.cur.models = models;
-      this.cur.inputs = clone(this.state.inputs);
+      this.cur.inputs = inputs;
       this.playback.computeEnd();
       mark('compute');
       if (solverChanged) { updateModeSelect(this); updateDeltaUi(this); }
