@@ -279,9 +279,14 @@ pub fn product(a: &[f64], b: &[f64], n: usize, c: &mut [f64]) {
 /// Share of the Taylor series' norm below which its terms are dropped ([`increments`]).
 const TAYLOR_TAIL: f64 = 1e-18;
 
+/// ‖M‖₁ (the largest column sum) of a row-major n × n M.
+fn norm1(m: &[f64], n: usize) -> f64 {
+    (0..n).map(|j| (0..n).map(|i| m[i * n + j].abs()).sum::<f64>()).fold(0.0, f64::max)
+}
+
 /// Squarings s that bring ‖Mt‖₁ 2^{−s} to ≤ 1/2, where 16 Taylor terms leave under 1e-18 of the norm.
 pub fn squarings_for(m: &[f64], n: usize, t: f64) -> u32 {
-    let norm = (0..n).map(|j| (0..n).map(|i| m[i * n + j].abs()).sum::<f64>()).fold(0.0, f64::max) * t.abs();
+    let norm = norm1(m, n) * t.abs();
     if norm > 0.5 { (norm / 0.5).log2().ceil() as u32 } else { 0 }
 }
 
@@ -296,8 +301,7 @@ pub fn increments(m: &[f64], n: usize, t: f64, squarings: u32) -> Vec<Vec<f64>> 
     let mut sum = step.clone();
     let mut term = step.clone();
     let mut scratch = vec![0.0; n * n];
-    let norm = |m: &[f64]| (0..n).map(|j| (0..n).map(|i| m[i * n + j].abs()).sum::<f64>()).fold(0.0, f64::max);
-    let sum_norm = norm(&sum);
+    let sum_norm = norm1(&sum, n);
     for k in 2..=16 {
         product(&term, &step, n, &mut scratch);
         for ((t, s), x) in term.iter_mut().zip(sum.iter_mut()).zip(&scratch) {
@@ -307,7 +311,7 @@ pub fn increments(m: &[f64], n: usize, t: f64, squarings: u32) -> Vec<Vec<f64>> 
         // the later terms shrink by at least half each (‖step‖₁ ≤ 1/2): their tail is below twice
         // this one, so a term under 1e-18 of the series ends it (a tiny step, as the dyadic
         // flows' finest, needs two or three terms instead of sixteen)
-        if norm(&term) <= TAYLOR_TAIL * sum_norm {
+        if norm1(&term, n) <= TAYLOR_TAIL * sum_norm {
             break;
         }
     }

@@ -217,8 +217,8 @@ impl Sampler {
     }
 
     /// The state at each of `times` (ascending for speed: a time before the previous one starts
-    /// from rest again, or from ts after it), each from the one before: a uniform grid costs an
-    /// exponential of each flow ([`Flow`]).
+    /// from rest again, or from ts after it), each from the one before: a uniform grid costs one
+    /// exponential, the forced flow's, whose leading block the free flow takes ([`Flow`]).
     pub fn along(&self, times: &[f64]) -> Vec<Vec<f64>> {
         let (s, (forced_flow, free_flow, end)) = (&self.system, self.flows());
         let (mut forced, mut free) = (Flow::new(forced_flow), Flow::new(free_flow));
