@@ -5,7 +5,7 @@
 // the field) < SOLVER (a new basis). Also the busy bar, the share link and the exports. The
 // controls (controls.js), present mode (present.js), playback (playback.js), the input problems
 // (problems.js) and the dialogs (dialogs.js) each have a module of their own.
-import { Catalog, clone, getPath, setPath, plainProblem } from './catalog.js';
+import { Catalog, clone, differingInputs, getPath, setPath, plainProblem } from './catalog.js';
 import { readQuery, toQuery, LEVEL } from './state.js';
 import { Compute } from './compute.js';
 import { Sweeps } from './sweeps.js';
@@ -205,7 +205,7 @@ export class App {
   prefetch() {
     const cur = this.cur, inputs = this.state.inputs;
     if (!cur.ok || this.state.models.join() !== cur.models.join() || inputProblems(this).length) return false;
-    if (JSON.stringify({ ...inputs, amplitude_deg: 0 }) !== JSON.stringify({ ...cur.inputs, amplitude_deg: 0 })) return false;
+    if (differingInputs(this.cat, inputs, cur.inputs, ['amplitude_deg']).length) return false;
     cur.shown.forEach((s, i) => s.backend.prefetch(inputs.amplitude_deg, i === 0 ? eyeAsk(this, s.backend) : null));
     return cur.shown.every(s => s.backend.where === 'worker');
   }
