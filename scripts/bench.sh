@@ -152,11 +152,14 @@ const rows = [
   ['Field 128×128 repeat, other time (evaluation only, cached grid), full', crit('cached/field_evaluate_128_full'), W.field_repeat_128_full, 5, '≤ 5 ms'],
   ['Threshold path 30 δ × 9 amplitudes, constrained (`thresholdRow` × 30)', crit('threshold_path_30x9/constrained'), W.threshold_path_constrained, null, '—'],
   ['Threshold path 30 δ × 9 amplitudes, full', crit('threshold_path_30x9/full'), W.threshold_path_full, 1500, '≤ 1.5 s (browser)'],
-  ['Page redraw after an amplitude change, the physical configuration, the page\'s model (update + charts; its solver in a worker) ³', null, W.redraw_amplitude_physical, 16, '≤ 16 ms'],
-  ['Page redraw after an amplitude change, fe (its solver in a worker) ³', null, W.redraw_amplitude_fe, 16, '≤ 16 ms'],
+  ['Page redraw after an amplitude change, the physical configuration, the page\'s model (update + charts; its solver in a worker; a jump of ≈ 10°) ³', null, W.redraw_amplitude_physical, 16, '≤ 16 ms'],
+  ['  … one slider step (0.5°, an arrow key), computed ahead by its worker ⁶', null, W.redraw_step_physical, 16, '≤ 16 ms'],
+  ['Page redraw after an amplitude change, fe (its solver in a worker; a jump of ≈ 10°) ³', null, W.redraw_amplitude_fe, 16, '≤ 16 ms'],
+  ['  … one slider step, computed ahead by its worker ⁶', null, W.redraw_step_fe, 16, '≤ 16 ms'],
   ['Page redraw after an amplitude change, constrained ³', null, W.redraw_amplitude_constrained, 16, '≤ 16 ms'],
   ['Page redraw after an amplitude change, full ³', null, W.redraw_amplitude_full, 16, '≤ 16 ms'],
   ['  … input event → redrawn frame produced, the physical configuration ⁴', null, W.redraw_input_to_frame_physical, null, '(latency, info)'],
+  ['  … the same for one slider step, the physical configuration ⁴ ⁶', null, W.redraw_step_input_to_frame_physical, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, fe ⁴', null, W.redraw_input_to_frame_fe, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, constrained ⁴', null, W.redraw_input_to_frame_constrained, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, full ⁴', null, W.redraw_input_to_frame_full, null, '(latency, info)'],
@@ -295,6 +298,11 @@ ${visit.ready_s != null ? `| … the figures (the first results drawn, after the
    last row on screen and to the card's "A_cr here" final (neither "computing…" nor "refining…"); medians of the
    runs. The sweep runs in min(\`navigator.hardwareConcurrency\`, what the memory share allows) workers, one basis
    each at a time (per run in "whatif" of the JSON file, with every row's arrival).
+6. The same measure for a change of one slider step (+0.5°) after the page has been still (the harness waits
+   ≥ 0.8 s): a worker computes the amplitudes one step either side of the one on screen 150 ms after an update
+   (\`WorkerBackend.speculate\`), so the update finds them in and the redraw is the main thread's work alone.
+   \`redraw_steps_computed_ahead\` in the JSON file counts the steps that found their answer computed ahead${wasm.redraw_steps_computed_ahead ? ' (' + Object.entries(wasm.redraw_steps_computed_ahead).map(([k, v]) => `${k} ${v}`).join(', ') + ')' : ''}.
+   The jumps of the rows above find nothing computed ahead (the harness checks it).
 
 ## Cost growth
 

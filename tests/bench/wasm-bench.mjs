@@ -34,6 +34,10 @@
 //                                    frame callback after window.vitreousTest.count increments
 //                                    (includes waiting for the frame the page schedules the update in)
 //   redraw_input_to_frame_<model>    … → one more animation frame (the redrawn frame has been produced)
+//                                    (these four: jumps of about 10°, which nothing has computed ahead)
+//   redraw_step_<model>              the same for one slider step (+0.5°, an arrow key) after a still moment,
+//   redraw_step_input_to_frame_<model>  which the shown workers computed ahead (WorkerBackend.speculate; only
+//                                    for models in workers: "redraw_steps_computed_ahead" counts the hits)
 //   whatif_<query>_…                 (queries of --whatifs, each a share-link query that changes the converged
 //                                    models' basis; --whatifs= skips them) the real default page (physical shown,
 //                                    its 30-δ path from the precomputed table), then window.vitreousTest.apply(query),
@@ -299,34 +303,48 @@ async function benchRedraw(context, model, reps) {
   };
   await quiet();
   const solvers0 = await page.evaluate(() => window.vitreousTest.stats.solversCreated);
+  /** One amplitude change: input/change events on the slider, as a drag or an arrow key gives. */
+  const change = A => page.evaluate(A => new Promise((resolve, reject) => {
+    const hook = window.vitreousTest;
+    const n = hook.count, hits = hook.stats.speculationHits;
+    const el = document.getElementById('amp-range');
+    const t0 = performance.now();
+    el.value = String(A);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+    const deadline = t0 + 30000;
+    const poll = () => {
+      if (hook.count > n) {
+        const tUpdate = performance.now();
+        requestAnimationFrame(() => {
+          const tFrame = performance.now();
+          const last = hook.last;
+          resolve({ work: last.msWithDraw ?? last.ms, sync: last.ms, level: last.level, marks: last.marks || {}, toUpdate: tUpdate - t0, toFrame: tFrame - t0, ahead: hook.stats.speculationHits > hits });
+        });
+      } else if (performance.now() > deadline) reject(new Error('no update within 30 s'));
+      else requestAnimationFrame(poll);
+    };
+    requestAnimationFrame(poll);
+  }), A);
+  // (1) jumps of about 10° (a click on the slider's track, a typed value): nothing computed ahead
   const xs = { work: [], sync: [], toUpdate: [], toFrame: [], level: [] };
   const marks = [];
   const amps = [];
   for (let i = 0; i < reps + 1; i++) amps.push(i % 2 ? 30 + 0.5 * i : 20 + 0.5 * i); // every value different
+  let aheadInJumps = 0;
   for (let i = 0; i < amps.length; i++) {
-    const r = await page.evaluate(A => new Promise((resolve, reject) => {
-      const hook = window.vitreousTest;
-      const n = hook.count;
-      const el = document.getElementById('amp-range');
-      const t0 = performance.now();
-      el.value = String(A);
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-      el.dispatchEvent(new Event('change', { bubbles: true }));
-      const deadline = t0 + 30000;
-      const poll = () => {
-        if (hook.count > n) {
-          const tUpdate = performance.now();
-          requestAnimationFrame(() => {
-            const tFrame = performance.now();
-            const last = hook.last;
-            resolve({ work: last.msWithDraw ?? last.ms, sync: last.ms, level: last.level, marks: last.marks || {}, toUpdate: tUpdate - t0, toFrame: tFrame - t0 });
-          });
-        } else if (performance.now() > deadline) reject(new Error('no update within 30 s'));
-        else requestAnimationFrame(poll);
-      };
-      requestAnimationFrame(poll);
-    }), amps[i]);
-    if (i > 0) { for (const k of Object.keys(xs)) xs[k].push(r[k]); marks.push(r.marks); } // the first one is a warm-up
+    const r = await change(amps[i]);
+    if (i > 0) { for (const k of Object.keys(xs)) xs[k].push(r[k]); marks.push(r.marks); aheadInJumps += r.ahead ? 1 : 0; } // the first one is a warm-up
+    await quiet();
+  }
+  if (aheadInJumps) log(`redraw ${model}: ${aheadInJumps} jump(s) found their amplitude computed ahead (expected none)`);
+  // (2) one slider step (0.5°, an arrow key) after a still moment: the shown workers computed it ahead
+  const steps = { work: [], toFrame: [], ahead: [] };
+  let A = amps[amps.length - 1];
+  for (let i = 0; i < reps; i++) {
+    A += 0.5;
+    const r = await change(A);
+    for (const k of Object.keys(steps)) steps[k].push(r[k]);
     await quiet();
   }
   const solvers1 = await page.evaluate(() => window.vitreousTest.stats.solversCreated);
@@ -336,18 +354,24 @@ async function benchRedraw(context, model, reps) {
   if (problems.length) log(`redraw ${model}: page problems: ${problems.join(' | ')}`);
   const r4 = x => Math.round(x * 1e4) / 1e4;
   for (const k of Object.keys(xs)) if (k !== 'level') xs[k] = xs[k].map(r4);
+  for (const k of ['work', 'toFrame']) steps[k] = steps[k].map(r4);
+  const aheadSteps = steps.ahead.filter(Boolean).length;
+  const workerModel = aheadSteps > 0;
   return {
     median_ms: {
+      ...(workerModel ? { [`redraw_step_${model}`]: median(steps.work), [`redraw_step_input_to_frame_${model}`]: median(steps.toFrame) } : {}),
       [`redraw_amplitude_${model}`]: median(xs.work),
       [`redraw_sync_${model}`]: median(xs.sync),
       [`redraw_input_to_update_${model}`]: median(xs.toUpdate),
       [`redraw_input_to_frame_${model}`]: median(xs.toFrame),
     },
     samples_ms: {
+      ...(workerModel ? { [`redraw_step_${model}`]: steps.work, [`redraw_step_input_to_frame_${model}`]: steps.toFrame } : {}),
       [`redraw_amplitude_${model}`]: xs.work, [`redraw_sync_${model}`]: xs.sync,
       [`redraw_input_to_update_${model}`]: xs.toUpdate, [`redraw_input_to_frame_${model}`]: xs.toFrame,
     },
     // the page's cumulative marks inside update() (ms since its start), medians
+    stepsComputedAhead: `${aheadSteps} of ${steps.ahead.length}`,
     breakdown: Object.fromEntries([...new Set(marks.flatMap(Object.keys))].map(k => [k, r4(median(marks.map(m => m[k]).filter(Number.isFinite)))])),
     problems,
   };
@@ -483,6 +507,7 @@ try {
   const samples_ms = { ...api.samples_ms };
   const pageProblems = [...problems];
   const redrawBreakdown = {};
+  const stepsAhead = {};
   if (!SKIP_PAGE) {
     for (const model of REDRAW_MODELS) {
       log(`page redraw after an amplitude change (model ${model})…`);
@@ -490,6 +515,8 @@ try {
       Object.assign(median_ms, r.median_ms);
       Object.assign(samples_ms, r.samples_ms);
       redrawBreakdown[model] = r.breakdown;
+      stepsAhead[model] = r.stepsComputedAhead;
+      log(`  ${model}: one-step changes found computed ahead: ${r.stepsComputedAhead}`);
       pageProblems.push(...r.problems);
     }
   }
@@ -553,6 +580,7 @@ try {
     samples_ms,
     growth: api.growth,
     redraw_breakdown_ms: redrawBreakdown,
+    redraw_steps_computed_ahead: stepsAhead,
     whatif,
   };
 } finally {

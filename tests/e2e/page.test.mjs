@@ -448,6 +448,55 @@ test('a fast drag of the amplitude: every update shows the inputs of its own ans
   await page.close();
 });
 
+test('a step of the amplitude slider takes the answer its worker computed ahead, the same as a fresh page\'s, and never one for other inputs', async () => {
+  // the physical configuration (the default model) computes in a worker, which computes the
+  // slider's neighbouring steps while the page is still (WorkerBackend.speculate)
+  const shown = page => page.evaluate(() => {
+    const h = window.vitreousTest;
+    return { A: h.inputs().amplitude_deg, energy: Array.from(h.chart('energy').data[1]), traction: Array.from(h.chart('traction').data[1] || []) };
+  });
+  const fresh = async query => {
+    const { page, problems } = await openPage(browser, SMALL_SWEEP + '&' + query);
+    const r = { ...(await shown(page)), eye: (await canvasStats(page, eyePlot)).hash };
+    noProblems(problems, 'fresh page ' + query);
+    await page.close();
+    return r;
+  };
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=20');
+  const step = async () => {
+    await page.waitForFunction(() => window.vitreousTest.stats.speculated >= 2, null, { timeout: 30000 });
+    await page.waitForTimeout(300);
+    const before = await page.evaluate(() => window.vitreousTest.stats);
+    const n = await perfCount(page);
+    await page.focus('#amp-range');
+    await page.keyboard.press('ArrowRight');
+    await waitUpdate(page, n);
+    const after = await page.evaluate(() => window.vitreousTest.stats);
+    await page.waitForTimeout(500);
+    return { ...(await shown(page)), eye: (await canvasStats(page, eyePlot)).hash, hit: after.speculationHits - before.speculationHits, built: after.solversCreated - before.solversCreated };
+  };
+  const first = await step();
+  assert.equal(first.A, 20.5, 'one step of 0.5°');
+  assert.equal(first.hit, 1, 'the step found its amplitude computed ahead');
+  assert.equal(first.built, 0, 'no basis built');
+  const ref = await fresh('A=20.5');
+  assert.deepEqual(first.energy, ref.energy, 'G(t) as a fresh page computes it');
+  assert.deepEqual(first.traction, ref.traction, 'the tractions as a fresh page computes them');
+  assert.equal(first.eye, ref.eye, 'the eye section as a fresh page draws it');
+  // a what-if of the same basis (the damping): what was computed ahead for the old damping is dropped
+  const m = await perfCount(page);
+  await page.click('#advanced summary');
+  await setValue(page, '#adv-damping', 0.5);
+  await waitUpdate(page, m);
+  const second = await step();
+  assert.equal(second.A, 21);
+  const ref2 = await fresh('A=21&mu=0.5');
+  assert.deepEqual(second.energy, ref2.energy, 'G(t) for the new damping');
+  assert.equal(second.eye, ref2.eye, 'the eye section for the new damping');
+  noProblems(problems, 'slider steps');
+  await page.close();
+});
+
 test('a new amplitude moves the current-point markers and repaints only the charts whose data changed', async () => {
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=30');
   await page.waitForFunction(() => document.body.dataset.sweep === 'done', null, { timeout: 120000 });

@@ -209,6 +209,16 @@ export class App {
     cur.shown.forEach((s, i) => s.backend.prefetch(inputs.amplitude_deg, i === 0 ? eyeAsk(this, s.backend) : null));
     return cur.shown.every(s => s.backend.where === 'worker');
   }
+  /**
+   * The shown workers compute the amplitudes one slider step either side of the one on screen
+   * ahead of time (Backend.speculate): the steps an arrow key or a slow drag takes next.
+   */
+  speculate() {
+    const el = byId('amp-range', HTMLInputElement), A = this.cur.inputs.amplitude_deg;
+    const step = Number(el.step), lo = Number(el.min), hi = Number(el.max), k = (A - lo) / step;
+    const near = [lo + step * (Math.ceil(k - 1e-9) - 1), lo + step * (Math.floor(k + 1e-9) + 1)].filter(x => x >= lo && x <= hi);
+    this.cur.shown.forEach((s, i) => s.backend.speculate(near, i === 0 ? eyeAsk(this, s.backend) : null));
+  }
   runPending() { this.raf = 0; const l = this.pending; this.pending = 0; if (l) this.update(l); }
   basesCached() {
     try { return this.state.models.every(m => this.compute.isCached(this.inputsFor(m), this.state.view.compute === 'worker')); } catch { return false; }
@@ -355,7 +365,7 @@ export class App {
     this.perf.updates.push(rec);
     this.perf.count++;
     if (this.perf.updates.length > 200) this.perf.updates.shift();
-    if (solverChanged || level >= LEVEL.AMPLITUDE) setTimeout(() => this.card.compute(), 0);
+    if (solverChanged || level >= LEVEL.AMPLITUDE) { setTimeout(() => this.card.compute(), 0); if (!this.playback.playing) this.speculate(); }
     if (first && !this.ready) {
       this.perf.loadMs = performance.now();
       this.perf.firstUpdateMs = dt;

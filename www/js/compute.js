@@ -27,6 +27,19 @@ import { clone } from './catalog.js';
 export const TRACTION_POINTS = 121, TRACTION_SAMPLES = 134;
 
 /**
+ * A worker's answers kept per basis: the amplitude on screen, the two the slider steps to from
+ * it (WorkerBackend.speculate) and the last ones left (≈ 0.6 MB each for the physical
+ * configuration, its field included).
+ */
+const MEMO_AMPLITUDES = 6;
+/**
+ * How long the page must be still before a worker computes the neighbouring steps: longer than
+ * the gaps between a drag's input events (one frame) and a held key's repeats (≈ 33 ms), so a
+ * drag's own requests never queue behind a speculation.
+ */
+const SPECULATION_DELAY_MS = 150;
+
+/**
  * @typedef {object} Backend
  * @property {'main' | 'worker'} where
  * @property {GeometryReport} geometry
@@ -39,6 +52,10 @@ export const TRACTION_POINTS = 121, TRACTION_SAMPLES = 134;
  * @property {(A: number, ask: import('./messages.js').FieldAsk | null) => void} prefetch  asks for A's
  *   results at once where that overlaps other work (a worker computes while the page waits for its
  *   frame; the update then takes the same answer); this thread computes them in the update instead
+ * @property {(amplitudes: number[], ask: import('./messages.js').FieldAsk | null) => void} speculate
+ *   computes these amplitudes' results (the slider's neighbouring steps) once the page has been
+ *   still a moment, so that a step there finds them in (a worker only: on this thread they would
+ *   block the input they were meant to speed up)
  * @property {(A: number) => import('../pkg/vitreous.js').EnergyReleaseReport | Promise<import('../pkg/vitreous.js').EnergyReleaseReport>} energy  G(t) alone at A
  *   (from the results when they are in; the result card's other models need no more)
  * @property {(A: number, t: number, q: string, nr: number, nphi: number) => FieldFrame | Promise<FieldFrame>} field
@@ -77,6 +94,7 @@ class MainBackend {
     return r;
   }
   prefetch() { /* computed in the update's frame: here it would only block the input event */ }
+  speculate() { /* a few ms in the update's frame: ahead of time it would only block inputs */ }
   /** @param {number} A */
   energy(A) { const r = this.memo.get(A); return r ? r.energy : this.solver.energyRelease(A); }
   /** Takes inputs of the same basis (their saccade, bond energy or damping differ). @param {Inputs} inputs */
@@ -98,8 +116,11 @@ class MainBackend {
 
 /** A Solver in a worker of its own. */
 class WorkerBackend {
-  /** @param {WebAssembly.Module} module @param {Inputs} inputs @param {(stage: string, fraction: number | null) => void} onStage */
-  constructor(module, inputs, onStage) {
+  /**
+   * @param {WebAssembly.Module} module @param {Inputs} inputs @param {(stage: string, fraction: number | null) => void} onStage
+   * @param {{speculated: number, speculationHits: number}} stats  counts the amplitudes computed ahead and those the page then took
+   */
+  constructor(module, inputs, onStage, stats) {
     /** @type {'worker'} */
     this.where = 'worker';
     this.worker = makeWorker('solver-worker');
@@ -126,10 +147,14 @@ class WorkerBackend {
       this.buildMs = performance.now() - t0;
       return this;
     });
-    /** @type {Map<number, Promise<Results>>} */
+    /**
+     * The last few amplitudes' answers, each with the field that came with it (if asked), in
+     * the order of their last use.
+     * @type {Map<number, {results: Promise<Results>, field: import('./messages.js').SentField | null, speculative: boolean}>}
+     */
     this.memo = new Map();
-    /** @type {{amplitude_deg: number, sent: import('./messages.js').SentField} | null} the field that came with the last results */
-    this.sentField = null;
+    this.speculation = 0;
+    this.stats = stats;
   }
   /**
    * Sends a request (with a fresh id) and resolves with the worker's reply to it.
@@ -140,25 +165,36 @@ class WorkerBackend {
     req.id = ++this.id;
     return new Promise((resolve, reject) => { this.pending.set(req.id, { resolve: m => resolve(/** @type {Replies[R['type']]} */ (m)), reject }); this.worker.postMessage(req); });
   }
-  /** @param {number} A @param {import('./messages.js').FieldAsk | null} [ask] @returns {Promise<Results>} */
-  results(A, ask = null) {
-    let r = this.memo.get(A);
-    if (!r) {
+  /**
+   * A's memo entry (the most recently used one now), asked of the worker if there is none.
+   * @param {number} A @param {import('./messages.js').FieldAsk | null} ask @param {boolean} speculative
+   */
+  entry(A, ask, speculative) {
+    let e = this.memo.get(A);
+    if (e) {
+      this.memo.delete(A);
+      if (e.speculative && !speculative) { e.speculative = false; this.stats.speculationHits++; }
+    } else {
       const inputsKey = this.inputsKey;
-      r = this.ask({ type: 'results', id: 0, amplitude_deg: A, points: TRACTION_POINTS, samples: TRACTION_SAMPLES, field: ask }).then(m => {
+      /** @type {{field: import('./messages.js').SentField | null}} */
+      const sent = { field: null };
+      const results = this.ask({ type: 'results', id: 0, amplitude_deg: A, points: TRACTION_POINTS, samples: TRACTION_SAMPLES, field: ask }).then(m => {
         // (not when other inputs were adopted while the worker computed it)
-        if (m.field && inputsKey === this.inputsKey) this.sentField = { amplitude_deg: A, sent: m.field };
+        if (inputsKey === this.inputsKey) sent.field = m.field;
         return { sac: m.sac, resp: m.resp, energy: m.energy, traction: m.traction };
       });
-      this.memo.set(A, r);
-      if (this.memo.size > 4) this.memo.delete(this.memo.keys().next().value);
+      e = Object.assign(sent, { results, speculative });
+      if (this.memo.size >= MEMO_AMPLITUDES) this.memo.delete(/** @type {number} */ (this.memo.keys().next().value));
     }
-    return r;
+    this.memo.set(A, e);
+    return e;
   }
+  /** @param {number} A @param {import('./messages.js').FieldAsk | null} [ask] @returns {Promise<Results>} */
+  results(A, ask = null) { return this.entry(A, ask, false).results; }
   /** @param {number} A */
   energy(A) {
-    const r = this.memo.get(A);
-    return r ? r.then(x => x.energy) : this.ask({ type: 'energy', id: 0, amplitude_deg: A }).then(m => m.energy);
+    const e = this.memo.get(A);
+    return e ? e.results.then(x => x.energy) : this.ask({ type: 'energy', id: 0, amplitude_deg: A }).then(m => m.energy);
   }
   /**
    * Only while the worker is idle: during a drag the update's own request for the latest
@@ -167,7 +203,25 @@ class WorkerBackend {
    */
   prefetch(A, ask) {
     if (this.pending.size) return;
-    Promise.resolve(this.results(A, ask)).catch(() => { /* the update asks again and says why */ });
+    this.results(A, ask).catch(() => { /* the update asks again and says why */ });
+  }
+  /**
+   * After SPECULATION_DELAY_MS without another call, and one amplitude at a time while the worker
+   * has nothing else to do: a request of the page's then waits for one amplitude's work at most.
+   * @param {number[]} amplitudes @param {import('./messages.js').FieldAsk | null} ask
+   */
+  speculate(amplitudes, ask) {
+    clearTimeout(this.speculation);
+    const inputsKey = this.inputsKey;
+    const next = () => {
+      if (inputsKey !== this.inputsKey || this.pending.size) return;
+      const A = amplitudes.find(a => !this.memo.has(a));
+      if (A === undefined) return;
+      this.stats.speculated++;
+      const e = this.entry(A, ask, true);
+      e.results.then(next, () => { if (this.memo.get(A) === e) this.memo.delete(A); });
+    };
+    this.speculation = window.setTimeout(next, SPECULATION_DELAY_MS);
   }
   /**
    * Takes inputs of the same basis: the worker adopts them before any later request (it handles
@@ -178,13 +232,12 @@ class WorkerBackend {
     if (key === this.inputsKey) return;
     this.inputsKey = key;
     this.memo.clear();
-    this.sentField = null;
     this.ask({ type: 'adopt', id: 0, inputs: clone(inputs) }).catch(() => { /* the next request reports it */ });
   }
   /** @param {number} A @param {number} t @param {string} q @param {number} nr @param {number} nphi @returns {Promise<FieldFrame>} */
   field(A, t, q, nr, nphi) {
-    const f = this.sentField;
-    if (f && f.amplitude_deg === A && f.sent.time_s === t && f.sent.quantity === q && f.sent.nr === nr && f.sent.nphi === nphi) return Promise.resolve(f.sent.frame);
+    const e = this.memo.get(A), f = e && e.field;
+    if (f && f.time_s === t && f.quantity === q && f.nr === nr && f.nphi === nphi) return Promise.resolve(f.frame);
     return this.ask({ type: 'field', id: 0, amplitude_deg: A, time_s: t, mode: 0, quantity: q, nr, nphi }).then(m => m.field);
   }
   /** @param {number} k @param {string} q @param {number} nr @param {number} nphi */
@@ -213,7 +266,7 @@ export class Compute {
     this.cache = new Map();
     /** @type {Map<string, {promise: Promise<Backend>, worker: WorkerBackend}>} bases being built in workers, by key */
     this.building = new Map();
-    this.stats = { solversCreated: 0, workerBuilds: 0, lastSolverMs: 0 };
+    this.stats = { solversCreated: 0, workerBuilds: 0, lastSolverMs: 0, speculated: 0, speculationHits: 0 };
     /** keys in use by the current view: never evicted */
     this.pinned = new Set();
   }
@@ -247,7 +300,7 @@ export class Compute {
     }
     const pending = this.building.get(key);
     if (pending) return pending.promise.then(b => { b.adopt(inp); return b; });
-    const w = new WorkerBackend(this.module, clone(inp), (stage, f) => this.opts.onStage && this.opts.onStage(inp.model, stage, f));
+    const w = new WorkerBackend(this.module, clone(inp), (stage, f) => this.opts.onStage && this.opts.onStage(inp.model, stage, f), this.stats);
     this.stats.workerBuilds++;
     const promise = w.ready.then(b => {
       this.building.delete(key);
