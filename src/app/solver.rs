@@ -154,9 +154,72 @@ pub fn check(inputs: &Inputs) -> Result<Problem> {
     Ok(problem)
 }
 
+/// How many symmetry families the inputs' basis solves (two for the physical configuration,
+/// whose centripetal load moves the second; one for every model without a mesh): where there are
+/// two, a browser can solve the second in another worker ([`SolverBuild`], [`other_family`]).
+pub fn family_count(inputs: &Inputs) -> Result<usize> {
+    let problem = check(inputs)?;
+    Ok(if problem.model.caps().uses_mesh { crate::fe::model::needed_families(&problem, &eye_of(&problem)?).len() } else { 1 })
+}
+
+/// The key a handed-over family is checked against: every input (ζ depends on the damping, ω on
+/// the moduli), so a family is taken only by a build of the very inputs it was solved for.
+fn family_key(inputs: &Inputs) -> Result<String> {
+    serde_json::to_string(inputs).map_err(|e| VitreousError::NonConvergence(format!("the inputs could not be written as a key: {e}")))
+}
+
+/// The second symmetry family of a finite-element basis (the one the saccade does not excite),
+/// as the numbers [`SolverBuild::finish`] takes ([`crate::fe::model::FamilyModes::encode`]).
+pub fn other_family(inputs: &Inputs) -> Result<Vec<f64>> {
+    let problem = check(inputs)?;
+    if !problem.model.caps().uses_mesh {
+        return Err(VitreousError::invalid("model", format!("the {} model has no symmetry families to solve apart", problem.model)));
+    }
+    let family = crate::fe::model::fe_family(&problem, &eye_of(&problem)?, crate::fe::assembly::Family::Other)?;
+    Ok(family.encode(&family_key(inputs)?))
+}
+
+/// A finite-element solver under way: the excited family solved, the other (if the basis has
+/// one) still to come — from another worker ([`other_family`]) or solved here at the end. The
+/// result is the same solver as [`Solver::new`]'s, to the last bit (tests/families.rs).
+pub struct SolverBuild {
+    inputs: Inputs,
+    problem: Problem,
+    build: crate::fe::model::FeBuild,
+}
+
+impl SolverBuild {
+    /// Validates `inputs` (a finite-element model) and solves its basis's excited family.
+    pub fn start(inputs: &Inputs) -> Result<Self> {
+        let problem = check(inputs)?;
+        if !problem.model.caps().uses_mesh {
+            return Err(VitreousError::invalid("model", format!("the {} model has no symmetry families to solve apart: build its Solver at once", problem.model)));
+        }
+        let mesh = crate::fe::mesh::Mesh::for_size(&eye_of(&problem)?, problem.fe.mesh_size)?;
+        let build = crate::fe::model::FeBuild::start(&problem, mesh, Some(crate::fe::assembly::Family::Excited))?;
+        Ok(Self { inputs: inputs.clone(), problem, build })
+    }
+
+    /// The solver, with `other` (numbers of [`other_family`] for the same inputs) or, without
+    /// it, the missing family solved here.
+    pub fn finish(self, other: Option<&[f64]>) -> Result<Solver> {
+        let given = match other {
+            Some(numbers) => vec![crate::fe::model::FamilyModes::decode(numbers, &family_key(&self.inputs)?)?],
+            None => Vec::new(),
+        };
+        let basis = self.build.finish(given)?.checked()?;
+        Solver::on(&self.inputs, self.problem, basis)
+    }
+}
+
+/// The eye of a checked problem, with its load.
+fn eye_of(problem: &Problem) -> Result<Eye> {
+    Ok(Eye::new(problem.lens_distance, problem.detachment, problem.metric)?.with_load(problem.load))
+}
+
 /// The modal basis of a checked problem, by model.
 pub fn modal_basis(problem: &Problem) -> Result<ModalBasis> {
-    let eye = Eye::new(problem.lens_distance, problem.detachment, problem.metric)?.with_load(problem.load);
+    let eye = eye_of(problem)?;
     let order = QuadratureOrder::default();
     let basis = match problem.model {
         ModelKind::Constrained => constrained_basis(&eye, &problem.material, problem.basis.v_n, problem.basis.v_j, order),
@@ -260,6 +323,11 @@ impl Solver {
     pub fn new(inputs: &Inputs) -> Result<Self> {
         let problem = check(inputs)?;
         let basis = modal_basis(&problem)?;
+        Self::on(inputs, problem, basis)
+    }
+
+    /// The solver of checked `inputs` on their basis.
+    fn on(inputs: &Inputs, problem: Problem, basis: ModalBasis) -> Result<Self> {
         let probe = ReleaseRateProbe::new(&basis, problem.release_rate, problem.domain_support)?;
         Ok(Self { inputs: inputs.clone(), problem, basis, probe, wall: Arc::default(), last_response: LastResponse::default() })
     }

@@ -74,60 +74,253 @@ fn representation(problem: &Problem) -> Representation {
 
 /// The basis on `mesh` (a mesh of explicit cell counts is smooth in δ).
 pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
-    let representation = representation(problem);
-    let material = problem.material;
-    let eye = mesh.eye;
-    let mesh = Arc::new(mesh);
-    // The centripetal load moves the other family, which is then always solved.
-    let families: &[Family] = match (problem.fe.families, eye.keeps_centripetal()) {
+    FeBuild::start(problem, mesh, None)?.finish(Vec::new())
+}
+
+/// The symmetry families a problem's basis needs: the excited one, and the other when asked for or
+/// when the centripetal load moves it (then always).
+pub fn needed_families(problem: &Problem, eye: &Eye) -> &'static [Family] {
+    match (problem.fe.families, eye.keeps_centripetal()) {
         (FeFamilies::Excited, false) => &[Family::Excited],
         _ => &[Family::Excited, Family::Other],
-    };
+    }
+}
+
+/// One symmetry family's part of a finite-element basis, over its own dofs: what the basis takes
+/// of it once solved ([`FeBuild::finish`]). Solved on a thread of its own natively, or in a
+/// second browser worker, which hands it over as numbers ([`FamilyModes::encode`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FamilyModes {
+    pub family: Family,
+    /// The family's dof count: every mode's coefficients are that long.
+    dof_count: usize,
+    /// The dimension of its zero-energy kernel ([`kernel_dimension`]).
+    kernel: usize,
+    /// Its modes in the eigensolver's order, the static correction last; coefficients of unit
+    /// mass on the whole section.
+    modes: Vec<Mode>,
+    /// 2 c_iᵀK2 c_j of its modes' coefficients c (row-major, one way: the basis symmetrises it).
+    coupling: Vec<f64>,
+}
+
+/// The first number of [`FamilyModes::encode`]'s form (a reader of another form refuses it).
+const FAMILY_FORM: f64 = 1.0;
+/// Numbers before the modes: the form, the family, its dof count, its kernel, its mode count and
+/// the key's hash in two 32-bit halves.
+const FAMILY_HEADER: usize = 7;
+/// Numbers of one mode before its coefficients.
+const MODE_SCALARS: usize = 10;
+
+impl FamilyModes {
+    /// As numbers, for a browser worker to hand over (a Float64Array): the header
+    /// ([`FAMILY_HEADER`]), each mode's scalars and coefficients, then the coupling. `key` names
+    /// the inputs it was solved for; [`FamilyModes::decode`] takes it back only for the same key.
+    pub fn encode(&self, key: &str) -> Vec<f64> {
+        let hash = fnv1a(key);
+        let mut out = vec![FAMILY_FORM, family_number(self.family), self.dof_count as f64, self.kernel as f64, self.modes.len() as f64, (hash >> 32) as f64, (hash & 0xFFFF_FFFF) as f64];
+        for m in &self.modes {
+            let flag = |b: bool| if b { 1.0 } else { 0.0 };
+            out.extend([m.omega, m.zeta, m.participation, m.centripetal_participation, m.stiffness_attached, m.stiffness_detached, m.rayleigh_quotient, flag(m.symmetric), flag(m.dominant.field == Component::Radial), flag(m.static_correction)]);
+            out.extend(&m.coefficients);
+        }
+        out.extend(&self.coupling);
+        out
+    }
+
+    /// The family [`FamilyModes::encode`] wrote for the same `key`; an error for numbers of
+    /// another form, length or key, or any that is not finite.
+    pub fn decode(numbers: &[f64], key: &str) -> Result<Self> {
+        let refuse = |why: &str| Err(VitreousError::invalid("family", format!("the symmetry family handed over cannot be used: {why}")));
+        if numbers.len() < FAMILY_HEADER || numbers[0] != FAMILY_FORM {
+            return refuse("it is not in this solver's form");
+        }
+        if !numbers.iter().all(|x| x.is_finite()) {
+            return refuse("it holds a number that is not finite");
+        }
+        let count = |x: f64| (x >= 0.0 && x.fract() == 0.0 && x <= numbers.len() as f64).then_some(x as usize);
+        let (Some(dof_count), Some(kernel), Some(n)) = (count(numbers[2]), count(numbers[3]), count(numbers[4])) else {
+            return refuse("its counts are not counts");
+        };
+        let family = match numbers[1] {
+            0.0 => Family::Excited,
+            1.0 => Family::Other,
+            _ => return refuse("it names no family"),
+        };
+        let hash = fnv1a(key);
+        if (numbers[5], numbers[6]) != ((hash >> 32) as f64, (hash & 0xFFFF_FFFF) as f64) {
+            return refuse("it was solved for other inputs");
+        }
+        if numbers.len() != FAMILY_HEADER + n * (MODE_SCALARS + dof_count) + n * n {
+            return refuse("its length does not match its counts");
+        }
+        let flag = |x: f64| match x {
+            0.0 => Ok(false),
+            1.0 => Ok(true),
+            _ => Err(VitreousError::invalid("family", "the symmetry family handed over cannot be used: a flag is neither 0 nor 1")),
+        };
+        let mut modes = Vec::with_capacity(n);
+        for block in numbers[FAMILY_HEADER..FAMILY_HEADER + n * (MODE_SCALARS + dof_count)].chunks_exact(MODE_SCALARS + dof_count) {
+            let (v, coefficients) = block.split_at(MODE_SCALARS);
+            modes.push(Mode {
+                omega: v[0],
+                zeta: v[1],
+                participation: v[2],
+                centripetal_participation: v[3],
+                stiffness_attached: v[4],
+                stiffness_detached: v[5],
+                rayleigh_quotient: v[6],
+                symmetric: flag(v[7])?,
+                dominant: Dominant { field: if flag(v[8])? { Component::Radial } else { Component::Circumferential }, n: 0, j: 0 },
+                static_correction: flag(v[9])?,
+                coefficients: coefficients.to_vec(),
+            });
+        }
+        let coupling = numbers[numbers.len() - n * n..].to_vec();
+        Ok(Self { family, dof_count, kernel, modes, coupling })
+    }
+}
+
+fn family_number(family: Family) -> f64 {
+    match family {
+        Family::Excited => 0.0,
+        Family::Other => 1.0,
+    }
+}
+
+/// FNV-1a, 64 bits: a key's fingerprint in [`FamilyModes::encode`].
+fn fnv1a(key: &str) -> u64 {
+    key.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+/// A finite-element basis under way: its mesh and the families solved so far.
+pub struct FeBuild {
+    problem: Problem,
+    mesh: Arc<Mesh>,
+    representation: Representation,
+    needed: &'static [Family],
+    solved: Vec<FamilyModes>,
+    /// Every triangle's projections (the same for each family), from the first assembly.
+    projections: Arc<Vec<crate::fe::assembly::Projections>>,
+}
+
+impl FeBuild {
+    /// Solves the families of the problem's basis on `mesh`, or only `here` of them (at least one
+    /// family is solved here: the shapes' projections come from its assembly).
+    pub fn start(problem: &Problem, mesh: Mesh, here: Option<Family>) -> Result<Self> {
+        let needed = needed_families(problem, &mesh.eye);
+        let representation = representation(problem);
+        let mesh = Arc::new(mesh);
+        let families: Vec<Family> = needed.iter().copied().filter(|f| here.is_none_or(|h| h == *f)).collect();
+        if families.is_empty() {
+            return Err(VitreousError::invalid("fe_families", "this basis does not have the family asked to be solved here"));
+        }
+        let solve = |family: Family| solve_family(problem, &mesh, representation, family);
+        let mut solved: Vec<(FamilyModes, Arc<Vec<crate::fe::assembly::Projections>>)> = each_family(&families, &solve).into_iter().collect::<Result<_>>()?;
+        let projections = solved[0].1.clone();
+        Ok(Self { problem: problem.clone(), mesh, representation, needed, solved: solved.drain(..).map(|(f, _)| f).collect(), projections })
+    }
+
+    /// The families still to be solved.
+    pub fn missing(&self) -> Vec<Family> {
+        self.needed.iter().copied().filter(|f| !self.solved.iter().any(|s| s.family == *f)).collect()
+    }
+
+    /// The basis, taking `given` (families solved elsewhere for this problem and mesh) and solving
+    /// here whatever is still missing.
+    pub fn finish(mut self, given: Vec<FamilyModes>) -> Result<ModalBasis> {
+        for family in given {
+            if !self.missing().contains(&family.family) {
+                return Err(VitreousError::invalid("fe_families", format!("the {:?} family handed over is not one this basis still needs", family.family)));
+            }
+            let dofs = DofMap::new(&self.mesh, self.representation, family.family, self.problem.detached_wall, self.problem.interface_radial);
+            if family.dof_count != dofs.count || family.modes.iter().any(|m| m.coefficients.len() != dofs.count) {
+                return Err(VitreousError::invalid("fe_families", format!("the {:?} family handed over has {} dofs where this mesh has {}: it was solved for other inputs", family.family, family.dof_count, dofs.count)));
+            }
+            self.solved.push(family);
+        }
+        let rest = self.missing();
+        let solve = |family: Family| solve_family(&self.problem, &self.mesh, self.representation, family).map(|(f, _)| f);
+        let more: Vec<FamilyModes> = each_family(&rest, &solve).into_iter().collect::<Result<_>>()?;
+        self.solved.extend(more);
+        // the needed order (the excited family's block first), whatever the order of arrival
+        self.solved.sort_by_key(|f| self.needed.iter().position(|n| *n == f.family));
+        Ok(self.combine())
+    }
+
+    /// The basis of the solved families: their blocks side by side, the modes ascending in ω.
+    fn combine(self) -> ModalBasis {
+        let problem = &self.problem;
+        let mut blocks = Vec::new();
+        let mut offset = 0;
+        for f in &self.solved {
+            blocks.push((DofMap::new(&self.mesh, self.representation, f.family, problem.detached_wall, problem.interface_radial), offset));
+            offset += f.dof_count;
+        }
+        let dimension = offset;
+        // (family, index in it) of each mode, and the modes on the whole coefficient vector
+        let mut modes: Vec<(usize, usize, Mode)> = Vec::new();
+        for (k, (f, (_, offset))) in self.solved.iter().zip(&blocks).enumerate() {
+            for (i, m) in f.modes.iter().enumerate() {
+                let mut coefficients = vec![0.0; dimension];
+                coefficients[*offset..*offset + f.dof_count].copy_from_slice(&m.coefficients);
+                modes.push((k, i, Mode { coefficients, ..m.clone() }));
+            }
+        }
+        modes.sort_by(|a, b| a.2.omega.total_cmp(&b.2.omega));
+        // k̃2 between the modes (in their order), ΦᵀK2Φ over the whole section: within a family its
+        // block, across the families 0 (their fields are of opposite parity in φ)
+        let one_way = DMatrix::from_fn(modes.len(), modes.len(), |i, j| {
+            let ((fi, a, _), (fj, b, _)) = (&modes[i], &modes[j]);
+            if fi == fj { self.solved[*fi].coupling[a * self.solved[*fi].modes.len() + b] } else { 0.0 }
+        });
+        // symmetric as K2 is (its large incompressible part leaves ~1e-8 of rounding between the two ways)
+        let detached_coupling = Some(one_way.symmetric_part());
+        let kernel_dimension = self.solved.iter().map(|f| f.kernel).sum();
+        let eye = self.mesh.eye;
+        let shapes = FeSpace { mesh: self.mesh, representation: self.representation, families: blocks, extension_width: extension_width(&eye), projections: self.projections, detached_wall: problem.detached_wall };
+        ModalBasis { model: problem.model, eye, material: problem.material, shapes: Arc::new(shapes), modes: modes.into_iter().map(|(_, _, m)| m).collect(), kernel_dimension, detached_coupling }
+    }
+}
+
+/// One symmetry family of the problem's basis on `eye`, solved on its own mesh (what the page's
+/// second worker computes while the first solves the other: [`FeBuild::start`]).
+pub fn fe_family(problem: &Problem, eye: &Eye, family: Family) -> Result<FamilyModes> {
+    if !needed_families(problem, eye).contains(&family) {
+        return Err(VitreousError::invalid("fe_families", format!("this basis has no {family:?} family to solve")));
+    }
+    let mesh = Mesh::for_size(eye, problem.fe.mesh_size)?;
+    solve_family(problem, &mesh, representation(problem), family).map(|(f, _)| f)
+}
+
+/// One family's dofs, matrices and lowest modes on `mesh`, as [`FamilyModes`], with the
+/// triangles' projections of its assembly.
+fn solve_family(problem: &Problem, mesh: &Mesh, representation: Representation, family: Family) -> Result<(FamilyModes, Arc<Vec<crate::fe::assembly::Projections>>)> {
+    let material = problem.material;
     let null_space = representation == Representation::Cartesian && material.detached_law == DetachedLaw::Shear;
     let shift = SHIFT_FRACTION * material.g1.min(material.g2) / material.rho1.max(material.rho2);
-    // One family's dofs, kernel dimension, matrices and modes.
-    let solve = |family: Family| -> Result<(DofMap, usize, System, crate::fe::eigen::Eigenpairs)> {
-        let dofs = DofMap::new(&mesh, representation, family, problem.detached_wall, problem.interface_radial);
-        let kernel = if null_space { kernel_dimension(&mesh, &dofs, problem.detached_wall) } else { 0 };
-        let system = assemble(&mesh, &material, dofs.clone())?;
-        let count = problem.fe.modes.min(dofs.count.saturating_sub(1)).max(1);
-        let load = Some(driving_load(&system)).filter(|l| l.iter().any(|&x| x != 0.0));
-        let pairs = lowest_modes(&system.stiffness(), system.mass(), count, shift, null_space, load)?;
-        Ok((dofs, kernel, system, pairs))
-    };
-    let families: Vec<_> = each_family(families, &solve).into_iter().collect::<Result<_>>()?;
-    let mut blocks = Vec::new();
-    let mut offset = 0;
-    let mut kernel = 0;
-    let mut solved: Vec<(System, crate::fe::eigen::Eigenpairs, usize)> = Vec::new();
-    for (dofs, family_kernel, system, pairs) in families {
-        kernel += family_kernel;
-        let count = dofs.count;
-        blocks.push((dofs, offset));
-        solved.push((system, pairs, offset));
-        offset += count;
-    }
-    let dimension = offset;
+    let dofs = DofMap::new(mesh, representation, family, problem.detached_wall, problem.interface_radial);
+    let kernel = if null_space { kernel_dimension(mesh, &dofs, problem.detached_wall) } else { 0 };
+    let system = assemble(mesh, &material, dofs.clone())?;
+    let count = problem.fe.modes.min(dofs.count.saturating_sub(1)).max(1);
+    let load = Some(driving_load(&system)).filter(|l| l.iter().any(|&x| x != 0.0));
+    let pairs = lowest_modes(&system.stiffness(), system.mass(), count, shift, null_space, load)?;
     // Half-section vectors x have unit mass on the half; the whole section's unit-mass mode is
     // x/√2 there and its mirror image, so P = 2 Pᵀ(x/√2) and k̃ = xᵀKx.
-    let mut modes = Vec::new();
-    for (system, pairs, offset) in &solved {
-        let correction = pairs.static_correction.iter().map(|c| (&c.value, &c.energies, &c.vector, true));
-        let kept = pairs.values.iter().zip(&pairs.energies).zip(&pairs.vectors).map(|((l, e), x)| (l, e, x, false));
-        for (lambda, energies, x, static_correction) in kept.chain(correction) {
+    let excited = family == Family::Excited;
+    let correction = pairs.static_correction.iter().map(|c| (&c.value, &c.energies, &c.vector, true));
+    let kept = pairs.values.iter().zip(&pairs.energies).zip(&pairs.vectors).map(|((l, e), x)| (l, e, x, false));
+    let modes: Vec<Mode> = kept
+        .chain(correction)
+        .map(|(lambda, energies, x, static_correction)| {
             let omega = lambda.sqrt();
             let [k1, k2] = [energies[0], energies[1]];
             let largest = x.iter().copied().fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
             let sign = if largest < 0.0 { -1.0 } else { 1.0 };
             let scale = sign / std::f64::consts::SQRT_2;
-            let mut coefficients = vec![0.0; dimension];
-            for (k, v) in x.iter().enumerate() {
-                coefficients[offset + k] = scale * v;
-            }
-            let excited = system.dofs.family == Family::Excited;
-            let driven = 2.0 * scale * x.iter().zip(driving_load(system)).map(|(a, b)| a * b).sum::<f64>();
+            let coefficients: Vec<f64> = x.iter().map(|v| scale * v).collect();
+            let driven = 2.0 * scale * x.iter().zip(driving_load(&system)).map(|(a, b)| a * b).sum::<f64>();
             let (participation, centripetal_participation) = if excited { (driven, 0.0) } else { (0.0, driven) };
-            modes.push(Mode {
+            Mode {
                 omega,
                 zeta: damping_ratio(&material, k1, k2, omega),
                 participation,
@@ -136,18 +329,16 @@ pub fn fe_basis_on(problem: &Problem, mesh: Mesh) -> Result<ModalBasis> {
                 stiffness_detached: k2,
                 rayleigh_quotient: *lambda,
                 symmetric: excited,
-                dominant: Dominant { field: dominant_component(&mesh, &system.dofs, x), n: 0, j: 0 },
+                dominant: Dominant { field: dominant_component(mesh, &dofs, x), n: 0, j: 0 },
                 coefficients,
                 static_correction,
-            });
-        }
-    }
-    modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
-    let extension_width = extension_width(&eye);
-    let projections = solved[0].0.projections.clone();
-    let detached_coupling = Some(detached_coupling(&modes, &solved));
-    let shapes = FeSpace { mesh, representation, families: blocks, extension_width, projections, detached_wall: problem.detached_wall };
-    Ok(ModalBasis { model: problem.model, eye, material, shapes: Arc::new(shapes), modes, kernel_dimension: kernel, detached_coupling })
+            }
+        })
+        .collect();
+    // within the family 2 cᵀK2c′ of the half-section coefficients c = ±x/√2 (the mirror half adds as much)
+    let stiffened: Vec<Vec<f64>> = modes.iter().map(|m| symmetric_product(system.stiffness()[1], &m.coefficients)).collect();
+    let coupling = modes.iter().flat_map(|a| stiffened.iter().map(|b| 2.0 * dot(&a.coefficients, b))).collect();
+    Ok((FamilyModes { family, dof_count: dofs.count, kernel, modes, coupling }, system.projections.clone()))
 }
 
 /// `solve` of each family: natively the two families on threads of their own (they share only the
@@ -162,20 +353,6 @@ fn each_family<T: Send>(families: &[Family], solve: &(dyn Fn(Family) -> T + Sync
         });
     }
     families.iter().map(|&f| solve(f)).collect()
-}
-
-/// k̃2 between the modes (in their order), ΦᵀK2Φ over the whole section: within a family
-/// 2 cᵀK2c′ of their half-section coefficients c = ±x/√2 (the mirror half adds as much), across
-/// the families 0 (their fields are of opposite parity in φ).
-fn detached_coupling(modes: &[Mode], solved: &[(System, crate::fe::eigen::Eigenpairs, usize)]) -> DMatrix<f64> {
-    let block = |mode: &Mode| solved.iter().find(|(system, _, _)| (system.dofs.family == Family::Excited) == mode.symmetric).expect("a mode's family was solved");
-    fn part<'m>(mode: &'m Mode, (system, _, offset): &(System, crate::fe::eigen::Eigenpairs, usize)) -> &'m [f64] {
-        &mode.coefficients[*offset..*offset + system.dofs.count]
-    }
-    let stiffened: Vec<Vec<f64>> = modes.iter().map(|m| symmetric_product(block(m).0.stiffness()[1], part(m, block(m)))).collect();
-    let one_way = DMatrix::from_fn(modes.len(), modes.len(), |i, j| if modes[i].symmetric == modes[j].symmetric { 2.0 * dot(part(&modes[i], block(&modes[i])), &stiffened[j]) } else { 0.0 });
-    // symmetric as K2 is (its large incompressible part leaves ~1e-8 of rounding between the two ways)
-    one_way.symmetric_part()
 }
 
 /// u or v, whichever carries more of the mode's nodal values (in the polar frame at each node).
