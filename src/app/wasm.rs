@@ -166,6 +166,45 @@ pub fn js_saccade_caveats(#[wasm_bindgen(unchecked_param_type = "Inputs")] input
     Ok(solver::saccade_caveats(&inputs))
 }
 
+/// How many symmetry families the inputs' basis solves ([`solver::family_count`]): where two (the
+/// physical configuration), the page solves the second in a worker of its own (`otherFamily`)
+/// while its solver worker solves the first (`SolverBuild`).
+#[wasm_bindgen(js_name = familyCount)]
+pub fn js_family_count(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<u32, JsValue> {
+    let inputs = parse_inputs(inputs)?;
+    solver::family_count(&inputs).map(|n| n as u32).map_err(js_error)
+}
+
+/// The second symmetry family of the inputs' finite-element basis, as the numbers
+/// `SolverBuild.finish` takes for the same inputs.
+#[wasm_bindgen(js_name = otherFamily)]
+pub fn js_other_family(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<Vec<f64>, JsValue> {
+    let inputs = parse_inputs(inputs)?;
+    solver::other_family(&inputs).map_err(js_error)
+}
+
+/// A finite-element Solver under way: the constructor solves the basis's excited family;
+/// `finish` takes the other family from `otherFamily` (another worker's, for the same inputs) or,
+/// without it, solves it, and gives the Solver — the same as `new Solver(inputs)` to the last bit.
+#[wasm_bindgen(js_name = SolverBuild)]
+pub struct WasmSolverBuild {
+    inner: solver::SolverBuild,
+}
+
+#[wasm_bindgen(js_class = SolverBuild)]
+impl WasmSolverBuild {
+    #[wasm_bindgen(constructor)]
+    pub fn new(#[wasm_bindgen(unchecked_param_type = "Inputs")] inputs: JsValue) -> Result<WasmSolverBuild, JsValue> {
+        let inputs = parse_inputs(inputs)?;
+        Ok(Self { inner: solver::SolverBuild::start(&inputs).map_err(js_error)? })
+    }
+
+    /// The Solver (this build is used up).
+    pub fn finish(self, other: Option<Vec<f64>>) -> Result<WasmSolver, JsValue> {
+        Ok(WasmSolver { inner: self.inner.finish(other.as_deref()).map_err(js_error)?, grid: RefCell::new(None) })
+    }
+}
+
 /// The key of the inputs' modal basis: inputs with equal keys share one basis (`Solver.adopt`),
 /// however their saccade, bond energy and damping differ.
 #[wasm_bindgen(js_name = basisKey)]

@@ -448,6 +448,40 @@ test('a fast drag of the amplitude: every update shows the inputs of its own ans
   await page.close();
 });
 
+test('the physical configuration\'s basis is built by two workers, one family each, and answers as one Solver built at once; without the second family the build solves it itself', async () => {
+  const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=20&delta=0.3');
+  await settled(page);
+  const r = await page.evaluate(async () => {
+    const h = window.vitreousTest;
+    const inputs = h.inputs();
+    const physical = h.answers().find(a => a.model === 'physical');
+    const v = await import('./pkg/vitreous.js');
+    const model = v.configure({ ...inputs, model: 'fe' }, 'physical');
+    const whole = new v.Solver(model);
+    const g = whole.energyRelease(20).g_max_j_m2;
+    whole.free();
+    // the worker's protocol with a second family that never came (the helper failed): it solves it
+    const w = new Worker(new URL('js/solver-worker.js', location.href), { type: 'module' });
+    const reply = type => new Promise(resolve => { const on = ev => { if (ev.data.type === type || ev.data.type === 'error') { w.removeEventListener('message', on); resolve(ev.data); } }; w.addEventListener('message', on); });
+    const built = reply('built');
+    w.postMessage({ type: 'build', id: 1, module: null, inputs: model, split: true });
+    w.postMessage({ type: 'family', id: 2, other: null });
+    const b = await built;
+    const energy = reply('energy');
+    w.postMessage({ type: 'energy', id: 3, amplitude_deg: 20 });
+    const e = await energy;
+    w.terminate();
+    return { handed: h.stats.familiesHandedOver, shown: physical && physical.g_max_j_m2, whole: g, alone: e.energy ? e.energy.g_max_j_m2 : e.error, built: b.type, handedOver: b.handedOver };
+  });
+  assert.ok(r.handed >= 1, `a build took its second family from another worker: ${r.handed}`);
+  assert.equal(r.shown, r.whole, 'the split build\'s G max is the one-Solver build\'s to the last bit');
+  assert.equal(r.built, 'built');
+  assert.equal(r.handedOver, false, 'the fallback build solved the second family itself');
+  assert.equal(r.alone, r.whole, 'without the second family the build solves it: the same G max');
+  noProblems(problems, 'split build');
+  await page.close();
+});
+
 test('a step of the amplitude slider takes the answer its worker computed ahead, the same as a fresh page\'s, and never one for other inputs', async () => {
   // the physical configuration (the default model) computes in a worker, which computes the
   // slider's neighbouring steps while the page is still (WorkerBackend.speculate)
@@ -464,6 +498,7 @@ test('a step of the amplitude slider takes the answer its worker computed ahead,
   };
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=20');
   const step = async () => {
+    await settled(page); // the card's other models' bases built
     await page.waitForFunction(() => window.vitreousTest.stats.speculated >= 2, null, { timeout: 30000 });
     await page.waitForTimeout(300);
     const before = await page.evaluate(() => window.vitreousTest.stats);

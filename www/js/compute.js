@@ -16,7 +16,7 @@ import { clone } from './catalog.js';
 /** @typedef {import('../pkg/vitreous.js').Quantity} Quantity */
 /** @typedef {import('./messages.js').SolverWorkerRequest} SolverWorkerRequest */
 /** @typedef {import('./messages.js').SolverWorkerMessage} SolverWorkerMessage */
-/** The solver worker's reply to each kind of request. @typedef {{build: import('./messages.js').BuiltMessage, adopt: import('./messages.js').AdoptedMessage, results: import('./messages.js').ResultsMessage, field: import('./messages.js').FieldMessage, gmax: import('./messages.js').GMaxMessage, energy: import('./messages.js').EnergyMessage}} Replies */
+/** The solver worker's reply to each kind of request. @typedef {{build: import('./messages.js').BuiltMessage, adopt: import('./messages.js').AdoptedMessage, results: import('./messages.js').ResultsMessage, field: import('./messages.js').FieldMessage, gmax: import('./messages.js').GMaxMessage, energy: import('./messages.js').EnergyMessage, 'other-family': import('./messages.js').OtherFamilyMessage, family: never}} Replies */
 /** @typedef {{sac: import('../pkg/vitreous.js').SaccadeReport, resp: import('../pkg/vitreous.js').ResponseReport, energy: import('../pkg/vitreous.js').EnergyReleaseReport, traction: import('../pkg/vitreous.js').TractionReport}} Results */
 
 /**
@@ -118,9 +118,10 @@ class MainBackend {
 class WorkerBackend {
   /**
    * @param {WebAssembly.Module} module @param {Inputs} inputs @param {(stage: string, fraction: number | null) => void} onStage
-   * @param {{speculated: number, speculationHits: number}} stats  counts the amplitudes computed ahead and those the page then took
+   * @param {{speculated: number, speculationHits: number, familiesHandedOver: number}} stats  counts the amplitudes computed ahead and those the page then took, and the builds that took a family from a second worker
+   * @param {boolean} split  the basis has two symmetry families: a second worker solves the other one meanwhile
    */
-  constructor(module, inputs, onStage, stats) {
+  constructor(module, inputs, onStage, stats, split) {
     /** @type {'worker'} */
     this.where = 'worker';
     this.worker = makeWorker('solver-worker');
@@ -140,8 +141,11 @@ class WorkerBackend {
     this.worker.onerror = e => { for (const p of this.pending.values()) p.reject(new Error('the solver worker failed: ' + (e.message || 'it could not load'))); this.pending.clear(); };
     const t0 = performance.now();
     this.inputsKey = JSON.stringify(inputs);
+    /** @type {Worker | null} solves the second family of a split build, then goes */
+    this.helper = split ? this.otherFamily(module, inputs) : null;
     /** @type {Promise<WorkerBackend>} */
-    this.ready = this.ask({ type: 'build', id: 0, module, inputs }).then(m => {
+    this.ready = this.ask({ type: 'build', id: 0, module, inputs, split }).then(m => {
+      if (m.handedOver) stats.familiesHandedOver++;
       this.geometry = m.geometry;
       this.modes = m.modes;
       this.buildMs = performance.now() - t0;
@@ -155,6 +159,34 @@ class WorkerBackend {
     this.memo = new Map();
     this.speculation = 0;
     this.stats = stats;
+  }
+  /**
+   * A worker that solves the basis's second symmetry family while this one solves the first
+   * (both families take about as long: the build then takes about half), hands it on and is
+   * terminated, its memory with it. If it fails, the build solves that family itself.
+   * @param {WebAssembly.Module} module @param {Inputs} inputs @returns {Worker}
+   */
+  otherFamily(module, inputs) {
+    const helper = makeWorker('solver-worker');
+    /** @param {Float64Array | null} other */
+    const handOn = other => {
+      helper.terminate();
+      if (this.helper !== helper) return;
+      this.helper = null;
+      /** @type {import('./messages.js').FamilyRequest} */
+      const req = { type: 'family', id: 0, other };
+      this.worker.postMessage(req, other ? [other.buffer] : []);
+    };
+    helper.onmessage = (/** @type {MessageEvent<import('./messages.js').SolverWorkerMessage>} */ ev) => {
+      const msg = ev.data;
+      if (msg.type === 'other-family') handOn(msg.other);
+      else if (msg.type === 'error') handOn(null);
+    };
+    helper.onerror = () => handOn(null);
+    /** @type {import('./messages.js').OtherFamilyRequest} */
+    const req = { type: 'other-family', id: 0, module, inputs };
+    helper.postMessage(req);
+    return helper;
   }
   /**
    * Sends a request (with a fresh id) and resolves with the worker's reply to it.
@@ -245,6 +277,7 @@ class WorkerBackend {
   /** @param {number[]} amplitudes */
   gMaxRow(amplitudes) { return this.ask({ type: 'gmax', id: 0, amplitudes }).then(m => m.g_max_j_m2); }
   cancel() {
+    if (this.helper) { this.helper.terminate(); this.helper = null; }
     this.worker.terminate();
     for (const p of this.pending.values()) p.reject(Object.assign(new Error('cancelled'), { cancelled: true }));
     this.pending.clear();
@@ -266,13 +299,16 @@ export class Compute {
     this.cache = new Map();
     /** @type {Map<string, {promise: Promise<Backend>, worker: WorkerBackend}>} bases being built in workers, by key */
     this.building = new Map();
-    this.stats = { solversCreated: 0, workerBuilds: 0, lastSolverMs: 0, speculated: 0, speculationHits: 0 };
+    this.stats = { solversCreated: 0, workerBuilds: 0, lastSolverMs: 0, speculated: 0, speculationHits: 0, familiesHandedOver: 0 };
     /** keys in use by the current view: never evicted */
     this.pinned = new Set();
   }
 
   /** The key of `inp`'s basis (the solver's rule), per thread kind. @param {Inputs} inp @param {boolean} forceWorker */
   key(inp, forceWorker = false) { return this.v.basisKey(inp) + (forceWorker ? '#w' : ''); }
+
+  /** The symmetry families `inp`'s basis solves (1 when the inputs are refused: the build says why). @param {Inputs} inp */
+  families(inp) { try { return this.v.familyCount(inp); } catch { return 1; } }
 
   /** @param {Inputs} inp @param {boolean} forceWorker */
   isCached(inp, forceWorker = false) { return this.cache.has(this.key(inp, forceWorker)); }
@@ -300,7 +336,7 @@ export class Compute {
     }
     const pending = this.building.get(key);
     if (pending) return pending.promise.then(b => { b.adopt(inp); return b; });
-    const w = new WorkerBackend(this.module, clone(inp), (stage, f) => this.opts.onStage && this.opts.onStage(inp.model, stage, f), this.stats);
+    const w = new WorkerBackend(this.module, clone(inp), (stage, f) => this.opts.onStage && this.opts.onStage(inp.model, stage, f), this.stats, this.families(inp) > 1);
     this.stats.workerBuilds++;
     const promise = w.ready.then(b => {
       this.building.delete(key);

@@ -119,6 +119,21 @@ export function errInfo(e) {
  * @property {number} id
  * @property {WebAssembly.Module | null} module
  * @property {Inputs} inputs
+ * @property {boolean} split  the page has another worker solve the basis's second symmetry
+ *   family (OtherFamilyRequest) and sends it on (FamilyRequest): this one solves the first, then
+ *   waits for it (`SolverBuild`)
+ */
+
+/**
+ * The second symmetry family of `inputs`'s basis, solved by a worker of its own (`otherFamily`)
+ * and answered with an OtherFamilyMessage.
+ * @typedef {{type: 'other-family', id: number, module: WebAssembly.Module | null, inputs: Inputs}} OtherFamilyRequest
+ */
+/** @typedef {{type: 'other-family', id: number, other: Float64Array}} OtherFamilyMessage */
+/**
+ * The second family for a split build, from the other worker; null when it failed (the build
+ * then solves it itself).
+ * @typedef {{type: 'family', id: number, other: Float64Array | null}} FamilyRequest
  */
 
 /**
@@ -152,7 +167,7 @@ export function errInfo(e) {
 /** @typedef {{type: 'adopt', id: number, inputs: import('./catalog.js').Inputs}} AdoptRequest */
 /** G max at each amplitude from the basis the worker holds (the threshold row at its δ). @typedef {{type: 'gmax', id: number, amplitudes: number[]}} GMaxRequest */
 /** G(t) alone at one amplitude (what the result card's other models need). @typedef {{type: 'energy', id: number, amplitude_deg: number}} EnergyRequest */
-/** @typedef {BuildRequest | AdoptRequest | ResultsRequest | FieldRequest | GMaxRequest | EnergyRequest} SolverWorkerRequest */
+/** @typedef {BuildRequest | OtherFamilyRequest | FamilyRequest | AdoptRequest | ResultsRequest | FieldRequest | GMaxRequest | EnergyRequest} SolverWorkerRequest */
 
 /**
  * @typedef {object} StageMessage
@@ -169,6 +184,7 @@ export function errInfo(e) {
  * @property {number} ms
  * @property {import('../pkg/vitreous.js').GeometryReport} geometry
  * @property {import('../pkg/vitreous.js').ModeTable} modes
+ * @property {boolean} handedOver  a split build took its second family from the other worker (false: solved here)
  */
 
 /**
@@ -193,4 +209,4 @@ export function errInfo(e) {
 /** @typedef {{type: 'adopted', id: number}} AdoptedMessage */
 /** @typedef {{type: 'gmax', id: number, g_max_j_m2: number[]}} GMaxMessage */
 /** @typedef {{type: 'energy', id: number, energy: import('../pkg/vitreous.js').EnergyReleaseReport}} EnergyMessage */
-/** @typedef {StageMessage | BuiltMessage | AdoptedMessage | ResultsMessage | FieldMessage | GMaxMessage | EnergyMessage | ErrorMessage} SolverWorkerMessage */
+/** @typedef {StageMessage | BuiltMessage | OtherFamilyMessage | AdoptedMessage | ResultsMessage | FieldMessage | GMaxMessage | EnergyMessage | ErrorMessage} SolverWorkerMessage */

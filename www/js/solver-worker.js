@@ -10,6 +10,10 @@ import { errInfo, shownTime } from './messages.js';
 let ready = null;
 /** @type {wasm.Solver | null} */
 let solver = null;
+/** Resolves with a split build's second family when the page sends it (FamilyRequest). @type {((other: Float64Array | null) => void) | null} */
+let takeFamily = null;
+/** A second family that came before its build waited for it. @type {{other: Float64Array | null} | null} */
+let earlyFamily = null;
 
 /** The basis built (a request before the build would be the page's error, said as one). */
 function built() {
@@ -37,8 +41,24 @@ self.onmessage = async (/** @type {MessageEvent<import('./messages.js').SolverWo
       const t0 = performance.now();
       if (solver) solver.free();
       solver = null;
-      solver = new wasm.Solver(msg.inputs);
-      post({ type: 'built', id: msg.id, ms: performance.now() - t0, geometry: solver.geometry(), modes: solver.modes() });
+      let handedOver = false;
+      if (msg.split) {
+        // this worker's family, then the other worker's (or, if that failed, this one solves it too)
+        const build = new wasm.SolverBuild(msg.inputs);
+        post({ type: 'stage', id: msg.id, stage: 'waiting for the second symmetry family', fraction: null });
+        const arrived = earlyFamily ? earlyFamily.other : await new Promise(resolve => { takeFamily = resolve; });
+        earlyFamily = null;
+        solver = build.finish(arrived ?? undefined);
+        handedOver = !!arrived;
+      } else solver = new wasm.Solver(msg.inputs);
+      post({ type: 'built', id: msg.id, ms: performance.now() - t0, geometry: solver.geometry(), modes: solver.modes(), handedOver });
+    } else if (msg.type === 'family') {
+      if (takeFamily) { const take = takeFamily; takeFamily = null; take(msg.other); } else earlyFamily = { other: msg.other };
+    } else if (msg.type === 'other-family') {
+      if (!ready) ready = init(msg.module ? { module_or_path: msg.module } : undefined);
+      await ready;
+      const other = wasm.otherFamily(msg.inputs);
+      post({ type: 'other-family', id: msg.id, other }, [other.buffer]);
     } else if (msg.type === 'adopt') {
       if (!built().adopt(msg.inputs)) throw new Error('the cached basis cannot take these inputs (its key differs)');
       post({ type: 'adopted', id: msg.id });

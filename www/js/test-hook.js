@@ -13,7 +13,7 @@ import { buildId } from './platform.js';
  * @property {{level: number, ms: number, msWithDraw?: number, marks: Record<string, number>} | null} last  the last update: level 1 time, 2 amplitude, 3 basis; ms synchronous, msWithDraw incl. the charts' drawing
  * @property {object[]} updates        the last 200 of those
  * @property {{wasmInitMs: number, loadMs: number, firstUpdateMs: number, lastSolverMs: number, sweepMs: number}} perf
- * @property {{solversCreated: number, workerBuilds: number, fieldCalls: number, sweepsStarted: number, speculated: number, speculationHits: number}} stats  (speculated: amplitudes the workers computed ahead; speculationHits: those an update then took)
+ * @property {{solversCreated: number, workerBuilds: number, fieldCalls: number, sweepsStarted: number, speculated: number, speculationHits: number, familiesHandedOver: number}} stats  (speculated: amplitudes the workers computed ahead; speculationHits: those an update then took; familiesHandedOver: bases built with their second symmetry family from another worker)
  * @property {{state: string | undefined, done: number, total: number, workers: number, ms: number, landed: {model: string, detachment: number, ms: number, at: number, memoryBytes: number}[]}} sweep
  *   the threshold sweep: body[data-sweep], rows done of total, workers used, its time once done, and
  *   each row as it landed (the worker's time for it, when it landed after the sweep's start, and
@@ -75,7 +75,7 @@ export function installTestHook(app) {
     get last() { return app.perf.last; },
     get updates() { return app.perf.updates; },
     get perf() { return { wasmInitMs: app.perf.wasmInitMs, loadMs: app.perf.loadMs, firstUpdateMs: app.perf.firstUpdateMs, lastSolverMs: app.compute.stats.lastSolverMs, sweepMs: app.perf.sweepMs }; },
-    get stats() { return { solversCreated: app.compute.stats.solversCreated, workerBuilds: app.compute.stats.workerBuilds, fieldCalls: app.stats.fieldCalls, sweepsStarted: app.stats.sweepsStarted, speculated: app.compute.stats.speculated, speculationHits: app.compute.stats.speculationHits }; },
+    get stats() { return { solversCreated: app.compute.stats.solversCreated, workerBuilds: app.compute.stats.workerBuilds, fieldCalls: app.stats.fieldCalls, sweepsStarted: app.stats.sweepsStarted, speculated: app.compute.stats.speculated, speculationHits: app.compute.stats.speculationHits, familiesHandedOver: app.compute.stats.familiesHandedOver }; },
     get sweep() { const sw = app.sweeps; return { state: document.body.dataset.sweep, done: sw.done, total: sw.total, workers: sw.workerCountUsed, ms: sw.ms, landed: sw.landed.slice() }; },
     errors: app.errors,
     state: () => JSON.parse(JSON.stringify(app.state)),
