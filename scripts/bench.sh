@@ -163,6 +163,7 @@ const rows = [
   ['  … input event → redrawn frame produced, fe ⁴', null, W.redraw_input_to_frame_fe, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, constrained ⁴', null, W.redraw_input_to_frame_constrained, null, '(latency, info)'],
   ['  … input event → redrawn frame produced, full ⁴', null, W.redraw_input_to_frame_full, null, '(latency, info)'],
+  ['Page: the physical configuration\'s new basis after a change of δ (update() to its "solver" mark; two workers, one symmetry family each)', null, W.page_basis_delta_physical, 800, '≤ 0.8 s (browser)'],
   ['Converged threshold path after a basis-changing what-if (ν = 0.45; the physical configuration shown, 30 δ, parallel sweep workers): the last row on screen ⁵', null, W['whatif_nu_0.45_last_row'], 1000, '≤ 1 s'],
   ['  … the first row on screen ⁵', null, W['whatif_nu_0.45_first_row'], null, '(info)'],
   ['  … one row in a sweep worker (one basis and its G max row; all rows of the runs) ⁵', null, W['whatif_nu_0.45_row_ms'], null, '(info)'],

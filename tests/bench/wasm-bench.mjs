@@ -38,6 +38,8 @@
 //   redraw_step_<model>              the same for one slider step (+0.5°, an arrow key) after a still moment,
 //   redraw_step_input_to_frame_<model>  which the shown workers computed ahead (WorkerBackend.speculate; only
 //                                    for models in workers: "redraw_steps_computed_ahead" counts the hits)
+//   page_basis_delta_physical        the default page (the physical configuration): apply('delta=…') → update()'s
+//                                    "solver" mark (its new basis built, in two workers, one symmetry family each)
 //   whatif_<query>_…                 (queries of --whatifs, each a share-link query that changes the converged
 //                                    models' basis; --whatifs= skips them) the real default page (physical shown,
 //                                    its 30-δ path from the precomputed table), then window.vitreousTest.apply(query),
@@ -377,6 +379,35 @@ async function benchRedraw(context, model, reps) {
   };
 }
 
+// The real page, its own model (the physical configuration): a change of δ → its new basis in
+// the worker(s), update() up to the "solver" mark (the basis built and adopted).
+async function benchBasisChange(context, reps) {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
+  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  await page.goto(BASE + 'index.html?n=5&sw=0');
+  await page.waitForFunction(() => window.vitreousTest && window.vitreousTest.ready === true, null, { timeout: 120000 });
+  await page.waitForTimeout(3000);
+  const xs = [];
+  const handed0 = await page.evaluate(() => window.vitreousTest.stats.familiesHandedOver);
+  for (let i = 0; i < reps; i++) {
+    const d = [0.2, 0.3, 0.25, 0.35][i % 4] + 0.01 * Math.floor(i / 4); // every value different
+    xs.push(await page.evaluate(d => new Promise(resolve => {
+      const h = window.vitreousTest, n = h.count;
+      h.apply('n=5&delta=' + d);
+      const poll = () => (h.count > n && h.last.level === 3 ? resolve(h.last.marks.solver) : setTimeout(poll, 5));
+      poll();
+    }), d));
+    await page.waitForTimeout(2500); // the card's other models and the sweep's first rows
+  }
+  const handed = await page.evaluate(() => window.vitreousTest.stats.familiesHandedOver) - handed0;
+  await page.close();
+  if (problems.length) log(`basis change: page problems: ${problems.join(' | ')}`);
+  log(`  δ changes: ${handed} of ${reps} bases took their second family from another worker`);
+  return { median_ms: { page_basis_delta_physical: median(xs) }, samples_ms: { page_basis_delta_physical: xs }, handed, problems };
+}
+
 // The real page: a basis-changing what-if → the converged threshold path and "A_cr here".
 async function benchWhatIf(context, query) {
   const page = await context.newPage();
@@ -519,6 +550,13 @@ try {
       log(`  ${model}: one-step changes found computed ahead: ${r.stepsComputedAhead}`);
       pageProblems.push(...r.problems);
     }
+  }
+  if (!SKIP_PAGE) {
+    log('the page\'s basis after a change of δ (the physical configuration)…');
+    const r = await benchBasisChange(context, Math.max(4, Math.min(REPS, 8)));
+    Object.assign(median_ms, r.median_ms);
+    Object.assign(samples_ms, r.samples_ms);
+    pageProblems.push(...r.problems);
   }
   const whatif = {};
   if (!SKIP_PAGE && WHATIFS.length) {
