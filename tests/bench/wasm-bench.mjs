@@ -114,6 +114,15 @@ const sh = cmd => { try { return execSync(cmd, { encoding: 'utf8', stdio: ['igno
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--no-first-run', '--disable-sync'];
 
+/** A new page that collects its exceptions and console errors into `problems`. */
+async function watchedPage(context) {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
+  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  return { page, problems };
+}
+
 // The in-page benchmark of the wasm API (runs on a blank page at BASE, so ./pkg/ resolves).
 async function benchApi(page, { reps, slowReps }) {
   return page.evaluate(async ({ reps, slowReps }) => {
@@ -290,10 +299,7 @@ async function benchApi(page, { reps, slowReps }) {
 
 // The real page: amplitude slider → redraw.
 async function benchRedraw(context, model, reps) {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
-  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  const { page, problems } = await watchedPage(context);
   await page.goto(BASE + `index.html?model=${model}&n=5&sw=0`);
   await page.waitForFunction(() => window.vitreousTest && window.vitreousTest.ready === true, null, { timeout: 120000 });
   // a quiet page: the (small) threshold sweep worker done, and the progression worker idle
@@ -382,10 +388,7 @@ async function benchRedraw(context, model, reps) {
 // The real page, its own model (the physical configuration): a change of δ → its new basis in
 // the worker(s), update() up to the "solver" mark (the basis built and adopted).
 async function benchBasisChange(context, reps) {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
-  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  const { page, problems } = await watchedPage(context);
   await page.goto(BASE + 'index.html?n=5&sw=0');
   await page.waitForFunction(() => window.vitreousTest && window.vitreousTest.ready === true, null, { timeout: 120000 });
   await page.waitForTimeout(3000);
@@ -410,10 +413,7 @@ async function benchBasisChange(context, reps) {
 
 // The real page: a basis-changing what-if → the converged threshold path and "A_cr here".
 async function benchWhatIf(context, query) {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
-  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  const { page, problems } = await watchedPage(context);
   await page.goto(BASE + 'index.html?sw=0');
   await page.waitForFunction(() => window.vitreousTest && window.vitreousTest.ready === true, null, { timeout: 120000 });
   // a quiet page: the default path from its table, every card row's A_cr here in, the progression done
@@ -522,10 +522,7 @@ try {
     // cross-origin isolated: performance.now() at its fine resolution (same-origin subresources only)
     headers: { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' },
     body: '<!doctype html><meta charset="utf-8"><title>vitreous wasm bench</title><body></body>' }));
-  const page = await context.newPage();
-  const problems = [];
-  page.on('pageerror', e => problems.push('pageerror: ' + e.message));
-  page.on('console', m => { if (m.type() === 'error') problems.push('console.error: ' + m.text()); });
+  const { page, problems } = await watchedPage(context);
   await page.goto(blank);
   if (!SKIP_API) log('API benchmarks (blank page, main thread)…');
   const api = SKIP_API
