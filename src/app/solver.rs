@@ -6,6 +6,8 @@ use std::sync::{Arc, Mutex};
 use serde::Serialize;
 
 use crate::seed::constrained::constrained_basis;
+use crate::fe::assembly::Family;
+use crate::outputs::release_rate::domain::DomainProbe;
 use crate::outputs::release_rate::{EnergyReleaseCurve, ReleaseRateProbe, energy_release_curve};
 use crate::outputs::traction::{WallTraction, WallTractions};
 use crate::error::{Result, VitreousError};
@@ -169,46 +171,102 @@ fn family_key(inputs: &Inputs) -> Result<String> {
 }
 
 /// The second symmetry family of a finite-element basis (the one the saccade does not excite),
-/// as the numbers [`SolverBuild::finish`] takes ([`crate::fe::model::FamilyModes::encode`]).
+/// with its block of the domain probe where the inputs' release rate is the domain one: the
+/// numbers [`SolverBuild::finish`] takes (their count, [`crate::fe::model::FamilyModes::encode`]'s,
+/// then [`DomainProbe::encode`]'s).
 pub fn other_family(inputs: &Inputs) -> Result<Vec<f64>> {
     let problem = check(inputs)?;
     if !problem.model.caps().uses_mesh {
         return Err(VitreousError::invalid("model", format!("the {} model has no symmetry families to solve apart", problem.model)));
     }
-    let family = crate::fe::model::fe_family(&problem, &eye_of(&problem)?, crate::fe::assembly::Family::Other)?;
-    Ok(family.encode(&family_key(inputs)?))
+    let mesh = crate::fe::mesh::Mesh::for_size(&eye_of(&problem)?, problem.fe.mesh_size)?;
+    let build = crate::fe::model::FeBuild::start(&problem, mesh, Some(Family::Other))?;
+    let family = build.family(Family::Other).expect("the family solved").encode(&family_key(inputs)?);
+    let mut out = vec![family.len() as f64];
+    out.extend(family);
+    if let Some(probe) = family_probe(&problem, &build, Family::Other)? {
+        out.extend(probe.encode());
+    }
+    Ok(out)
 }
 
-/// A finite-element solver under way: the excited family solved, the other (if the basis has
-/// one) still to come — from another worker ([`other_family`]) or solved here at the end. The
-/// result is the same solver as [`Solver::new`]'s, to the last bit (tests/families.rs).
+/// The domain probe of one solved family's block (none with the point release rate, whose
+/// probe is built on the whole basis).
+fn family_probe(problem: &Problem, build: &crate::fe::model::FeBuild, family: Family) -> Result<Option<DomainProbe>> {
+    if problem.release_rate != crate::params::ReleaseRate::Domain {
+        return Ok(None);
+    }
+    let basis = build.family_basis(family).expect("a solved family");
+    DomainProbe::new(&basis, problem.domain_support).map(Some)
+}
+
+/// A finite-element solver under way: the families solved so far, each with its block of the
+/// domain probe when the basis has two (the blocks are cheaper than the probe of the whole basis:
+/// half the modes' pairs, and each mode evaluated on its own family's dofs), and the others still
+/// to come — from another worker ([`other_family`]) or solved here at the end. [`Solver::new`] of
+/// a finite-element model is this with every family solved at once.
 pub struct SolverBuild {
     inputs: Inputs,
     problem: Problem,
     build: crate::fe::model::FeBuild,
+    /// Each solved family's probe block (none for a basis of one family, or the point release rate).
+    probes: Vec<(Family, DomainProbe)>,
 }
 
 impl SolverBuild {
     /// Validates `inputs` (a finite-element model) and solves its basis's excited family.
     pub fn start(inputs: &Inputs) -> Result<Self> {
-        let problem = check(inputs)?;
+        Self::solving(inputs, check(inputs)?, Some(Family::Excited))
+    }
+
+    /// Solves `here` of the basis's families (all when None: natively each on a thread).
+    fn solving(inputs: &Inputs, problem: Problem, here: Option<Family>) -> Result<Self> {
         if !problem.model.caps().uses_mesh {
             return Err(VitreousError::invalid("model", format!("the {} model has no symmetry families to solve apart: build its Solver at once", problem.model)));
         }
-        let mesh = crate::fe::mesh::Mesh::for_size(&eye_of(&problem)?, problem.fe.mesh_size)?;
-        let build = crate::fe::model::FeBuild::start(&problem, mesh, Some(crate::fe::assembly::Family::Excited))?;
-        Ok(Self { inputs: inputs.clone(), problem, build })
+        let eye = eye_of(&problem)?;
+        let build = crate::fe::model::FeBuild::start(&problem, crate::fe::mesh::Mesh::for_size(&eye, problem.fe.mesh_size)?, here)?;
+        let mut probes = Vec::new();
+        if crate::fe::model::needed_families(&problem, &eye).len() > 1 {
+            for &family in crate::fe::model::needed_families(&problem, &eye).iter().filter(|f| build.family(**f).is_some()) {
+                if let Some(probe) = family_probe(&problem, &build, family)? {
+                    probes.push((family, probe));
+                }
+            }
+        }
+        Ok(Self { inputs: inputs.clone(), problem, build, probes })
     }
 
     /// The solver, with `other` (numbers of [`other_family`] for the same inputs) or, without
     /// it, the missing family solved here.
     pub fn finish(self, other: Option<&[f64]>) -> Result<Solver> {
-        let given = match other {
-            Some(numbers) => vec![crate::fe::model::FamilyModes::decode(numbers, &family_key(&self.inputs)?)?],
-            None => Vec::new(),
+        let refuse = |why: &str| VitreousError::invalid("family", format!("the symmetry family handed over cannot be used: {why}"));
+        let (given, other_probe) = match other {
+            Some(numbers) => {
+                let length = numbers.first().copied().filter(|&n| n >= 0.0 && n.fract() == 0.0 && n < numbers.len() as f64).ok_or_else(|| refuse("its length does not match its counts"))? as usize;
+                let family = crate::fe::model::FamilyModes::decode(&numbers[1..=length], &family_key(&self.inputs)?)?;
+                let probe_numbers = &numbers[1 + length..];
+                let probe = match (self.probes.is_empty(), probe_numbers.is_empty()) {
+                    (false, false) => Some((family.family, DomainProbe::decode(probe_numbers, family.mode_count()).ok_or_else(|| refuse("its release-rate probe is damaged"))?)),
+                    (true, true) => None,
+                    _ => return Err(refuse("its release-rate probe does not match the inputs' release rate")),
+                };
+                (vec![family], probe)
+            }
+            None => (Vec::new(), None),
         };
-        let basis = self.build.finish(given)?.checked()?;
-        Solver::on(&self.inputs, self.problem, basis)
+        let mut probes = self.probes;
+        probes.extend(other_probe);
+        let (basis, placed) = self.build.finish_placed(given)?;
+        let basis = basis.checked()?;
+        // the blocks when every family has one (a family solved here at the end has none)
+        let blocks: Option<Vec<(&DomainProbe, &[usize])>> =
+            placed.iter().map(|(family, at)| probes.iter().find(|(f, _)| f == family).map(|(_, p)| (p, at.as_slice()))).collect();
+        let probe = match blocks {
+            Some(blocks) if probes.len() > 1 => ReleaseRateProbe::Domain(DomainProbe::merged(&blocks)),
+            _ => ReleaseRateProbe::new(&basis, self.problem.release_rate, self.problem.domain_support)?,
+        };
+        Ok(Solver::with_probe(&self.inputs, self.problem, basis, probe))
     }
 }
 
@@ -322,6 +380,9 @@ impl Solver {
     /// Validates `inputs` and computes the modal basis.
     pub fn new(inputs: &Inputs) -> Result<Self> {
         let problem = check(inputs)?;
+        if problem.model.caps().uses_mesh {
+            return SolverBuild::solving(inputs, problem, None)?.finish(None);
+        }
         let basis = modal_basis(&problem)?;
         Self::on(inputs, problem, basis)
     }
@@ -329,7 +390,12 @@ impl Solver {
     /// The solver of checked `inputs` on their basis.
     fn on(inputs: &Inputs, problem: Problem, basis: ModalBasis) -> Result<Self> {
         let probe = ReleaseRateProbe::new(&basis, problem.release_rate, problem.domain_support)?;
-        Ok(Self { inputs: inputs.clone(), problem, basis, probe, wall: Arc::default(), last_response: LastResponse::default() })
+        Ok(Self::with_probe(inputs, problem, basis, probe))
+    }
+
+    /// … with the basis's release-rate probe already built.
+    fn with_probe(inputs: &Inputs, problem: Problem, basis: ModalBasis, probe: ReleaseRateProbe) -> Self {
+        Self { inputs: inputs.clone(), problem, basis, probe, wall: Arc::default(), last_response: LastResponse::default() }
     }
 
     /// A solver for `inputs` that reuses this one's basis, where the physics allows it exactly:

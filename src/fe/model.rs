@@ -96,8 +96,8 @@ pub struct FamilyModes {
     dof_count: usize,
     /// The dimension of its zero-energy kernel ([`kernel_dimension`]).
     kernel: usize,
-    /// Its modes in the eigensolver's order, the static correction last; coefficients of unit
-    /// mass on the whole section.
+    /// Its modes ascending in ω (the static correction among them); coefficients of unit mass on
+    /// the whole section.
     modes: Vec<Mode>,
     /// 2 c_iᵀK2 c_j of its modes' coefficients c (row-major, one way: the basis symmetrises it).
     coupling: Vec<f64>,
@@ -112,6 +112,11 @@ const FAMILY_HEADER: usize = 7;
 const MODE_SCALARS: usize = 10;
 
 impl FamilyModes {
+    /// How many modes it holds (the static correction among them).
+    pub fn mode_count(&self) -> usize {
+        self.modes.len()
+    }
+
     /// As numbers, for a browser worker to hand over (a Float64Array): the header
     /// ([`FAMILY_HEADER`]), each mode's scalars and coefficients, then the coupling. `key` names
     /// the inputs it was solved for; [`FamilyModes::decode`] takes it back only for the same key.
@@ -220,14 +225,37 @@ impl FeBuild {
         Ok(Self { problem: problem.clone(), mesh, representation, needed, solved: solved.drain(..).map(|(f, _)| f).collect(), projections })
     }
 
+    /// The solved family `family`.
+    pub fn family(&self, family: Family) -> Option<&FamilyModes> {
+        self.solved.iter().find(|f| f.family == family)
+    }
+
     /// The families still to be solved.
     pub fn missing(&self) -> Vec<Family> {
         self.needed.iter().copied().filter(|f| !self.solved.iter().any(|s| s.family == *f)).collect()
     }
 
+    /// The basis of the solved family `family` alone (its modes ascending in ω, as they are kept),
+    /// on this build's mesh: what a release-rate probe of that family's block is built on.
+    pub fn family_basis(&self, family: Family) -> Option<ModalBasis> {
+        let f = self.solved.iter().find(|f| f.family == family)?;
+        let dofs = DofMap::new(&self.mesh, self.representation, family, self.problem.detached_wall, self.problem.interface_radial);
+        let eye = self.mesh.eye;
+        let shapes = FeSpace { mesh: self.mesh.clone(), representation: self.representation, families: vec![(dofs, 0)], extension_width: extension_width(&eye), projections: self.projections.clone(), detached_wall: self.problem.detached_wall };
+        let coupling = DMatrix::from_row_slice(f.modes.len(), f.modes.len(), &f.coupling).symmetric_part();
+        Some(ModalBasis { model: self.problem.model, eye, material: self.problem.material, shapes: Arc::new(shapes), modes: f.modes.clone(), kernel_dimension: f.kernel, detached_coupling: Some(coupling) })
+    }
+
     /// The basis, taking `given` (families solved elsewhere for this problem and mesh) and solving
     /// here whatever is still missing.
-    pub fn finish(mut self, given: Vec<FamilyModes>) -> Result<ModalBasis> {
+    pub fn finish(self, given: Vec<FamilyModes>) -> Result<ModalBasis> {
+        self.finish_placed(given).map(|(basis, _)| basis)
+    }
+
+    /// [`FeBuild::finish`], with where each family's modes went: for each family solved (in the
+    /// order of [`needed_families`]), the family, and the basis's index of each of its modes (in
+    /// [`FeBuild::family_basis`]'s order).
+    pub fn finish_placed(mut self, given: Vec<FamilyModes>) -> Result<(ModalBasis, Vec<(Family, Vec<usize>)>)> {
         for family in given {
             if !self.missing().contains(&family.family) {
                 return Err(VitreousError::invalid("fe_families", format!("the {:?} family handed over is not one this basis still needs", family.family)));
@@ -247,8 +275,9 @@ impl FeBuild {
         Ok(self.combine())
     }
 
-    /// The basis of the solved families: their blocks side by side, the modes ascending in ω.
-    fn combine(self) -> ModalBasis {
+    /// The basis of the solved families: their blocks side by side, the modes ascending in ω;
+    /// with where each family's modes went ([`FeBuild::finish_placed`]).
+    fn combine(self) -> (ModalBasis, Vec<(Family, Vec<usize>)>) {
         let problem = &self.problem;
         let mut blocks = Vec::new();
         let mut offset = 0;
@@ -267,6 +296,10 @@ impl FeBuild {
             }
         }
         modes.sort_by(|a, b| a.2.omega.total_cmp(&b.2.omega));
+        let mut placed: Vec<(Family, Vec<usize>)> = self.solved.iter().map(|f| (f.family, vec![0; f.modes.len()])).collect();
+        for (at, (k, i, _)) in modes.iter().enumerate() {
+            placed[*k].1[*i] = at;
+        }
         // k̃2 between the modes (in their order), ΦᵀK2Φ over the whole section: within a family its
         // block, across the families 0 (their fields are of opposite parity in φ)
         let one_way = DMatrix::from_fn(modes.len(), modes.len(), |i, j| {
@@ -278,18 +311,8 @@ impl FeBuild {
         let kernel_dimension = self.solved.iter().map(|f| f.kernel).sum();
         let eye = self.mesh.eye;
         let shapes = FeSpace { mesh: self.mesh, representation: self.representation, families: blocks, extension_width: extension_width(&eye), projections: self.projections, detached_wall: problem.detached_wall };
-        ModalBasis { model: problem.model, eye, material: problem.material, shapes: Arc::new(shapes), modes: modes.into_iter().map(|(_, _, m)| m).collect(), kernel_dimension, detached_coupling }
+        (ModalBasis { model: problem.model, eye, material: problem.material, shapes: Arc::new(shapes), modes: modes.into_iter().map(|(_, _, m)| m).collect(), kernel_dimension, detached_coupling }, placed)
     }
-}
-
-/// One symmetry family of the problem's basis on `eye`, solved on its own mesh (what the page's
-/// second worker computes while the first solves the other: [`FeBuild::start`]).
-pub fn fe_family(problem: &Problem, eye: &Eye, family: Family) -> Result<FamilyModes> {
-    if !needed_families(problem, eye).contains(&family) {
-        return Err(VitreousError::invalid("fe_families", format!("this basis has no {family:?} family to solve")));
-    }
-    let mesh = Mesh::for_size(eye, problem.fe.mesh_size)?;
-    solve_family(problem, &mesh, representation(problem), family).map(|(f, _)| f)
 }
 
 /// One family's dofs, matrices and lowest modes on `mesh`, as [`FamilyModes`], with the
@@ -335,6 +358,9 @@ fn solve_family(problem: &Problem, mesh: &Mesh, representation: Representation, 
             }
         })
         .collect();
+    // ascending in ω, as the basis keeps them (the static correction among them)
+    let mut modes = modes;
+    modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
     // within the family 2 cᵀK2c′ of the half-section coefficients c = ±x/√2 (the mirror half adds as much)
     let stiffened: Vec<Vec<f64>> = modes.iter().map(|m| symmetric_product(system.stiffness()[1], &m.coefficients)).collect();
     let coupling = modes.iter().flat_map(|a| stiffened.iter().map(|b| 2.0 * dot(&a.coefficients, b))).collect();

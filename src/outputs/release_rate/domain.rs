@@ -276,6 +276,79 @@ impl DomainProbe {
         })
     }
 
+    /// The probe of a basis whose modes are those of `parts`' bases side by side — the symmetry
+    /// families of a finite-element basis, each probed on its own: `parts` pairs each probe with
+    /// the basis's index of each of its basis's modes. Over the half section the pairs of two
+    /// families cancel, so each form is block-diagonal over the families and a family's block is
+    /// its own probe's, entry for entry (tests/families.rs: G(t) to the last bit).
+    pub fn merged(parts: &[(&DomainProbe, &[usize])]) -> Self {
+        let mut moving: Vec<(usize, usize, usize)> = parts.iter().enumerate().flat_map(|(p, (probe, placed))| probe.moving.iter().enumerate().map(move |(a, &k)| (placed[k], p, a))).collect();
+        moving.sort_unstable();
+        let count = moving.len();
+        let matrix = |form: &dyn Fn(&DomainProbe) -> &DMatrix<f64>| {
+            DMatrix::from_fn(count, count, |i, j| {
+                let ((_, p, a), (_, q, b)) = (moving[i], moving[j]);
+                if p == q { form(parts[p].0)[(a, b)] } else { 0.0 }
+            })
+        };
+        let vector = |form: &dyn Fn(&DomainProbe) -> &Vec<f64>| moving.iter().map(|&(_, p, a)| form(parts[p].0)[a]).collect();
+        Self {
+            strain_forms: [0, 1].map(|slot| matrix(&|d| &d.strain_forms[slot])),
+            divergence_forms: [0, 1].map(|slot| matrix(&|d| &d.divergence_forms[slot])),
+            load_form: vector(&|d| &d.load_form),
+            released_load: vector(&|d| &d.released_load),
+            released_centripetal: vector(&|d| &d.released_centripetal),
+            tangent_projection: parts.first().map_or(0.0, |(d, _)| d.tangent_projection),
+            moving: moving.iter().map(|&(k, _, _)| k).collect(),
+        }
+    }
+
+    /// As numbers, for a browser worker to hand over with its family ([`DomainProbe::decode`]):
+    /// the count c of moving modes, their indices, the four c × c forms (column-major), the three
+    /// load forms and the wall's tangent projection.
+    pub fn encode(&self) -> Vec<f64> {
+        let mut out = vec![self.moving.len() as f64];
+        out.extend(self.moving.iter().map(|&k| k as f64));
+        for m in self.strain_forms.iter().chain(&self.divergence_forms) {
+            out.extend(m.as_slice());
+        }
+        for v in [&self.load_form, &self.released_load, &self.released_centripetal] {
+            out.extend(v);
+        }
+        out.push(self.tangent_projection);
+        out
+    }
+
+    /// The probe [`DomainProbe::encode`] wrote, for a basis of `modes` modes; None for numbers of
+    /// another length, indices that are no ascending mode indices, or any number not finite.
+    pub fn decode(numbers: &[f64], modes: usize) -> Option<Self> {
+        let c = *numbers.first()?;
+        if !(c >= 0.0 && c.fract() == 0.0 && c <= modes as f64) || !numbers.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let c = c as usize;
+        if numbers.len() != 1 + c + 4 * c * c + 3 * c + 1 {
+            return None;
+        }
+        let moving: Vec<usize> = numbers[1..=c].iter().map(|&k| k as usize).collect();
+        let ascending = numbers[1..=c].iter().all(|&k| k >= 0.0 && k.fract() == 0.0 && (k as usize) < modes) && moving.windows(2).all(|w| w[0] < w[1]);
+        if !ascending {
+            return None;
+        }
+        let forms = &numbers[1 + c..];
+        let matrix = |k: usize| DMatrix::from_column_slice(c, c, &forms[k * c * c..(k + 1) * c * c]);
+        let vector = |k: usize| forms[4 * c * c + k * c..4 * c * c + (k + 1) * c].to_vec();
+        Some(Self {
+            moving,
+            strain_forms: [matrix(0), matrix(1)],
+            divergence_forms: [matrix(2), matrix(3)],
+            load_form: vector(0),
+            released_load: vector(1),
+            released_centripetal: vector(2),
+            tangent_projection: forms[forms.len() - 1],
+        })
+    }
+
     /// For the basis rescaled by `by`: A (stress × strain of two modes) and D (ω² × the inertia form
     /// of two modes; the static correction's row alike) by a/b, the loads' forms (ρ × one mode) by √b.
     pub fn rescaled(&self, by: Rescaling) -> Self {
