@@ -197,6 +197,9 @@ fn fnv1a(key: &str) -> u64 {
     key.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
 }
 
+/// For each family of a basis, the basis's index of each of the family's modes.
+pub type Placement = Vec<(Family, Vec<usize>)>;
+
 /// A finite-element basis under way: its mesh and the families solved so far.
 pub struct FeBuild {
     problem: Problem,
@@ -255,7 +258,7 @@ impl FeBuild {
     /// [`FeBuild::finish`], with where each family's modes went: for each family solved (in the
     /// order of [`needed_families`]), the family, and the basis's index of each of its modes (in
     /// [`FeBuild::family_basis`]'s order).
-    pub fn finish_placed(mut self, given: Vec<FamilyModes>) -> Result<(ModalBasis, Vec<(Family, Vec<usize>)>)> {
+    pub fn finish_placed(mut self, given: Vec<FamilyModes>) -> Result<(ModalBasis, Placement)> {
         for family in given {
             if !self.missing().contains(&family.family) {
                 return Err(VitreousError::invalid("fe_families", format!("the {:?} family handed over is not one this basis still needs", family.family)));
@@ -277,7 +280,7 @@ impl FeBuild {
 
     /// The basis of the solved families: their blocks side by side, the modes ascending in ω;
     /// with where each family's modes went ([`FeBuild::finish_placed`]).
-    fn combine(self) -> (ModalBasis, Vec<(Family, Vec<usize>)>) {
+    fn combine(self) -> (ModalBasis, Placement) {
         let problem = &self.problem;
         let mut blocks = Vec::new();
         let mut offset = 0;
@@ -296,7 +299,7 @@ impl FeBuild {
             }
         }
         modes.sort_by(|a, b| a.2.omega.total_cmp(&b.2.omega));
-        let mut placed: Vec<(Family, Vec<usize>)> = self.solved.iter().map(|f| (f.family, vec![0; f.modes.len()])).collect();
+        let mut placed: Placement = self.solved.iter().map(|f| (f.family, vec![0; f.modes.len()])).collect();
         for (at, (k, i, _)) in modes.iter().enumerate() {
             placed[*k].1[*i] = at;
         }

@@ -323,7 +323,7 @@ impl DomainProbe {
     /// another length, indices that are no ascending mode indices, or any number not finite.
     pub fn decode(numbers: &[f64], modes: usize) -> Option<Self> {
         let c = *numbers.first()?;
-        if !(c >= 0.0 && c.fract() == 0.0 && c <= modes as f64) || !numbers.iter().all(|x| x.is_finite()) {
+        if !(c >= 0.0 && c.fract() == 0.0 && c <= modes as f64 && numbers.iter().all(|x| x.is_finite())) {
             return None;
         }
         let c = c as usize;
