@@ -227,8 +227,9 @@ impl SolverBuild {
         let eye = eye_of(&problem)?;
         let build = crate::fe::model::FeBuild::start(&problem, crate::fe::mesh::Mesh::for_size(&eye, problem.fe.mesh_size)?, here)?;
         let mut probes = Vec::new();
-        if crate::fe::model::needed_families(&problem, &eye).len() > 1 {
-            for &family in crate::fe::model::needed_families(&problem, &eye).iter().filter(|f| build.family(**f).is_some()) {
+        let families = crate::fe::model::needed_families(&problem, &eye);
+        if families.len() > 1 {
+            for &family in families.iter().filter(|f| build.family(**f).is_some()) {
                 if let Some(probe) = family_probe(&problem, &build, family)? {
                     probes.push((family, probe));
                 }

@@ -223,14 +223,19 @@ impl FeBuild {
             return Err(VitreousError::invalid("fe_families", "this basis does not have the family asked to be solved here"));
         }
         let solve = |family: Family| solve_family(problem, &mesh, representation, family);
-        let mut solved: Vec<(FamilyModes, Arc<Vec<crate::fe::assembly::Projections>>)> = each_family(&families, &solve).into_iter().collect::<Result<_>>()?;
+        let solved: Vec<(FamilyModes, Arc<Vec<crate::fe::assembly::Projections>>)> = each_family(&families, &solve).into_iter().collect::<Result<_>>()?;
         let projections = solved[0].1.clone();
-        Ok(Self { problem: problem.clone(), mesh, representation, needed, solved: solved.drain(..).map(|(f, _)| f).collect(), projections })
+        Ok(Self { problem: problem.clone(), mesh, representation, needed, solved: solved.into_iter().map(|(f, _)| f).collect(), projections })
     }
 
     /// The solved family `family`.
     pub fn family(&self, family: Family) -> Option<&FamilyModes> {
         self.solved.iter().find(|f| f.family == family)
+    }
+
+    /// A family's dofs on this build's mesh.
+    fn dofs(&self, family: Family) -> DofMap {
+        DofMap::new(&self.mesh, self.representation, family, self.problem.detached_wall, self.problem.interface_radial)
     }
 
     /// The families still to be solved.
@@ -241,10 +246,9 @@ impl FeBuild {
     /// The basis of the solved family `family` alone (its modes ascending in ω, as they are kept),
     /// on this build's mesh: what a release-rate probe of that family's block is built on.
     pub fn family_basis(&self, family: Family) -> Option<ModalBasis> {
-        let f = self.solved.iter().find(|f| f.family == family)?;
-        let dofs = DofMap::new(&self.mesh, self.representation, family, self.problem.detached_wall, self.problem.interface_radial);
+        let f = self.family(family)?;
         let eye = self.mesh.eye;
-        let shapes = FeSpace { mesh: self.mesh.clone(), representation: self.representation, families: vec![(dofs, 0)], extension_width: extension_width(&eye), projections: self.projections.clone(), detached_wall: self.problem.detached_wall };
+        let shapes = FeSpace { mesh: self.mesh.clone(), representation: self.representation, families: vec![(self.dofs(family), 0)], extension_width: extension_width(&eye), projections: self.projections.clone(), detached_wall: self.problem.detached_wall };
         let coupling = DMatrix::from_row_slice(f.modes.len(), f.modes.len(), &f.coupling).symmetric_part();
         Some(ModalBasis { model: self.problem.model, eye, material: self.problem.material, shapes: Arc::new(shapes), modes: f.modes.clone(), kernel_dimension: f.kernel, detached_coupling: Some(coupling) })
     }
@@ -263,7 +267,7 @@ impl FeBuild {
             if !self.missing().contains(&family.family) {
                 return Err(VitreousError::invalid("fe_families", format!("the {:?} family handed over is not one this basis still needs", family.family)));
             }
-            let dofs = DofMap::new(&self.mesh, self.representation, family.family, self.problem.detached_wall, self.problem.interface_radial);
+            let dofs = self.dofs(family.family);
             if family.dof_count != dofs.count || family.modes.iter().any(|m| m.coefficients.len() != dofs.count) {
                 return Err(VitreousError::invalid("fe_families", format!("the {:?} family handed over has {} dofs where this mesh has {}: it was solved for other inputs", family.family, family.dof_count, dofs.count)));
             }
@@ -285,7 +289,7 @@ impl FeBuild {
         let mut blocks = Vec::new();
         let mut offset = 0;
         for f in &self.solved {
-            blocks.push((DofMap::new(&self.mesh, self.representation, f.family, problem.detached_wall, problem.interface_radial), offset));
+            blocks.push((self.dofs(f.family), offset));
             offset += f.dof_count;
         }
         let dimension = offset;
@@ -335,7 +339,7 @@ fn solve_family(problem: &Problem, mesh: &Mesh, representation: Representation, 
     let excited = family == Family::Excited;
     let correction = pairs.static_correction.iter().map(|c| (&c.value, &c.energies, &c.vector, true));
     let kept = pairs.values.iter().zip(&pairs.energies).zip(&pairs.vectors).map(|((l, e), x)| (l, e, x, false));
-    let modes: Vec<Mode> = kept
+    let mut modes: Vec<Mode> = kept
         .chain(correction)
         .map(|(lambda, energies, x, static_correction)| {
             let omega = lambda.sqrt();
@@ -362,7 +366,6 @@ fn solve_family(problem: &Problem, mesh: &Mesh, representation: Representation, 
         })
         .collect();
     // ascending in ω, as the basis keeps them (the static correction among them)
-    let mut modes = modes;
     modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
     // within the family 2 cᵀK2c′ of the half-section coefficients c = ±x/√2 (the mirror half adds as much)
     let stiffened: Vec<Vec<f64>> = modes.iter().map(|m| symmetric_product(system.stiffness()[1], &m.coefficients)).collect();
