@@ -528,6 +528,16 @@ test('a step of the amplitude slider takes the answer its worker computed ahead,
   const ref2 = await fresh('A=21&mu=0.5');
   assert.deepEqual(second.energy, ref2.energy, 'G(t) for the new damping');
   assert.equal(second.eye, ref2.eye, 'the eye section for the new damping');
+  // a new basis (δ): its worker is busy with the card's G max row when the speculation is due,
+  // and computes the steps once it is free
+  const k = await perfCount(page);
+  await page.evaluate(() => window.vitreousTest.apply('n=5&A=21&mu=0.5&delta=0.3'));
+  await waitUpdate(page, k);
+  const speculated = await page.evaluate(() => window.vitreousTest.stats.speculated);
+  await page.waitForFunction(s => window.vitreousTest.stats.speculated >= s + 2, speculated, { timeout: 30000 });
+  const third = await step();
+  assert.equal(third.A, 21.5);
+  assert.equal(third.hit, 1, 'after a new basis the step too was computed ahead');
   noProblems(problems, 'slider steps');
   await page.close();
 });

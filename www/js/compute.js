@@ -158,6 +158,8 @@ class WorkerBackend {
      */
     this.memo = new Map();
     this.speculation = 0;
+    /** counts the calls of `speculate`: only the latest one goes on speculating */
+    this.speculationRound = 0;
     this.stats = stats;
   }
   /**
@@ -239,14 +241,18 @@ class WorkerBackend {
   }
   /**
    * After SPECULATION_DELAY_MS without another call, and one amplitude at a time while the worker
-   * has nothing else to do: a request of the page's then waits for one amplitude's work at most.
+   * has nothing else to do (else it looks again after as long): a request of the page's then
+   * waits for one amplitude's work at most.
    * @param {number[]} amplitudes @param {import('./messages.js').FieldAsk | null} ask
    */
   speculate(amplitudes, ask) {
     clearTimeout(this.speculation);
-    const inputsKey = this.inputsKey;
+    const inputsKey = this.inputsKey, round = ++this.speculationRound;
     const next = () => {
-      if (inputsKey !== this.inputsKey || this.pending.size) return;
+      // (a later call, or other inputs, supersede this one)
+      if (inputsKey !== this.inputsKey || round !== this.speculationRound) return;
+      // busy with the page's own requests (the card's G max row, a field): ask again later
+      if (this.pending.size) { this.speculation = window.setTimeout(next, SPECULATION_DELAY_MS); return; }
       const A = amplitudes.find(a => !this.memo.has(a));
       if (A === undefined) return;
       this.stats.speculated++;
