@@ -497,10 +497,21 @@ test('a step of the amplitude slider takes the answer its worker computed ahead,
     return r;
   };
   const { page, problems } = await openPage(browser, SMALL_SWEEP + '&A=20');
+  // until the workers have computed ahead what they will: no new speculation for a second
+  // (under load an update's frames can come later than its speculation, so no count is awaited)
+  const aheadDone = async () => {
+    let seen = -1;
+    for (const t0 = Date.now(); Date.now() - t0 < 30000;) {
+      const now = await page.evaluate(() => window.vitreousTest.stats.speculated);
+      if (now === seen && now > 0) return;
+      seen = now;
+      await page.waitForTimeout(1000);
+    }
+    throw new Error('the workers went on speculating for 30 s');
+  };
   const step = async () => {
     await settled(page); // the card's other models' bases built
-    await page.waitForFunction(() => window.vitreousTest.stats.speculated >= 2, null, { timeout: 30000 });
-    await page.waitForTimeout(300);
+    await aheadDone();
     const before = await page.evaluate(() => window.vitreousTest.stats);
     const n = await perfCount(page);
     await page.focus('#amp-range');
@@ -533,8 +544,6 @@ test('a step of the amplitude slider takes the answer its worker computed ahead,
   const k = await perfCount(page);
   await page.evaluate(() => window.vitreousTest.apply('n=5&A=21&mu=0.5&delta=0.3'));
   await waitUpdate(page, k);
-  const speculated = await page.evaluate(() => window.vitreousTest.stats.speculated);
-  await page.waitForFunction(s => window.vitreousTest.stats.speculated >= s + 2, speculated, { timeout: 30000 });
   const third = await step();
   assert.equal(third.A, 21.5);
   assert.equal(third.hit, 1, 'after a new basis the step too was computed ahead');
