@@ -241,7 +241,7 @@ impl SolverBuild {
     /// The solver, with `other` (numbers of [`other_family`] for the same inputs) or, without
     /// it, the missing family solved here.
     pub fn finish(self, other: Option<&[f64]>) -> Result<Solver> {
-        let refuse = |why: &str| VitreousError::invalid("family", format!("the symmetry family handed over cannot be used: {why}"));
+        let refuse = crate::fe::model::refused_family;
         let (given, other_probe) = match other {
             Some(numbers) => {
                 let length = numbers.first().copied().filter(|&n| n >= 0.0 && n.fract() == 0.0 && n < numbers.len() as f64).ok_or_else(|| refuse("its length does not match its counts"))? as usize;

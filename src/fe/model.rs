@@ -135,7 +135,7 @@ impl FamilyModes {
     /// The family [`FamilyModes::encode`] wrote for the same `key`; an error for numbers of
     /// another form, length or key, or any that is not finite.
     pub fn decode(numbers: &[f64], key: &str) -> Result<Self> {
-        let refuse = |why: &str| Err(VitreousError::invalid("family", format!("the symmetry family handed over cannot be used: {why}")));
+        let refuse = |why: &str| Err(refused_family(why));
         if numbers.len() < FAMILY_HEADER || numbers[0] != FAMILY_FORM {
             return refuse("it is not in this solver's form");
         }
@@ -161,7 +161,7 @@ impl FamilyModes {
         let flag = |x: f64| match x {
             0.0 => Ok(false),
             1.0 => Ok(true),
-            _ => Err(VitreousError::invalid("family", "the symmetry family handed over cannot be used: a flag is neither 0 nor 1")),
+            _ => Err(refused_family("a flag is neither 0 nor 1")),
         };
         let mut modes = Vec::with_capacity(n);
         for block in numbers[FAMILY_HEADER..FAMILY_HEADER + n * (MODE_SCALARS + dof_count)].chunks_exact(MODE_SCALARS + dof_count) {
@@ -183,6 +183,11 @@ impl FamilyModes {
         let coupling = numbers[numbers.len() - n * n..].to_vec();
         Ok(Self { family, dof_count, kernel, modes, coupling })
     }
+}
+
+/// The error for a handed-over family (or its probe block) that cannot be used, and `why`.
+pub fn refused_family(why: &str) -> VitreousError {
+    VitreousError::invalid("family", format!("the symmetry family handed over cannot be used: {why}"))
 }
 
 fn family_number(family: Family) -> f64 {

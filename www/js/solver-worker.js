@@ -21,6 +21,12 @@ function built() {
   return solver;
 }
 
+/** The wasm module instantiated (once), from the page's compiled one if it sent it. @param {WebAssembly.Module | null} module */
+const started = module => {
+  if (!ready) ready = init(module ? { module_or_path: module } : undefined);
+  return ready;
+};
+
 /** @param {import('./messages.js').SolverWorkerMessage} msg @param {Transferable[]} [transfer] */
 const post = (msg, transfer = []) => self.postMessage(msg, transfer);
 /**
@@ -35,8 +41,7 @@ self.onmessage = async (/** @type {MessageEvent<import('./messages.js').SolverWo
   try {
     if (msg.type === 'build') {
       post({ type: 'stage', id: msg.id, stage: 'starting the solver', fraction: null });
-      if (!ready) ready = init(msg.module ? { module_or_path: msg.module } : undefined);
-      await ready;
+      await started(msg.module);
       post({ type: 'stage', id: msg.id, stage: 'building the modal basis', fraction: null });
       const t0 = performance.now();
       if (solver) solver.free();
@@ -55,8 +60,7 @@ self.onmessage = async (/** @type {MessageEvent<import('./messages.js').SolverWo
     } else if (msg.type === 'family') {
       if (takeFamily) { const take = takeFamily; takeFamily = null; take(msg.other); } else earlyFamily = { other: msg.other };
     } else if (msg.type === 'other-family') {
-      if (!ready) ready = init(msg.module ? { module_or_path: msg.module } : undefined);
-      await ready;
+      await started(msg.module);
       const other = wasm.otherFamily(msg.inputs);
       post({ type: 'other-family', id: msg.id, other }, [other.buffer]);
     } else if (msg.type === 'adopt') {
